@@ -1,0 +1,32 @@
+# host/core: no Vulkan. Scene model, importers, BVH, sample tables, image I/O.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_library(curtain_core STATIC ${CORE_SOURCES})
+target_include_directories(curtain_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/stb)
+target_link_libraries(curtain_core PUBLIC glm::glm TinyGLTF::TinyGLTF tinyexr::tinyexr
+                      nlohmann_json::nlohmann_json)
+target_compile_options(curtain_core PRIVATE ${CURTAIN_WARNINGS})
+
+# host/oracle: the independent double-precision CPU renderer.
+file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracle/*.cpp)
+add_library(curtain_oracle STATIC ${ORACLE_SOURCES})
+target_link_libraries(curtain_oracle PUBLIC curtain_core)
+target_compile_options(curtain_oracle PRIVATE ${CURTAIN_WARNINGS})
+
+# host/vk: the thin Vulkan layer.
+file(GLOB VK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp)
+add_library(curtain_vk STATIC ${VK_SOURCES})
+target_link_libraries(curtain_vk PUBLIC curtain_core Vulkan::Vulkan)
+target_compile_options(curtain_vk PRIVATE ${CURTAIN_WARNINGS})
+
+# host/render: GPU scene upload and the renderer.
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+add_library(curtain_render STATIC ${RENDER_SOURCES})
+target_link_libraries(curtain_render PUBLIC curtain_vk curtain_shaders)
+target_compile_options(curtain_render PRIVATE ${CURTAIN_WARNINGS})
+
+# host/app: the `curtain` command line.
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+add_executable(curtain ${APP_SOURCES})
+target_link_libraries(curtain PRIVATE curtain_render curtain_oracle)
+target_compile_options(curtain PRIVATE ${CURTAIN_WARNINGS})
+set_target_properties(curtain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

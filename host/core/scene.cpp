@@ -1,0 +1,88 @@
+#include "scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace curtain {
+
+Material makeDiffuseMaterial(glm::vec3 diffuse, bool normalized) {
+  Material m{};
+  m.diffuse = diffuse;
+  m.phongExponent = 1.0f;
+  m.ior = 1.0f;
+  m.flags = normalized ? gpu::MATERIAL_NORMALIZED : 0u;
+  return m;
+}
+
+Light makePointLight(glm::vec3 position, glm::vec3 intensity, bool inverseSquare) {
+  Light l{};
+  l.type = gpu::LIGHT_POINT;
+  l.position = position;
+  l.intensity = intensity;
+  l.flags = inverseSquare ? gpu::LIGHT_INVERSE_SQUARE : 0u;
+  return l;
+}
+
+Light makeDirectionalLight(glm::vec3 direction, glm::vec3 irradiance) {
+  Light l{};
+  l.type = gpu::LIGHT_DIRECTIONAL;
+  l.direction = glm::normalize(direction);
+  l.intensity = irradiance;
+  return l;
+}
+
+Light makeSpotLight(glm::vec3 position, glm::vec3 direction, glm::vec3 intensity,
+                    float innerConeRadians, float outerConeRadians) {
+  Light l = makePointLight(position, intensity, true);
+  l.type = gpu::LIGHT_SPOT;
+  l.direction = glm::normalize(direction);
+  l.spotCosInner = std::cos(innerConeRadians);
+  l.spotCosOuter = std::cos(outerConeRadians);
+  return l;
+}
+
+Bounds3 sceneBounds(const Scene& scene) {
+  Bounds3 b;
+  for (const MeshInstance& inst : scene.instances) {
+    for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
+      b.extend(glm::vec3(inst.objectToWorld * glm::vec4(p, 1.0f)));
+    }
+  }
+  for (const SphereDesc& s : scene.spheres) {
+    b.extend(s.center - glm::vec3(s.radius));
+    b.extend(s.center + glm::vec3(s.radius));
+  }
+  for (const ConeDesc& c : scene.cones) {
+    float r = std::max(c.baseRadius, c.apexRadius);
+    b.extend(glm::min(c.base, c.apex) - glm::vec3(r));
+    b.extend(glm::max(c.base, c.apex) + glm::vec3(r));
+  }
+  if (b.empty()) {
+    b.extend(glm::vec3(-1.0f));
+    b.extend(glm::vec3(1.0f));
+  }
+  return b;
+}
+
+void frameSceneBounds(Scene& scene) {
+  Bounds3 b = sceneBounds(scene);
+  glm::vec3 c = b.center();
+  float radius = std::max(0.5f * glm::length(b.extent()), 1e-6f);
+  Camera& cam = scene.camera;
+  cam.target = c;
+  cam.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  cam.verticalFovRadians = 0.8f;
+  // Distance at which the bounding sphere fits the vertical field of view, looking down -Z.
+  float distance = radius / std::sin(0.5f * cam.verticalFovRadians);
+  cam.position = c + glm::vec3(0.0f, 0.0f, distance);
+  cam.focusDistance = distance;
+  scene.hasCamera = true;
+}
+
+size_t triangleCount(const Scene& scene) {
+  size_t n = 0;
+  for (const MeshInstance& inst : scene.instances) n += scene.meshes[inst.mesh].indices.size() / 3;
+  return n;
+}
+
+}  // namespace curtain

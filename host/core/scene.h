@@ -1,0 +1,119 @@
+// The Scene: plain data that every importer produces and everything downstream reads (the BVH
+// builder, the GPU upload, the CPU oracle). Nothing here knows which file format it came from;
+// conventions that differ between formats (light falloff, normalised BRDFs) are explicit flags on
+// the lights and materials (shaders/shared/gpu_types.h), never guessed from the file type.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "../../shaders/shared/config.h"
+#include "../../shaders/shared/gpu_types.h"
+
+namespace curtain {
+
+using Material = gpu::Material;  // one definition, shared with the shaders
+using Light = gpu::Light;
+
+// An indexed triangle mesh in its own (object) space.
+struct Mesh {
+  std::string name;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  // empty, or one per position
+  std::vector<glm::vec2> uvs;      // empty, or one per position
+  std::vector<uint32_t> indices;   // three per triangle, each < positions.size()
+  uint32_t material = 0;           // index into Scene::materials
+};
+
+// A mesh placed in the world.
+struct MeshInstance {
+  uint32_t mesh = 0;                 // index into Scene::meshes
+  glm::mat4 objectToWorld{1.0f};
+};
+
+struct SphereDesc {
+  glm::vec3 center{0.0f};
+  float radius = 1.0f;
+  uint32_t material = 0;
+};
+
+// An open truncated cone between two disks (a cylinder when the radii are equal).
+struct ConeDesc {
+  glm::vec3 base{0.0f};
+  float baseRadius = 1.0f;
+  glm::vec3 apex{0.0f, 1.0f, 0.0f};
+  float apexRadius = 0.0f;
+  uint32_t material = 0;
+};
+
+struct Camera {
+  glm::vec3 position{0.0f, 0.0f, 5.0f};  // eye point, world units
+  glm::vec3 target{0.0f};                // a point the camera looks at
+  glm::vec3 up{0.0f, 1.0f, 0.0f};        // approximate up; re-orthogonalised
+  float verticalFovRadians = 0.8f;       // full vertical field of view
+  uint32_t projection = gpu::CAMERA_PINHOLE;
+  float lensRadius = 0.0f;               // thin lens aperture radius, world units
+  float focusDistance = 1.0f;            // distance to the plane in focus
+  float shutterOpen = 0.0f;              // scene time at which the shutter opens
+  float shutterClose = 0.0f;
+  float fisheyeFovRadians = 3.14159265f; // full field of view of the fisheye projection
+};
+
+// What a render uses unless the command line overrides it.
+struct RenderSettings {
+  uint32_t width = 640;
+  uint32_t height = 480;
+  uint32_t samplesPerPixel = 16;
+  uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;
+  float minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;
+  uint32_t seed = 1;
+};
+
+struct Scene {
+  std::string source;                  // file it came from, or "<built-in: ...>"
+  std::vector<Mesh> meshes;
+  std::vector<MeshInstance> instances;
+  std::vector<SphereDesc> spheres;
+  std::vector<ConeDesc> cones;
+  std::vector<Material> materials;
+  std::vector<std::string> materialNames;  // parallel to materials
+  std::vector<Light> lights;
+  Camera camera;
+  bool hasCamera = false;              // false: frame the bounds (frameSceneBounds)
+  glm::vec3 background{0.0f};          // radiance of rays that leave the scene
+  glm::vec3 ambient{0.0f};             // Whitted's ambient light, times the diffuse colour
+  RenderSettings settings;
+  std::vector<std::string> warnings;   // reported once by the front end (e.g. ignored extensions)
+};
+
+// A material with every weight zero and the given diffuse colour, normalised or classic.
+Material makeDiffuseMaterial(glm::vec3 diffuse, bool normalized);
+
+// Convenience constructors for lights; intensity semantics as in gpu::Light.
+Light makePointLight(glm::vec3 position, glm::vec3 intensity, bool inverseSquare);
+Light makeDirectionalLight(glm::vec3 direction, glm::vec3 irradiance);
+Light makeSpotLight(glm::vec3 position, glm::vec3 direction, glm::vec3 intensity,
+                    float innerConeRadians, float outerConeRadians);
+
+// Axis-aligned bounds of all geometry in world space (empty scene: a unit box at the origin).
+struct Bounds3 {
+  glm::vec3 min{1e30f};
+  glm::vec3 max{-1e30f};
+  void extend(glm::vec3 p) { min = glm::min(min, p); max = glm::max(max, p); }
+  void extend(const Bounds3& b) { min = glm::min(min, b.min); max = glm::max(max, b.max); }
+  bool empty() const { return min.x > max.x; }
+  glm::vec3 center() const { return 0.5f * (min + max); }
+  glm::vec3 extent() const { return max - min; }
+};
+Bounds3 sceneBounds(const Scene& scene);
+
+// Places the camera so that the scene's bounds fill the view (used when a file has no camera).
+void frameSceneBounds(Scene& scene);
+
+// Total triangle count over all instances.
+size_t triangleCount(const Scene& scene);
+
+}  // namespace curtain

@@ -1,0 +1,23 @@
+// Descriptor binding slots of the trace and resolve kernels (set 0).
+#ifndef CURTAIN_SHARED_BINDINGS_H
+#define CURTAIN_SHARED_BINDINGS_H
+#include "bridge.h"
+CURTAIN_BEGIN_SHARED
+CURTAIN_CONST(uint, BINDING_FRAME, 0u);          // uniform FrameParams
+CURTAIN_CONST(uint, BINDING_NODES, 1u);          // BvhNode[]
+CURTAIN_CONST(uint, BINDING_PRIM_REFS, 2u);      // uint[]
+CURTAIN_CONST(uint, BINDING_TRIANGLES, 3u);      // Triangle[]
+CURTAIN_CONST(uint, BINDING_TRIANGLE_NORMALS, 4u);  // TriangleNormals[]
+CURTAIN_CONST(uint, BINDING_SPHERES, 5u);        // Sphere[]
+CURTAIN_CONST(uint, BINDING_MATERIALS, 6u);      // Material[]
+CURTAIN_CONST(uint, BINDING_LIGHTS, 7u);         // Light[]
+CURTAIN_CONST(uint, BINDING_SAMPLES_PIXEL, 8u);  // vec2[SAMPLE_TABLE_SIZE]
+CURTAIN_CONST(uint, BINDING_ACCUM, 9u);          // vec4[pixels]: radiance sum, sample count
+CURTAIN_CONST(uint, BINDING_ACCUM_ODD, 10u);     // vec4[pixels]: sum over odd samples only
+CURTAIN_CONST(uint, BINDING_COUNTERS, 11u);      // uint[COUNTER_COUNT]
+CURTAIN_CONST(uint, BINDING_OUTPUT, 12u);        // resolve: uint[pixels] packed sRGB RGBA8
+CURTAIN_CONST(uint, BINDING_CONES, 13u);         // Cone[]
+CURTAIN_CONST(uint, BINDING_TEST_RAYS, 14u);     // TestRay[]
+CURTAIN_CONST(uint, BINDING_TEST_HITS, 15u);     // TestHit[]
+CURTAIN_END_SHARED
+#endif

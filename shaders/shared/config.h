@@ -1,0 +1,33 @@
+// Tunables read by both the host and the shaders. Change them here only.
+#ifndef CURTAIN_SHARED_CONFIG_H
+#define CURTAIN_SHARED_CONFIG_H
+#include "bridge.h"
+CURTAIN_BEGIN_SHARED
+
+// Trace kernel workgroup (pixels). 8x8 keeps a tile coherent on GPUs; on lavapipe the size barely
+// matters (measured for issue 7).
+CURTAIN_CONST(uint, TRACE_GROUP_X, 8u);
+CURTAIN_CONST(uint, TRACE_GROUP_Y, 8u);
+// 1D test and utility kernels.
+CURTAIN_CONST(uint, LINEAR_GROUP_SIZE, 64u);
+
+// Fixed-size BVH traversal stack. The builder refuses trees deeper than this (a tree of depth D
+// needs at most D entries on the stack, since the near child is visited without pushing).
+CURTAIN_CONST(uint, BVH_STACK_SIZE, 64u);
+CURTAIN_CONST(uint, BVH_MAX_DEPTH, 63u);
+// Largest primitive count in one BVH leaf.
+CURTAIN_CONST(uint, BVH_MAX_LEAF_SIZE, 8u);
+
+// The ray-tree depth can be set up to this (--max-depth). The pending-ray stack needs at most
+// depth + 1 entries: each popped ray pushes at most two (reflected, refracted).
+CURTAIN_CONST(uint, MAX_RAY_DEPTH_LIMIT, 128u);
+CURTAIN_CONST(uint, DEFAULT_MAX_DEPTH, 8u);
+// A pending ray whose weight (max channel) falls below this contributes less than 1/1024 of the
+// light that reaches it and is dropped (Whitted's adaptive tree depth).
+CURTAIN_CONST(float, DEFAULT_MIN_CONTRIBUTION, 1.0f / 1024.0f);
+
+// Length of the host-made per-dimension sample tables (sample index modulo this).
+CURTAIN_CONST(uint, SAMPLE_TABLE_SIZE, 4096u);
+
+CURTAIN_END_SHARED
+#endif

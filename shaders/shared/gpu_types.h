@@ -1,0 +1,178 @@
+// GPU struct layouts shared by C++ and GLSL (scalar block layout: GL_EXT_scalar_block_layout on
+// the GLSL side, so a vec3 is 12 bytes with 4-byte alignment, exactly as glm::vec3). The host pins
+// every size and offset with static_assert in host/core/gpu_layout_checks.cpp.
+#ifndef CURTAIN_SHARED_GPU_TYPES_H
+#define CURTAIN_SHARED_GPU_TYPES_H
+#include "bridge.h"
+CURTAIN_BEGIN_SHARED
+
+// ---- Primitive references -------------------------------------------------------------------
+// BVH leaves index primRefs[]; each reference packs the primitive kind into the top 3 bits and the
+// index into that kind's buffer into the low 29 bits.
+CURTAIN_CONST(uint, PRIM_KIND_SHIFT, 29u);
+CURTAIN_CONST(uint, PRIM_INDEX_MASK, 0x1FFFFFFFu);
+CURTAIN_CONST(uint, PRIM_TRIANGLE, 0u);
+CURTAIN_CONST(uint, PRIM_SPHERE, 1u);
+CURTAIN_CONST(uint, PRIM_CONE, 2u);
+CURTAIN_CONST(uint, PRIM_HEIGHTFIELD, 3u);
+CURTAIN_CONST(uint, INVALID_INDEX, 0xFFFFFFFFu);
+
+// A binary BVH node, 32 bytes. Interior: primCount == 0 and the children are nodes[leftOrFirst]
+// and nodes[leftOrFirst + 1]. Leaf: primCount > 0 primitives at primRefs[leftOrFirst ...].
+struct BvhNode {
+  vec3 boundsMin;
+  uint leftOrFirst;
+  vec3 boundsMax;
+  uint primCount;
+};
+
+// A world-space triangle, 48 bytes. Vertices (not edges) are stored because the watertight test
+// (Woop, Benthin & Wald 2013) needs them to decide shared edges identically from both sides.
+struct Triangle {
+  vec3 v0;
+  uint material;
+  vec3 v1;
+  uint flags;  // TRIANGLE_* below
+  vec3 v2;
+  uint pad0;
+};
+CURTAIN_CONST(uint, TRIANGLE_HAS_NORMALS, 1u);  // shading normals in triangleNormals[same index]
+
+// Per-vertex shading normals, parallel to the triangle buffer; only made when a mesh has normals.
+struct TriangleNormals {
+  vec3 n0;
+  vec3 n1;
+  vec3 n2;
+};
+
+// An analytic sphere, 24 bytes.
+struct Sphere {
+  vec3 center;
+  float radius;
+  uint material;
+  uint flags;
+};
+
+// An open truncated cone (NFF "c"): a cylinder when both radii are equal. 40 bytes.
+struct Cone {
+  vec3 base;
+  float baseRadius;
+  vec3 apex;
+  float apexRadius;
+  uint material;
+  uint flags;
+};
+
+// ---- Materials ------------------------------------------------------------------------------
+// One material model covers classic Whitted (NFF, Curtain JSON) and glTF metallic-roughness:
+//   L = emission + ambient*diffuse + sum_lights V * (diffuse term + specular term)
+//     + R * L_reflected + T * L_refracted
+// where R and T are the constant weights `reflection` and `transmission`, unless a flag makes
+// them depend on the angle (exact dielectric Fresnel, or Schlick for conductors).
+struct Material {
+  vec3 diffuse;        // kd (albedo when MATERIAL_NORMALIZED)
+  float phongExponent; // shininess p of the cos^p highlight
+  vec3 specular;       // ks of the highlight from lights
+  float ior;           // index of refraction inside the surface (outside is 1)
+  vec3 reflection;     // kr: mirror reflection weight (F0 for MATERIAL_SCHLICK_CONDUCTOR)
+  float roughness;     // glossy lobe width (0 = perfect mirror); distribution effects only
+  vec3 transmission;   // kt: refraction weight
+  uint flags;          // MATERIAL_* below
+  vec3 absorption;     // Beer-Lambert sigma_a per unit length inside the volume
+  float pad0;
+  vec3 emission;       // emitted radiance
+  float pad1;
+};
+// R = reflection * F and T = transmission * (1 - F) with the exact dielectric Fresnel F(ior).
+CURTAIN_CONST(uint, MATERIAL_FRESNEL_DIELECTRIC, 1u);
+// R = Schlick(F0 = reflection, cos) (glTF metals); no transmission.
+CURTAIN_CONST(uint, MATERIAL_SCHLICK_CONDUCTOR, 2u);
+// Transmission without refraction (glTF transmission without KHR_materials_volume).
+CURTAIN_CONST(uint, MATERIAL_THIN_WALLED, 4u);
+// Energy-normalised BRDFs: diffuse/pi and (p+2)/(2 pi) cos^p. Without it, classic Whitted terms.
+CURTAIN_CONST(uint, MATERIAL_NORMALIZED, 8u);
+
+// ---- Lights ---------------------------------------------------------------------------------
+CURTAIN_CONST(uint, LIGHT_POINT, 0u);
+CURTAIN_CONST(uint, LIGHT_SPOT, 1u);
+CURTAIN_CONST(uint, LIGHT_DIRECTIONAL, 2u);
+CURTAIN_CONST(uint, LIGHT_RECTANGLE, 3u);
+CURTAIN_CONST(uint, LIGHT_DISK, 4u);
+CURTAIN_CONST(uint, LIGHT_SPHERE, 5u);
+// Radiant intensity with 1/d^2 falloff (glTF). Without it the light does not fall off (NFF).
+CURTAIN_CONST(uint, LIGHT_INVERSE_SQUARE, 1u);
+
+struct Light {
+  vec3 position;      // point, spot; centre of area lights
+  uint type;          // LIGHT_*
+  vec3 direction;     // unit direction the light travels (spot axis, directional)
+  uint flags;         // LIGHT_INVERSE_SQUARE
+  vec3 intensity;     // W/sr (point, spot), W/m^2 (directional), radiance (area lights)
+  float spotCosInner; // cos of the inner cone angle (full intensity inside)
+  vec3 edgeU;         // rectangle: first edge; disk: first axis
+  float spotCosOuter; // cos of the outer cone angle (zero outside)
+  vec3 edgeV;         // rectangle: second edge; disk: second axis
+  float radius;       // disk and sphere lights
+};
+
+// ---- Camera and frame -----------------------------------------------------------------------
+CURTAIN_CONST(uint, CAMERA_PINHOLE, 0u);
+CURTAIN_CONST(uint, CAMERA_THIN_LENS, 1u);
+CURTAIN_CONST(uint, CAMERA_FISHEYE, 2u);
+CURTAIN_CONST(uint, CAMERA_EQUIRECTANGULAR, 3u);
+CURTAIN_CONST(uint, CAMERA_DOME, 4u);
+
+struct CameraParams {
+  vec3 position;        // eye point, world units
+  uint projection;      // CAMERA_*
+  vec3 forward;         // unit view direction
+  float tanHalfFovY;    // tan(vertical field of view / 2)
+  vec3 right;           // unit, image +x
+  float aspect;         // width / height
+  vec3 up;              // unit, image +y
+  float lensRadius;     // thin lens aperture radius (0 = pinhole)
+  float focusDistance;  // distance along forward to the plane in focus
+  float shutterOpen;    // shutter interval, scene time units
+  float shutterClose;
+  float fisheyeFov;     // full field of view of the fisheye, radians
+};
+
+struct FrameParams {
+  CameraParams camera;
+  uvec2 imageSize;        // pixels
+  uint sampleBase;        // index of the first sample of this dispatch
+  uint samplesPerDispatch;
+  vec3 background;        // radiance of rays that miss
+  uint maxDepth;          // ray-tree depth limit (1 = camera rays only)
+  vec3 ambient;           // Whitted's ambient term, multiplied by the diffuse colour
+  float minContribution;  // drop pending rays whose weight falls below this
+  uint lightCount;
+  uint seed;
+  uint pad0;
+  uint pad1;
+};
+
+// Rays traced, by kind; the trace kernel adds each invocation's counts once at its end.
+CURTAIN_CONST(uint, COUNTER_CAMERA, 0u);
+CURTAIN_CONST(uint, COUNTER_REFLECTED, 1u);
+CURTAIN_CONST(uint, COUNTER_REFRACTED, 2u);
+CURTAIN_CONST(uint, COUNTER_SHADOW, 3u);
+CURTAIN_CONST(uint, COUNTER_CAMERA_HITS, 4u);
+CURTAIN_CONST(uint, COUNTER_COUNT, 8u);
+
+// ---- Test-kernel ray batches ------------------------------------------------------------------
+struct TestRay {
+  vec3 origin;
+  float tMin;
+  vec3 direction;
+  float tMax;
+};
+struct TestHit {
+  float t;
+  uint primRef;  // INVALID_INDEX on a miss
+  float u;       // barycentrics (triangles)
+  float v;
+};
+
+CURTAIN_END_SHARED
+#endif
