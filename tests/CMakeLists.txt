@@ -1,0 +1,42 @@
+include(GoogleTest)
+
+# Test environment: shared scenes folder, whether its absence fails, and validation layers on
+# for every test that touches Vulkan (a validation message fails the test).
+set(CURTAIN_TEST_DEFS
+    CURTAIN_SCENES_DIR="${CURTAIN_SCENES_DIR}"
+    CURTAIN_REQUIRE_SCENES=$<BOOL:${CURTAIN_REQUIRE_SCENES}>
+    CURTAIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    CURTAIN_BINARY="$<TARGET_FILE:curtain>")
+set(CURTAIN_TEST_ENV "CURTAIN_VALIDATION=1;XDG_RUNTIME_DIR=/tmp")
+
+# One test executable per folder: tests/<group>/*.cpp -> test_<group>.
+function(curtain_test_group group)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${group} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(test_${group} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${group} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${group} PRIVATE ${CURTAIN_TEST_DEFS})
+  target_compile_options(test_${group} PRIVATE ${CURTAIN_WARNINGS})
+  if(group STREQUAL "cli" OR group STREQUAL "gpu")
+    add_dependencies(test_${group} curtain)
+  endif()
+  gtest_discover_tests(test_${group} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "${CURTAIN_TEST_ENV}" LABELS ${group})
+endfunction()
+
+curtain_test_group(core LIBS curtain_core)
+curtain_test_group(sampling LIBS curtain_core)
+curtain_test_group(import LIBS curtain_core)
+curtain_test_group(oracle LIBS curtain_oracle)
+curtain_test_group(gpu LIBS curtain_render curtain_oracle curtain_test_shaders)
+curtain_test_group(cli LIBS curtain_core)
+
+# Test kernels (tests/shaders/*.comp), embedded like the renderer's.
+file(GLOB CURTAIN_TEST_KERNELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)
+if(CURTAIN_TEST_KERNELS)
+  curtain_add_shaders(curtain_test_shaders ${CURTAIN_TEST_KERNELS})
+endif()
