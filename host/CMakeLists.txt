@@ -1,9 +1,10 @@
 # host/core: no Vulkan. Scene model, importers, BVH, sample tables, image I/O.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+# Subfolders: core/import (scene importers), core/sampling (sample tables).
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_library(curtain_core STATIC ${CORE_SOURCES})
 target_include_directories(curtain_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/stb)
 target_link_libraries(curtain_core PUBLIC glm::glm TinyGLTF::TinyGLTF tinyexr::tinyexr
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
 target_compile_options(curtain_core PRIVATE ${CURTAIN_WARNINGS})
 
 # host/oracle: the independent double-precision CPU renderer.
