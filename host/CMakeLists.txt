@@ -9,9 +9,16 @@ target_compile_options(curtain_core PRIVATE ${CURTAIN_WARNINGS})
 
 # host/oracle: the independent double-precision CPU renderer.
 file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracle/*.cpp)
-add_library(curtain_oracle STATIC ${ORACLE_SOURCES})
-target_link_libraries(curtain_oracle PUBLIC curtain_core)
-target_compile_options(curtain_oracle PRIVATE ${CURTAIN_WARNINGS})
+if(ORACLE_SOURCES)
+  add_library(curtain_oracle STATIC ${ORACLE_SOURCES})
+  target_link_libraries(curtain_oracle PUBLIC curtain_core)
+  target_compile_options(curtain_oracle PRIVATE ${CURTAIN_WARNINGS})
+endif()
+
+# The Vulkan side is only added once its sources exist, so the CPU libraries configure alone.
+if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+  return()
+endif()
 
 # host/vk: the thin Vulkan layer.
 file(GLOB VK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp)

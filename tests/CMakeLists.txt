@@ -6,7 +6,7 @@ set(CURTAIN_TEST_DEFS
     CURTAIN_SCENES_DIR="${CURTAIN_SCENES_DIR}"
     CURTAIN_REQUIRE_SCENES=$<BOOL:${CURTAIN_REQUIRE_SCENES}>
     CURTAIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    CURTAIN_BINARY="$<TARGET_FILE:curtain>")
+    CURTAIN_BINARY="${CMAKE_BINARY_DIR}/curtain")
 set(CURTAIN_TEST_ENV "CURTAIN_VALIDATION=1;XDG_RUNTIME_DIR=/tmp")
 
 # One test executable per folder: tests/<group>/*.cpp -> test_<group>.
@@ -16,6 +16,11 @@ function(curtain_test_group group)
   if(NOT sources)
     return()
   endif()
+  foreach(lib IN LISTS ARG_LIBS)
+    if(NOT TARGET ${lib})
+      return()
+    endif()
+  endforeach()
   add_executable(test_${group} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
   target_include_directories(test_${group} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${group} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
@@ -28,15 +33,18 @@ function(curtain_test_group group)
                        PROPERTIES ENVIRONMENT "${CURTAIN_TEST_ENV}" LABELS ${group})
 endfunction()
 
-curtain_test_group(core LIBS curtain_core)
-curtain_test_group(sampling LIBS curtain_core)
-curtain_test_group(import LIBS curtain_core)
-curtain_test_group(oracle LIBS curtain_oracle)
-curtain_test_group(gpu LIBS curtain_render curtain_oracle curtain_test_shaders)
-curtain_test_group(cli LIBS curtain_core)
-
 # Test kernels (tests/shaders/*.comp), embedded like the renderer's.
 file(GLOB CURTAIN_TEST_KERNELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)
 if(CURTAIN_TEST_KERNELS)
   curtain_add_shaders(curtain_test_shaders ${CURTAIN_TEST_KERNELS})
 endif()
+
+curtain_test_group(core LIBS curtain_core)
+curtain_test_group(sampling LIBS curtain_core)
+curtain_test_group(import LIBS curtain_core)
+curtain_test_group(oracle LIBS curtain_oracle)
+if(TARGET curtain)
+  curtain_test_group(gpu LIBS curtain_render curtain_oracle curtain_test_shaders)
+  curtain_test_group(cli LIBS curtain_core)
+endif()
+
