@@ -4,7 +4,7 @@ file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cor
 add_library(curtain_core STATIC ${CORE_SOURCES})
 target_include_directories(curtain_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} /usr/include/stb)
 target_link_libraries(curtain_core PUBLIC glm::glm TinyGLTF::TinyGLTF tinyexr::tinyexr
-                      nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader)
+                      nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader stb)
 target_compile_options(curtain_core PRIVATE ${CURTAIN_WARNINGS})
 
 # host/oracle: the independent double-precision CPU renderer.

@@ -1,0 +1,44 @@
+// Binned SAH BVH over every primitive of a GpuGeometry (Wald 2007, "On fast Construction of
+// SAH-based Bounding Volume Hierarchies"), flattened into the shared BvhNode layout: children of
+// an interior node are adjacent, the root is node 0.
+#pragma once
+
+#include <vector>
+
+#include "error.h"
+#include "gpu_geometry.h"
+
+namespace curtain {
+
+struct BvhStats {
+  size_t nodeCount = 0;
+  size_t leafCount = 0;
+  size_t primitiveCount = 0;  // references in leaves (degenerate triangles excluded)
+  uint32_t maxDepth = 0;      // root has depth 0
+  double sahCost = 0.0;       // expected cost with C_traversal = 1, C_intersect = 1, per root area
+  uint32_t minLeafSize = 0;
+  uint32_t maxLeafSize = 0;
+  double meanLeafSize = 0.0;
+  double buildSeconds = 0.0;
+};
+
+struct Bvh {
+  std::vector<gpu::BvhNode> nodes;
+  std::vector<uint32_t> primRefs;  // (kind << PRIM_KIND_SHIFT) | index, in leaf order
+  BvhStats stats;
+};
+
+struct BvhBuildOptions {
+  uint32_t binCount = 16;
+  uint32_t maxLeafSize = gpu::BVH_MAX_LEAF_SIZE;
+  float traversalCost = 1.0f;  // relative to one primitive test
+  uint32_t maxDepth = gpu::BVH_MAX_DEPTH;
+};
+
+// Fails (never silently truncates) when the tree would be deeper than the traversal stack allows.
+Result<Bvh> buildBinnedSahBvh(const GpuGeometry& geometry, const BvhBuildOptions& options = {});
+
+// World-space bounds of one primitive reference.
+Bounds3 primitiveBounds(const GpuGeometry& geometry, uint32_t primRef);
+
+}  // namespace curtain

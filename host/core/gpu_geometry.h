@@ -1,0 +1,23 @@
+// The Scene's primitives in the GPU's shapes: world-space triangles (instances flattened), their
+// shading normals, spheres and cones. Numbering follows docs/whitted.md ("Primitive references").
+#pragma once
+
+#include <vector>
+
+#include "scene.h"
+
+namespace curtain {
+
+struct GpuGeometry {
+  std::vector<gpu::Triangle> triangles;
+  std::vector<gpu::TriangleNormals> triangleNormals;  // empty unless some mesh has normals
+  std::vector<gpu::Sphere> spheres;
+  std::vector<gpu::Cone> cones;
+};
+
+GpuGeometry flattenGeometry(const Scene& scene);
+
+// Twice the area is zero (or not finite): such a triangle is kept for numbering but never hit.
+bool isDegenerate(const gpu::Triangle& t);
+
+}  // namespace curtain

@@ -1,0 +1,63 @@
+// Pins every shared struct's size and field offsets: the GLSL side uses the scalar block layout,
+// so these must equal the tightly packed C layout. A failure here means shaders/shared changed
+// without the other side agreeing.
+#include <cstddef>
+
+#include "../../shaders/shared/bindings.h"
+#include "../../shaders/shared/config.h"
+#include "../../shaders/shared/gpu_types.h"
+
+namespace curtain::gpu {
+
+static_assert(sizeof(vec3) == 12 && alignof(vec3) == 4, "glm::vec3 must be 12 bytes, 4-aligned");
+
+static_assert(sizeof(BvhNode) == 32);
+static_assert(offsetof(BvhNode, leftOrFirst) == 12);
+static_assert(offsetof(BvhNode, boundsMax) == 16);
+static_assert(offsetof(BvhNode, primCount) == 28);
+
+static_assert(sizeof(Triangle) == 48);
+static_assert(offsetof(Triangle, material) == 12);
+static_assert(offsetof(Triangle, v1) == 16);
+static_assert(offsetof(Triangle, flags) == 28);
+static_assert(offsetof(Triangle, v2) == 32);
+
+static_assert(sizeof(TriangleNormals) == 36);
+static_assert(sizeof(Sphere) == 24);
+static_assert(offsetof(Sphere, radius) == 12);
+static_assert(offsetof(Sphere, material) == 16);
+static_assert(sizeof(Cone) == 40);
+static_assert(offsetof(Cone, apex) == 16);
+static_assert(offsetof(Cone, material) == 32);
+
+static_assert(sizeof(Material) == 96);
+static_assert(offsetof(Material, phongExponent) == 12);
+static_assert(offsetof(Material, ior) == 28);
+static_assert(offsetof(Material, roughness) == 44);
+static_assert(offsetof(Material, flags) == 60);
+static_assert(offsetof(Material, absorption) == 64);
+static_assert(offsetof(Material, emission) == 80);
+
+static_assert(sizeof(Light) == 80);
+static_assert(offsetof(Light, type) == 12);
+static_assert(offsetof(Light, flags) == 28);
+static_assert(offsetof(Light, spotCosInner) == 44);
+static_assert(offsetof(Light, spotCosOuter) == 60);
+static_assert(offsetof(Light, radius) == 76);
+
+static_assert(sizeof(CameraParams) == 80);
+static_assert(offsetof(CameraParams, focusDistance) == 64);
+static_assert(offsetof(CameraParams, fisheyeFov) == 76);
+static_assert(sizeof(FrameParams) == 144);
+static_assert(offsetof(FrameParams, imageSize) == 80);
+static_assert(offsetof(FrameParams, background) == 96);
+static_assert(offsetof(FrameParams, maxDepth) == 108);
+static_assert(offsetof(FrameParams, minContribution) == 124);
+static_assert(offsetof(FrameParams, lightCount) == 128);
+
+static_assert(sizeof(TestRay) == 32);
+static_assert(sizeof(TestHit) == 16);
+
+static_assert(BVH_MAX_DEPTH < BVH_STACK_SIZE, "a tree of depth D needs D stack entries");
+
+}  // namespace curtain::gpu
