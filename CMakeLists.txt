@@ -23,7 +23,9 @@ find_package(GTest REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
-set(CURTAIN_WARNINGS -Wall -Wextra)
+# -Wall -Wextra, kept at zero. The one exception: Vulkan's `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}`
+# idiom value-initialises the other members by the language rules; -Wextra would flag each use.
+set(CURTAIN_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 
 include(cmake/Shaders.cmake)
 

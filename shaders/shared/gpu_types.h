@@ -158,6 +158,7 @@ CURTAIN_CONST(uint, COUNTER_REFLECTED, 1u);
 CURTAIN_CONST(uint, COUNTER_REFRACTED, 2u);
 CURTAIN_CONST(uint, COUNTER_SHADOW, 3u);
 CURTAIN_CONST(uint, COUNTER_CAMERA_HITS, 4u);
+CURTAIN_CONST(uint, COUNTER_STACK_OVERFLOW, 5u);  // secondary rays lost to a full stack (never expected)
 CURTAIN_CONST(uint, COUNTER_COUNT, 8u);
 
 // ---- Test-kernel ray batches ------------------------------------------------------------------

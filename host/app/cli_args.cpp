@@ -1,0 +1,106 @@
+#include "cli_args.h"
+
+#include <cerrno>
+#include <cstdlib>
+
+namespace curtain {
+
+std::string usageText() {
+  return "usage:\n"
+         "  curtain render [SCENE] [-o out.png] [--exr out.exr] [--size WxH] [--spp N]\n"
+         "                 [--max-depth D] [--seed S] [--device NAME|INDEX] [--stats stats.json]\n"
+         "                 [--validation] [--quiet]\n"
+         "  curtain info [SCENE] [--device NAME|INDEX]\n"
+         "SCENE is a .gltf/.glb, .json (Curtain), .nff or .obj file; without one, the built-in\n"
+         "Whitted scene. See scenes/FORMAT.md.\n";
+}
+
+Result<uint32_t> parseUnsigned(const std::string& option, const std::string& text, uint32_t min,
+                               uint32_t max) {
+  const std::string range = " (between " + std::to_string(min) + " and " + std::to_string(max) + ")";
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+    return Error{option + ": expected a whole number" + range + ", got '" + text + "'"};
+  }
+  errno = 0;
+  unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE || v < min || v > max) {
+    return Error{option + ": " + text + " is out of range" + range};
+  }
+  return uint32_t(v);
+}
+
+Result<std::pair<uint32_t, uint32_t>> parseSize(const std::string& option, const std::string& text) {
+  size_t x = text.find('x');
+  if (x == std::string::npos) return Error{option + ": expected WIDTHxHEIGHT, got '" + text + "'"};
+  // The image-size limits are checked by the renderer; here only the syntax and 32-bit range.
+  Result<uint32_t> w = parseUnsigned(option + " width", text.substr(0, x), 0, 1u << 30);
+  if (!w.ok()) return w.error();
+  Result<uint32_t> h = parseUnsigned(option + " height", text.substr(x + 1), 0, 1u << 30);
+  if (!h.ok()) return h.error();
+  return std::make_pair(w.value(), h.value());
+}
+
+Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
+  CliOptions o;
+  if (args.empty()) return Error{"no command given\n" + usageText()};
+  o.command = args[0];
+  if (o.command == "-h" || o.command == "--help") o.command = "help";
+  if (o.command == "--version") o.command = "version";
+  if (o.command != "render" && o.command != "info" && o.command != "help" && o.command != "version") {
+    return Error{"unknown command '" + o.command + "'\n" + usageText()};
+  }
+  for (size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> Result<std::string> {
+      if (i + 1 >= args.size()) return Error{a + ": missing value"};
+      return args[++i];
+    };
+#define CURTAIN_VALUE(var)                  \
+  Result<std::string> var = value();        \
+  if (!var.ok()) return var.error();
+    if (a == "-o" || a == "--output") {
+      CURTAIN_VALUE(v) o.output = v.value();
+    } else if (a == "--exr") {
+      CURTAIN_VALUE(v) o.exr = v.value();
+    } else if (a == "--stats") {
+      CURTAIN_VALUE(v) o.stats = v.value();
+    } else if (a == "--device") {
+      CURTAIN_VALUE(v) o.device = v.value();
+    } else if (a == "--size") {
+      CURTAIN_VALUE(v)
+      auto size = parseSize("--size", v.value());
+      if (!size.ok()) return size.error();
+      o.width = size->first;
+      o.height = size->second;
+    } else if (a == "--spp") {
+      CURTAIN_VALUE(v)
+      auto n = parseUnsigned("--spp", v.value(), 1, 1u << 20);
+      if (!n.ok()) return n.error();
+      o.spp = n.value();
+    } else if (a == "--max-depth") {
+      CURTAIN_VALUE(v)
+      auto n = parseUnsigned("--max-depth", v.value(), 1, 128);
+      if (!n.ok()) return n.error();
+      o.maxDepth = n.value();
+    } else if (a == "--seed") {
+      CURTAIN_VALUE(v)
+      auto n = parseUnsigned("--seed", v.value(), 0, 0xFFFFFFFFu);
+      if (!n.ok()) return n.error();
+      o.seed = n.value();
+    } else if (a == "--validation") {
+      o.validation = true;
+    } else if (a == "--quiet" || a == "-q") {
+      o.quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      return Error{"unknown option '" + a + "'\n" + usageText()};
+    } else if (!o.scene) {
+      o.scene = a;
+    } else {
+      return Error{"more than one scene given ('" + *o.scene + "' and '" + a + "')"};
+    }
+#undef CURTAIN_VALUE
+  }
+  return o;
+}
+
+}  // namespace curtain

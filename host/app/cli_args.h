@@ -1,0 +1,32 @@
+// Command-line parsing for `curtain`: every bad value is an Error naming the option and the text.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace curtain {
+
+struct CliOptions {
+  std::string command;               // render | info | help | version
+  std::optional<std::string> scene;  // none: the built-in default scene
+  std::string output = "curtain.png";
+  std::optional<std::string> exr;
+  std::optional<std::string> stats;
+  std::optional<uint32_t> width, height, spp, maxDepth, seed;
+  std::string device;
+  bool validation = false;
+  bool quiet = false;
+};
+
+Result<CliOptions> parseCommandLine(const std::vector<std::string>& args);
+std::string usageText();
+
+// "640x480" -> (640, 480); the caller checks the range.
+Result<std::pair<uint32_t, uint32_t>> parseSize(const std::string& option, const std::string& text);
+Result<uint32_t> parseUnsigned(const std::string& option, const std::string& text, uint32_t min,
+                               uint32_t max);
+
+}  // namespace curtain

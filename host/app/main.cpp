@@ -1,0 +1,171 @@
+// The `curtain` command line: render (headless, to PNG/EXR) and info.
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/cli_args.h"
+#include "core/default_scene.h"
+#include "core/feature_set.h"
+#include "core/gpu_geometry.h"
+#include "core/scene_loader.h"
+#include "render/headless.h"
+#include "vk/context.h"
+
+namespace curtain {
+namespace {
+
+int fail(const Error& e) {
+  std::fprintf(stderr, "curtain: error: %s\n", e.message.c_str());
+  return 1;
+}
+
+Result<Scene> sceneFor(const CliOptions& o) {
+  if (!o.scene) return makeWhittedScene();
+  Result<Scene> s = loadScene(*o.scene);
+  if (s.ok()) {
+    for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
+  }
+  return s;
+}
+
+std::string vec3Text(glm::vec3 v) {
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "(%g, %g, %g)", v.x, v.y, v.z);
+  return buf;
+}
+
+const char* lightTypeName(uint32_t t) {
+  switch (t) {
+    case gpu::LIGHT_POINT: return "point";
+    case gpu::LIGHT_SPOT: return "spot";
+    case gpu::LIGHT_DIRECTIONAL: return "directional";
+    case gpu::LIGHT_RECTANGLE: return "rectangle";
+    case gpu::LIGHT_DISK: return "disk";
+    case gpu::LIGHT_SPHERE: return "sphere";
+    default: return "unknown";
+  }
+}
+
+int runInfo(const CliOptions& o) {
+  Result<Scene> loaded = sceneFor(o);
+  if (!loaded.ok()) return fail(loaded.error());
+  const Scene& s = loaded.value();
+  GpuGeometry g = flattenGeometry(s);
+  Result<Bvh> bvh = buildBinnedSahBvh(g);
+  if (!bvh.ok()) return fail(makeError(s.source, bvh.error().message));
+  const BvhStats& b = bvh->stats;
+  std::printf("scene: %s\n", s.source.c_str());
+  std::printf("primitives: %zu triangles (%zu meshes, %zu instances), %zu spheres, %zu cones\n",
+              g.triangles.size(), s.meshes.size(), s.instances.size(), s.spheres.size(), s.cones.size());
+  std::printf("materials: %zu\n", s.materials.size());
+  for (size_t i = 0; i < s.materials.size(); ++i) {
+    const Material& m = s.materials[i];
+    std::printf("  [%zu] %-20s kd %s ks %s p %g kr %s kt %s ior %g flags 0x%x\n", i,
+                i < s.materialNames.size() ? s.materialNames[i].c_str() : "", vec3Text(m.diffuse).c_str(),
+                vec3Text(m.specular).c_str(), m.phongExponent, vec3Text(m.reflection).c_str(),
+                vec3Text(m.transmission).c_str(), m.ior, m.flags);
+  }
+  std::printf("lights: %zu\n", s.lights.size());
+  for (const Light& l : s.lights) {
+    std::printf("  %-11s at %s intensity %s%s\n", lightTypeName(l.type), vec3Text(l.position).c_str(),
+                vec3Text(l.intensity).c_str(),
+                (l.flags & gpu::LIGHT_INVERSE_SQUARE) ? " (1/d^2)" : " (no falloff)");
+  }
+  std::printf("camera: from %s at %s up %s vfov %.2f deg\n", vec3Text(s.camera.position).c_str(),
+              vec3Text(s.camera.target).c_str(), vec3Text(s.camera.up).c_str(),
+              glm::degrees(s.camera.verticalFovRadians));
+  std::printf("background %s, ambient %s\n", vec3Text(s.background).c_str(), vec3Text(s.ambient).c_str());
+  std::printf("bvh: %zu nodes (%zu leaves), depth %u, SAH cost %.2f, leaf size %u..%u (mean %.2f), "
+              "built in %.3f s\n",
+              b.nodeCount, b.leafCount, b.maxDepth, b.sahCost, b.minLeafSize, b.maxLeafSize,
+              b.meanLeafSize, b.buildSeconds);
+  std::printf("gpu buffers:\n");
+  size_t total = 0;
+  for (const GpuBufferInfo& info : sceneBufferSizes(s, g, bvh.value())) {
+    std::printf("  %-18s %12zu bytes\n", info.name.c_str(), info.bytes);
+    total += info.bytes;
+  }
+  std::printf("  %-18s %12zu bytes\n", "total", total);
+  FeatureSet f = analyzeScene(s, o.maxDepth.value_or(s.settings.maxDepth));
+  std::string used, absent;
+  for (const std::string& n : f.used()) used += " " + n;
+  for (const std::string& n : f.absent()) absent += " " + n;
+  std::printf("features:%s\nabsent:%s\nlargest useful ray depth: %u\n", used.c_str(), absent.c_str(),
+              f.maxUsefulDepth);
+  return 0;
+}
+
+int runRender(const CliOptions& o) {
+  Result<Scene> loaded = sceneFor(o);
+  if (!loaded.ok()) return fail(loaded.error());
+  Scene& scene = loaded.value();
+  RenderOptions ro;
+  ro.width = o.width.value_or(scene.settings.width);
+  ro.height = o.height.value_or(scene.settings.height);
+  ro.maxDepth = o.maxDepth.value_or(scene.settings.maxDepth);
+  ro.seed = o.seed.value_or(scene.settings.seed);
+  ro.minContribution = scene.settings.minContribution;
+  if (Status st = checkImageSize(ro.width, ro.height); !st.ok()) return fail(makeError("--size", st.error().message));
+
+  vk::ContextOptions co;
+  co.device = o.device;
+  co.validation = o.validation;
+  auto ctx = vk::Context::create(co);
+  if (!ctx.ok()) return fail(ctx.error());
+  if (!o.quiet) std::fprintf(stderr, "curtain: device %s\n", ctx.value()->deviceName().c_str());
+  auto renderer = Renderer::create(*ctx.value(), scene, ro);
+  if (!renderer.ok()) return fail(renderer.error());
+
+  HeadlessOptions ho;
+  ho.samplesPerPixel = o.spp.value_or(scene.settings.samplesPerPixel);
+  ho.progress = !o.quiet;
+  RenderSummary summary = renderProgressive(*renderer.value(), ho);
+
+  std::vector<uint8_t> srgb = renderer.value()->srgbImage();
+  if (Status st = writePng(o.output, ro.width, ro.height, srgb); !st.ok()) return fail(st.error());
+  if (o.exr) {
+    if (Status st = writeImage(*o.exr, renderer.value()->linearImage()); !st.ok()) return fail(st.error());
+  }
+  if (!o.quiet) std::fprintf(stderr, "%s", summaryText(summary).c_str());
+  if (o.stats) {
+    nlohmann::json j = summaryJson(summary);
+    j["scene"] = scene.source;
+    j["device"] = ctx.value()->deviceName();
+    j["width"] = ro.width;
+    j["height"] = ro.height;
+    j["max_depth"] = ro.maxDepth;
+    j["bvh"] = {{"nodes", renderer.value()->bvh().stats.nodeCount},
+                {"depth", renderer.value()->bvh().stats.maxDepth},
+                {"sah_cost", renderer.value()->bvh().stats.sahCost}};
+    std::ofstream f(*o.stats);
+    if (!f) return fail(makeError(*o.stats, "cannot open for writing"));
+    f << j.dump(2) << "\n";
+  }
+  uint64_t messages = ctx.value()->validationMessageCount();
+  renderer.value().reset();
+  if (messages > 0) {
+    return fail(Error{std::to_string(messages) + " Vulkan validation messages (see above)"});
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace curtain
+
+int main(int argc, char** argv) {
+  using namespace curtain;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  Result<CliOptions> o = parseCommandLine(args);
+  if (!o.ok()) return fail(o.error());
+  if (o->command == "help") {
+    std::printf("%s", usageText().c_str());
+    return 0;
+  }
+  if (o->command == "version") {
+    std::printf("curtain 0.1.0\n");
+    return 0;
+  }
+  if (o->command == "info") return runInfo(o.value());
+  return runRender(o.value());
+}

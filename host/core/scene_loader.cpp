@@ -1,0 +1,30 @@
+#include "scene_loader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <system_error>
+
+#include "import/gltf_importer.h"
+#include "import/json_scene.h"
+#include "import/nff_importer.h"
+#include "import/obj_importer.h"
+
+namespace curtain {
+
+Result<Scene> loadScene(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return makeError(path.string(), "no such file");
+  if (std::filesystem::is_directory(path, ec)) {
+    return makeError(path.string(), "is a folder, not a scene file");
+  }
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".gltf" || ext == ".glb") return loadGltf(path);
+  if (ext == ".json") return loadJsonScene(path);
+  if (ext == ".nff") return loadNff(path);
+  if (ext == ".obj") return loadObj(path);
+  return makeError(path.string(),
+                   "unknown scene format '" + ext + "' (expected .gltf, .glb, .json, .nff or .obj)");
+}
+
+}  // namespace curtain

@@ -1,0 +1,29 @@
+#include "camera_params.h"
+
+#include <cmath>
+
+namespace curtain {
+
+gpu::CameraParams makeCameraParams(const Camera& c, uint32_t width, uint32_t height) {
+  gpu::CameraParams p{};
+  p.position = c.position;
+  p.forward = glm::normalize(c.target - c.position);
+  glm::vec3 up = c.up;
+  // An up vector parallel to the view direction leaves the basis undefined: use another axis.
+  if (glm::length(glm::cross(p.forward, up)) < 1e-6f) {
+    up = std::abs(p.forward.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  }
+  p.right = glm::normalize(glm::cross(p.forward, up));
+  p.up = glm::cross(p.right, p.forward);
+  p.projection = c.projection;
+  p.tanHalfFovY = std::tan(0.5f * c.verticalFovRadians);
+  p.aspect = float(width) / float(height);
+  p.lensRadius = c.lensRadius;
+  p.focusDistance = c.focusDistance;
+  p.shutterOpen = c.shutterOpen;
+  p.shutterClose = c.shutterClose;
+  p.fisheyeFov = c.fisheyeFovRadians;
+  return p;
+}
+
+}  // namespace curtain

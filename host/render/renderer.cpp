@@ -1,0 +1,225 @@
+#include "renderer.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "camera_params.h"
+#include "core/sample_tables.h"
+#include "embedded_shaders.h"
+#include "vk/check.h"
+
+namespace curtain {
+
+namespace {
+// Largest image: 16384^2 pixels (Vulkan's common maxImageDimension2D) and 2^28 pixels in all,
+// which keeps the accumulators (2 x 16 bytes per pixel) under 8 GiB.
+constexpr uint32_t kMaxImageDimension = 16384;
+constexpr uint64_t kMaxPixels = 1ull << 28;
+}  // namespace
+
+Status checkImageSize(uint32_t width, uint32_t height) {
+  if (width == 0 || height == 0) {
+    return Error{"image size " + std::to_string(width) + "x" + std::to_string(height) +
+                 ": width and height must be at least 1"};
+  }
+  if (width > kMaxImageDimension || height > kMaxImageDimension ||
+      uint64_t(width) * height > kMaxPixels) {
+    return Error{"image size " + std::to_string(width) + "x" + std::to_string(height) +
+                 ": too large (at most " + std::to_string(kMaxImageDimension) +
+                 " per side and " + std::to_string(kMaxPixels) + " pixels)"};
+  }
+  return {};
+}
+
+Result<std::unique_ptr<Renderer>> Renderer::create(vk::Context& ctx, const Scene& scene,
+                                                   const RenderOptions& options) {
+  CURTAIN_TRY(checkImageSize(options.width, options.height));
+  if (options.maxDepth < 1 || options.maxDepth > gpu::MAX_RAY_DEPTH_LIMIT) {
+    return Error{"max depth " + std::to_string(options.maxDepth) + ": must be between 1 and " +
+                 std::to_string(gpu::MAX_RAY_DEPTH_LIMIT)};
+  }
+  std::unique_ptr<Renderer> r(new Renderer(ctx, scene, options));
+  CURTAIN_TRY(r->init());
+  return r;
+}
+
+Status Renderer::init() {
+  GpuGeometry geometry = flattenGeometry(scene_);
+  Result<Bvh> bvh = buildBinnedSahBvh(geometry);
+  if (!bvh.ok()) return makeError(scene_.source, bvh.error().message);
+  bvh_ = std::move(bvh.value());
+  Result<GpuScene> uploaded = uploadScene(ctx_, scene_, geometry, bvh_);
+  if (!uploaded.ok()) return uploaded.error();
+  gpu_ = std::move(uploaded.value());
+
+  const size_t pixels = size_t(options_.width) * options_.height;
+  auto make = [&](vk::Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage, vk::MemoryKind kind,
+                  const char* what) -> Status {
+    Result<vk::Buffer> r = vk::Buffer::create(ctx_, bytes, usage, kind, what);
+    if (!r.ok()) return r.error();
+    b = std::move(r.value());
+    return {};
+  };
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  CURTAIN_TRY(make(frameBuffer_, sizeof(gpu::FrameParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                   vk::MemoryKind::HostVisible, "frame parameters"));
+  CURTAIN_TRY(make(pixelTable_, gpu::SAMPLE_TABLE_SIZE * sizeof(glm::vec2), storage,
+                   vk::MemoryKind::DeviceLocal, "pixel sample table"));
+  CURTAIN_TRY(make(accum_, pixels * sizeof(glm::vec4), storage, vk::MemoryKind::DeviceLocal,
+                   "accumulation buffer"));
+  CURTAIN_TRY(make(accumOdd_, pixels * sizeof(glm::vec4), storage, vk::MemoryKind::DeviceLocal,
+                   "odd-sample accumulation buffer"));
+  CURTAIN_TRY(make(counters_, gpu::COUNTER_COUNT * sizeof(uint32_t), storage,
+                   vk::MemoryKind::HostVisible, "ray counters"));
+  CURTAIN_TRY(make(output_, pixels * sizeof(uint32_t), storage, vk::MemoryKind::HostVisible,
+                   "display image"));
+  pixelTable_.uploadVector(makeStratified02Table(gpu::SAMPLE_TABLE_SIZE, options_.seed));
+
+  using B = vk::KernelBinding;
+  const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  std::vector<B> traceBindings = {
+      {gpu::BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+      {gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S}, {gpu::BINDING_TRIANGLES, S},
+      {gpu::BINDING_TRIANGLE_NORMALS, S}, {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
+      {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLES_PIXEL, S},
+      {gpu::BINDING_ACCUM, S}, {gpu::BINDING_ACCUM_ODD, S}, {gpu::BINDING_COUNTERS, S}};
+  // Specialisation constant 0: the pending-ray stack capacity (maxDepth + 1).
+  trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"), traceBindings,
+                                        std::vector<uint32_t>{options_.maxDepth + 1});
+  resolve_ = std::make_unique<vk::Kernel>(
+      ctx_, "resolve", curtain_shaders_find("resolve"),
+      std::vector<B>{{gpu::BINDING_ACCUM, S}, {gpu::BINDING_OUTPUT, S}}, std::vector<uint32_t>{},
+      uint32_t(sizeof(uint32_t)));
+  trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
+  trace_->bind(gpu::BINDING_NODES, gpu_.nodes);
+  trace_->bind(gpu::BINDING_PRIM_REFS, gpu_.primRefs);
+  trace_->bind(gpu::BINDING_TRIANGLES, gpu_.triangles);
+  trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.triangleNormals);
+  trace_->bind(gpu::BINDING_SPHERES, gpu_.spheres);
+  trace_->bind(gpu::BINDING_CONES, gpu_.cones);
+  trace_->bind(gpu::BINDING_MATERIALS, gpu_.materials);
+  trace_->bind(gpu::BINDING_LIGHTS, gpu_.lights);
+  trace_->bind(gpu::BINDING_SAMPLES_PIXEL, pixelTable_);
+  trace_->bind(gpu::BINDING_ACCUM, accum_);
+  trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
+  trace_->bind(gpu::BINDING_COUNTERS, counters_);
+  resolve_->bind(gpu::BINDING_ACCUM, accum_);
+  resolve_->bind(gpu::BINDING_OUTPUT, output_);
+
+  if (ctx_.timestampPeriodNs() > 0.0) {
+    VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qci.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    qci.queryCount = 2;
+    VK_CHECK(vkCreateQueryPool(ctx_.device(), &qci, nullptr, &queries_));
+  }
+
+  frame_.imageSize = glm::uvec2(options_.width, options_.height);
+  frame_.background = scene_.background;
+  frame_.ambient = scene_.ambient;
+  frame_.maxDepth = options_.maxDepth;
+  frame_.minContribution = options_.minContribution;
+  frame_.lightCount = uint32_t(scene_.lights.size());
+  frame_.seed = options_.seed;
+  setCamera(scene_.camera);
+  return {};
+}
+
+Renderer::~Renderer() {
+  if (queries_) vkDestroyQueryPool(ctx_.device(), queries_, nullptr);
+}
+
+void Renderer::reset() {
+  accum_.fillZero();
+  accumOdd_.fillZero();
+  samplesDone_ = 0;
+}
+
+void Renderer::setCamera(const Camera& camera) {
+  scene_.camera = camera;
+  frame_.camera = makeCameraParams(camera, options_.width, options_.height);
+  reset();
+}
+
+void Renderer::addSamples(uint32_t samples) {
+  CURTAIN_CHECK(samples > 0);
+  frame_.sampleBase = samplesDone_;
+  frame_.samplesPerDispatch = samples;
+  frameBuffer_.upload(&frame_, sizeof(frame_));
+  const uint32_t gx = (options_.width + gpu::TRACE_GROUP_X - 1) / gpu::TRACE_GROUP_X;
+  const uint32_t gy = (options_.height + gpu::TRACE_GROUP_Y - 1) / gpu::TRACE_GROUP_Y;
+  auto start = std::chrono::steady_clock::now();
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    vkCmdFillBuffer(cmd, counters_.handle(), 0, VK_WHOLE_SIZE, 0);
+    vk::computeBarrier(cmd);
+    if (queries_) {
+      vkCmdResetQueryPool(cmd, queries_, 0, 2);
+      vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+    }
+    trace_->dispatch(cmd, gx, gy);
+    if (queries_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+    vk::computeBarrier(cmd);
+  });
+  lastDispatchSeconds_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (queries_) {
+    uint64_t ts[2] = {0, 0};
+    VK_CHECK(vkGetQueryPoolResults(ctx_.device(), queries_, 0, 2, sizeof(ts), ts, sizeof(uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    gpuSeconds_ += double(ts[1] - ts[0]) * ctx_.timestampPeriodNs() * 1e-9;
+  }
+  std::vector<uint32_t> c = counters_.downloadVector<uint32_t>(gpu::COUNTER_COUNT);
+  rays_.camera += c[gpu::COUNTER_CAMERA];
+  rays_.reflected += c[gpu::COUNTER_REFLECTED];
+  rays_.refracted += c[gpu::COUNTER_REFRACTED];
+  rays_.shadow += c[gpu::COUNTER_SHADOW];
+  rays_.cameraHits += c[gpu::COUNTER_CAMERA_HITS];
+  rays_.stackOverflow += c[gpu::COUNTER_STACK_OVERFLOW];
+  samplesDone_ += samples;
+}
+
+LinearImage Renderer::linearImage() {
+  const size_t pixels = size_t(options_.width) * options_.height;
+  std::vector<glm::vec4> a = accum_.downloadVector<glm::vec4>(pixels);
+  LinearImage img{options_.width, options_.height, std::vector<glm::vec3>(pixels)};
+  for (size_t i = 0; i < pixels; ++i) {
+    img.pixels[i] = a[i].w > 0.0f ? glm::vec3(a[i]) / a[i].w : glm::vec3(0.0f);
+  }
+  return img;
+}
+
+std::vector<uint8_t> Renderer::srgbImage() {
+  const uint32_t pixels = options_.width * options_.height;
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    resolve_->dispatch(cmd, (pixels + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE, 1, 1,
+                       &pixels);
+    vk::computeBarrier(cmd);
+  });
+  std::vector<uint8_t> out(size_t(pixels) * 4);
+  output_.download(out.data(), out.size());
+  return out;
+}
+
+ErrorEstimate Renderer::estimateError() {
+  const size_t pixels = size_t(options_.width) * options_.height;
+  std::vector<glm::vec4> all = accum_.downloadVector<glm::vec4>(pixels);
+  std::vector<glm::vec4> odd = accumOdd_.downloadVector<glm::vec4>(pixels);
+  double se = 0.0, rel = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < pixels; ++i) {
+    double nOdd = odd[i].w, nEven = all[i].w - odd[i].w;
+    if (nOdd <= 0.0 || nEven <= 0.0) continue;
+    for (int c = 0; c < 3; ++c) {
+      double meanOdd = odd[i][c] / nOdd;
+      double meanEven = (all[i][c] - odd[i][c]) / nEven;
+      double mean = all[i][c] / all[i].w;
+      double e2 = 0.25 * (meanEven - meanOdd) * (meanEven - meanOdd);
+      se += e2;
+      rel += e2 / (mean * mean + 0.01);
+      ++n;
+    }
+  }
+  if (n == 0) return {};
+  return ErrorEstimate{std::sqrt(se / double(n)), rel / double(n)};
+}
+
+}  // namespace curtain

@@ -1,0 +1,89 @@
+// The progressive renderer: owns the scene on the GPU, the trace and resolve kernels and the
+// accumulation buffers. A frame is: trace N samples per pixel into the accumulators (one
+// dispatch), then resolve on demand. Front ends (headless, window) drive it.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "../../shaders/shared/bindings.h"
+#include "core/bvh.h"
+#include "core/image_io.h"
+#include "core/scene.h"
+#include "gpu_scene.h"
+#include "vk/kernel.h"
+
+namespace curtain {
+
+struct RenderOptions {
+  uint32_t width = 640;
+  uint32_t height = 480;
+  uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;
+  float minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;
+  uint32_t seed = 1;
+};
+
+struct RayCounts {
+  uint64_t camera = 0, reflected = 0, refracted = 0, shadow = 0, cameraHits = 0, stackOverflow = 0;
+  uint64_t total() const { return camera + reflected + refracted + shadow; }
+};
+
+// Error estimated from the two interleaved half-buffers (even and odd samples): their difference
+// is an unbiased estimate of the full mean's error, with no reference image.
+struct ErrorEstimate {
+  double rmse = 0.0;    // sqrt(mean over pixels and channels of ((even - odd) / 2)^2)
+  double relMse = 0.0;  // mean of ((even - odd) / 2)^2 / (mean^2 + 0.01)
+};
+
+class Renderer {
+ public:
+  static Result<std::unique_ptr<Renderer>> create(vk::Context& ctx, const Scene& scene,
+                                                  const RenderOptions& options);
+  ~Renderer();
+
+  // Clears the accumulation (camera change, resize).
+  void reset();
+  void setCamera(const Camera& camera);
+  // Traces `samples` more samples per pixel in one dispatch and waits for it.
+  void addSamples(uint32_t samples);
+
+  uint32_t samplesDone() const { return samplesDone_; }
+  const RayCounts& rayCounts() const { return rays_; }
+  double gpuSeconds() const { return gpuSeconds_; }  // summed timestamp time, 0 if unavailable
+  double lastDispatchSeconds() const { return lastDispatchSeconds_; }
+  bool hasTimestamps() const { return ctx_.timestampPeriodNs() > 0.0; }
+
+  LinearImage linearImage();         // accumulated mean radiance
+  std::vector<uint8_t> srgbImage();  // resolve kernel: 8-bit sRGB RGBA
+  ErrorEstimate estimateError();
+
+  const Bvh& bvh() const { return bvh_; }
+  const GpuScene& gpuScene() const { return gpu_; }
+  const RenderOptions& options() const { return options_; }
+  vk::Context& context() { return ctx_; }
+
+ private:
+  Renderer(vk::Context& ctx, const Scene& scene, const RenderOptions& options)
+      : ctx_(ctx), scene_(scene), options_(options) {}
+  Status init();
+  void bindAll(vk::Kernel& kernel, bool trace);
+
+  vk::Context& ctx_;
+  Scene scene_;
+  RenderOptions options_;
+  Bvh bvh_;
+  GpuScene gpu_;
+  gpu::FrameParams frame_{};
+  vk::Buffer frameBuffer_, pixelTable_, accum_, accumOdd_, counters_, output_;
+  std::unique_ptr<vk::Kernel> trace_, resolve_;
+  VkQueryPool queries_ = VK_NULL_HANDLE;
+  uint32_t samplesDone_ = 0;
+  RayCounts rays_;
+  double gpuSeconds_ = 0.0;
+  double lastDispatchSeconds_ = 0.0;
+};
+
+// Image size limits checked before any allocation (a clear error instead of an out-of-memory).
+Status checkImageSize(uint32_t width, uint32_t height);
+
+}  // namespace curtain

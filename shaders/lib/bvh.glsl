@@ -1,0 +1,109 @@
+// BVH traversal with an explicit fixed-size stack (no recursion), in closest-hit and any-hit
+// forms. The host guarantees the tree depth fits BVH_STACK_SIZE (host/core/bvh.cpp).
+#ifndef CURTAIN_LIB_BVH_GLSL
+#define CURTAIN_LIB_BVH_GLSL
+#include "lib/scene_buffers.glsl"
+#include "lib/intersect.glsl"
+
+struct Hit {
+  float t;
+  uint primRef;  // INVALID_INDEX on a miss
+  float b1;      // barycentrics of v1 and v2 (triangles)
+  float b2;
+};
+
+// Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
+bool intersectPrimitive(vec3 org, vec3 dir, uint ref, float tMax, inout Hit hit) {
+  uint kind = ref >> PRIM_KIND_SHIFT;
+  uint index = ref & PRIM_INDEX_MASK;
+  float t, b1 = 0.0, b2 = 0.0;
+  bool found = false;
+  if (kind == PRIM_TRIANGLE) {
+    Triangle tri = triangles[index];
+    found = intersectTriangle(org, dir, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
+  } else if (kind == PRIM_SPHERE) {
+    Sphere s = spheres[index];
+    found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
+  } else if (kind == PRIM_CONE) {
+    found = intersectCone(org, dir, cones[index], tMax, t);
+  }
+  if (found) hit = Hit(t, ref, b1, b2);
+  return found;
+}
+
+Hit closestHit(vec3 org, vec3 dir, float tMax) {
+  Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
+  vec3 invDir = safeInverse(dir);
+  if (slabEntry(org, invDir, nodes[0].boundsMin, nodes[0].boundsMax, hit.t) == INFINITY) return hit;
+  uint stackNode[BVH_STACK_SIZE];
+  float stackDist[BVH_STACK_SIZE];
+  uint sp = 0u;
+  uint nodeIndex = 0u;
+  while (true) {
+    BvhNode node = nodes[nodeIndex];
+    if (node.primCount > 0u) {
+      for (uint i = 0u; i < node.primCount; ++i) {
+        intersectPrimitive(org, dir, primRefs[node.leftOrFirst + i], hit.t, hit);
+      }
+    } else {
+      uint near = node.leftOrFirst, far = near + 1u;
+      float dNear = slabEntry(org, invDir, nodes[near].boundsMin, nodes[near].boundsMax, hit.t);
+      float dFar = slabEntry(org, invDir, nodes[far].boundsMin, nodes[far].boundsMax, hit.t);
+      if (dFar < dNear) {
+        uint tn = near; near = far; far = tn;
+        float td = dNear; dNear = dFar; dFar = td;
+      }
+      if (dNear != INFINITY) {
+        if (dFar != INFINITY) {
+          stackNode[sp] = far;
+          stackDist[sp] = dFar;
+          ++sp;
+        }
+        nodeIndex = near;
+        continue;
+      }
+    }
+    // Pop the next subtree that can still hold a closer hit.
+    bool found = false;
+    while (sp > 0u && !found) {
+      --sp;
+      if (stackDist[sp] <= hit.t) {
+        nodeIndex = stackNode[sp];
+        found = true;
+      }
+    }
+    if (!found) break;
+  }
+  return hit;
+}
+
+// True when anything lies on the ray within (0, tMax): stops at the first hit.
+bool anyHit(vec3 org, vec3 dir, float tMax) {
+  vec3 invDir = safeInverse(dir);
+  if (slabEntry(org, invDir, nodes[0].boundsMin, nodes[0].boundsMax, tMax) == INFINITY) return false;
+  uint stackNode[BVH_STACK_SIZE];
+  uint sp = 0u;
+  uint nodeIndex = 0u;
+  Hit scratch;
+  while (true) {
+    BvhNode node = nodes[nodeIndex];
+    if (node.primCount > 0u) {
+      for (uint i = 0u; i < node.primCount; ++i) {
+        if (intersectPrimitive(org, dir, primRefs[node.leftOrFirst + i], tMax, scratch)) return true;
+      }
+    } else {
+      uint left = node.leftOrFirst, right = left + 1u;
+      bool hitLeft = slabEntry(org, invDir, nodes[left].boundsMin, nodes[left].boundsMax, tMax) != INFINITY;
+      bool hitRight = slabEntry(org, invDir, nodes[right].boundsMin, nodes[right].boundsMax, tMax) != INFINITY;
+      if (hitLeft || hitRight) {
+        if (hitLeft && hitRight) stackNode[sp++] = right;
+        nodeIndex = hitLeft ? left : right;
+        continue;
+      }
+    }
+    if (sp == 0u) break;
+    nodeIndex = stackNode[--sp];
+  }
+  return false;
+}
+#endif

@@ -1,0 +1,128 @@
+// Ray-primitive intersections. Every function returns true on a hit with 0 < t < tMax.
+#ifndef CURTAIN_LIB_INTERSECT_GLSL
+#define CURTAIN_LIB_INTERSECT_GLSL
+#include "lib/common.glsl"
+
+// Watertight ray-triangle test (Woop, Benthin & Wald 2013, JCGT 2(1)). A shared edge is decided
+// by the same edge function from both triangles, so rays through edges and vertices never slip
+// through a closed mesh. b1, b2 are the barycentric weights of v1 and v2.
+bool intersectTriangle(vec3 org, vec3 dir, vec3 v0, vec3 v1, vec3 v2, float tMax,
+                       out float t, out float b1, out float b2) {
+  vec3 ad = abs(dir);
+  int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
+  int kx = kz == 2 ? 0 : kz + 1;
+  int ky = kx == 2 ? 0 : kx + 1;
+  if (dir[kz] < 0.0) { int tmp = kx; kx = ky; ky = tmp; }
+  float sx = dir[kx] / dir[kz], sy = dir[ky] / dir[kz], sz = 1.0 / dir[kz];
+  vec3 a = v0 - org, b = v1 - org, c = v2 - org;
+  float ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
+  float bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
+  float cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
+  float u = cx * by - cy * bx;
+  float v = ax * cy - ay * cx;
+  float w = bx * ay - by * ax;
+  t = 0.0; b1 = 0.0; b2 = 0.0;
+  if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
+  float det = u + v + w;
+  if (det == 0.0) return false;  // degenerate, or the ray lies in the triangle's plane
+  float tScaled = u * sz * a[kz] + v * sz * b[kz] + w * sz * c[kz];
+  if (det < 0.0 ? (tScaled >= 0.0 || tScaled <= tMax * det)
+                : (tScaled <= 0.0 || tScaled >= tMax * det)) return false;
+  float inv = 1.0 / det;
+  t = tScaled * inv;
+  b1 = v * inv;
+  b2 = w * inv;
+  return true;
+}
+
+// Ray-sphere with the cancellation-free discriminant and root selection of Haines et al.,
+// "Precision Improvements for Ray/Sphere Intersection" (Ray Tracing Gems ch. 7). dir is unit.
+bool intersectSphere(vec3 org, vec3 dir, vec3 center, float radius, float tMax, out float t) {
+  t = 0.0;
+  vec3 f = org - center;
+  float bPrime = -dot(f, dir);
+  vec3 l = f + bPrime * dir;  // f minus its projection on dir, without squaring |f|
+  float disc = radius * radius - dot(l, l);
+  if (disc < 0.0) return false;
+  float c = dot(f, f) - radius * radius;
+  float q = bPrime + (bPrime >= 0.0 ? 1.0 : -1.0) * sqrt(disc);
+  float t0 = q == 0.0 ? 0.0 : c / q;
+  float t1 = q;
+  float tNear = min(t0, t1), tFar = max(t0, t1);
+  if (tNear > 0.0 && tNear < tMax) { t = tNear; return true; }
+  if (tFar > 0.0 && tFar < tMax) { t = tFar; return true; }
+  return false;
+}
+
+// Ray against the open truncated cone between disks (base, r0) and (apex, r1): points w from the
+// base with |w - (w.a)a| = r0 + k (w.a), k = (r1 - r0) / H, 0 <= w.a <= H. The quadratic's roots are
+// taken in the stable form (q = -(B + sign(B) sqrt(B^2 - AC))).
+bool intersectCone(vec3 org, vec3 dir, Cone cone, float tMax, out float t) {
+  t = 0.0;
+  vec3 axis = cone.apex - cone.base;
+  float height = length(axis);
+  if (!(height > 0.0)) return false;
+  vec3 a = axis / height;
+  float k = (cone.apexRadius - cone.baseRadius) / height;
+  vec3 f = org - cone.base;
+  float fa = dot(f, a), da = dot(dir, a);
+  float rf = cone.baseRadius + k * fa;
+  float qa = 1.0 - da * da * (1.0 + k * k);
+  float qb = dot(f, dir) - da * (fa + k * rf);
+  float qc = dot(f, f) - fa * fa - rf * rf;
+  float roots[2];
+  if (abs(qa) < 1e-12) {
+    if (qb == 0.0) return false;
+    roots[0] = -qc / (2.0 * qb);
+    roots[1] = -1.0;
+  } else {
+    float disc = qb * qb - qa * qc;
+    if (disc < 0.0) return false;
+    float q = -(qb + (qb >= 0.0 ? 1.0 : -1.0) * sqrt(disc));
+    float r0 = q / qa, r1 = q == 0.0 ? r0 : qc / q;
+    roots[0] = min(r0, r1);
+    roots[1] = max(r0, r1);
+  }
+  for (int i = 0; i < 2; ++i) {
+    float ti = roots[i];
+    if (!(ti > 0.0 && ti < tMax)) continue;
+    float h = fa + ti * da;
+    if (h >= 0.0 && h <= height && cone.baseRadius + k * h >= 0.0) { t = ti; return true; }
+  }
+  return false;
+}
+
+// Outward unit normal of the cone surface at p: radial direction tilted by the slope.
+vec3 coneNormal(Cone cone, vec3 p) {
+  vec3 axis = cone.apex - cone.base;
+  float height = length(axis);
+  vec3 a = axis / height;
+  float k = (cone.apexRadius - cone.baseRadius) / height;
+  vec3 w = p - cone.base;
+  float h = dot(w, a);
+  vec3 radial = w - h * a;
+  float rl = length(radial);
+  vec3 r = rl > 0.0 ? radial / rl : vec3(0.0);
+  return normalize(r - k * a);
+}
+
+// Slab test against an AABB, returning the entry distance or INFINITY on a miss. invDir has no
+// infinities (zero components are replaced by +-1e30 by the caller), so an origin on a slab plane
+// gives 0 * 1e30 = 0 rather than NaN; the far distance is padded by 2 ulp so that rounding never
+// culls a box the ray grazes (Ize 2013, "Robust BVH Ray Traversal").
+float slabEntry(vec3 org, vec3 invDir, vec3 bmin, vec3 bmax, float tMax) {
+  vec3 t0 = (bmin - org) * invDir;
+  vec3 t1 = (bmax - org) * invDir;
+  vec3 tn = min(t0, t1), tf = max(t0, t1);
+  float tNear = max(max(tn.x, tn.y), max(tn.z, 0.0));
+  float tFar = min(min(tf.x, tf.y), min(tf.z, tMax)) * 1.00000024;
+  return tNear <= tFar ? tNear : INFINITY;
+}
+
+vec3 safeInverse(vec3 d) {
+  const float tiny = 1e-30;
+  return vec3(1.0 / (abs(d.x) > tiny ? d.x : (d.x < 0.0 ? -tiny : tiny)),
+              1.0 / (abs(d.y) > tiny ? d.y : (d.y < 0.0 ? -tiny : tiny)),
+              1.0 / (abs(d.z) > tiny ? d.z : (d.z < 0.0 ? -tiny : tiny)));
+}
+#endif

@@ -1,0 +1,17 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Resolve: divides the accumulated radiance by the sample count and encodes 8-bit sRGB.
+#include "lib/common.glsl"
+#include "lib/color.glsl"
+
+layout(local_size_x = LINEAR_GROUP_SIZE) in;
+layout(push_constant) uniform ResolveParams { uint pixelCount; } params;
+layout(scalar, binding = BINDING_ACCUM) readonly buffer AccumBuffer { vec4 accum[]; };
+layout(scalar, binding = BINDING_OUTPUT) writeonly buffer OutputBuffer { uint outputPixels[]; };
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= params.pixelCount) return;
+  vec4 a = accum[i];
+  outputPixels[i] = packSrgb8(a.w > 0.0 ? a.rgb / a.w : vec3(0.0));
+}

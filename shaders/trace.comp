@@ -1,0 +1,136 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The Whitted trace kernel: one invocation per pixel, samplesPerDispatch samples each. The ray
+// tree is flattened into an explicit stack of pending rays (docs/whitted.md); every node adds
+// throughput * (local lighting) to the pixel, so the order of expansion does not matter.
+#include "lib/common.glsl"
+#include "lib/shading.glsl"
+#include "lib/optics.glsl"
+#include "lib/sampling.glsl"
+#include "lib/camera.glsl"
+
+layout(local_size_x = TRACE_GROUP_X, local_size_y = TRACE_GROUP_Y) in;
+
+// Pending-ray capacity: maxDepth + 1 suffices (each pop pushes at most two, one of which is
+// popped next), so the host sets it per render and the driver sizes the private array.
+layout(constant_id = 0) const uint RAY_STACK_CAPACITY = DEFAULT_MAX_DEPTH + 1u;
+
+layout(scalar, binding = BINDING_FRAME) uniform FrameBlock { FrameParams frame; };
+layout(scalar, binding = BINDING_MATERIALS) readonly buffer MaterialBuffer { Material materials[]; };
+layout(scalar, binding = BINDING_LIGHTS) readonly buffer LightBuffer { Light lights[]; };
+layout(scalar, binding = BINDING_SAMPLES_PIXEL) readonly buffer PixelTable { vec2 pixelTable[]; };
+layout(scalar, binding = BINDING_ACCUM) buffer AccumBuffer { vec4 accum[]; };
+layout(scalar, binding = BINDING_ACCUM_ODD) buffer AccumOddBuffer { vec4 accumOdd[]; };
+layout(scalar, binding = BINDING_COUNTERS) buffer CounterBuffer { uint counters[]; };
+
+struct PendingRay {
+  vec3 origin;
+  vec3 dir;
+  vec3 weight;  // product of the reflection/refraction weights: decides the contribution cut-off
+  vec3 scale;   // weight times the Beer-Lambert transmittance of the segments before this ray
+  vec3 sigma;   // absorption of the medium this ray travels in
+  uint depth;   // 1 for camera rays
+};
+
+uint countRays[COUNTER_COUNT];
+
+vec3 traceRayTree(vec3 origin, vec3 dir) {
+  PendingRay stack[RAY_STACK_CAPACITY];
+  uint sp = 0u;
+  stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u);
+  vec3 radiance = vec3(0.0);
+  while (sp > 0u) {
+    PendingRay ray = stack[--sp];
+    Hit hit = closestHit(ray.origin, ray.dir, INFINITY);
+    if (ray.depth == 1u && hit.primRef != INVALID_INDEX) countRays[COUNTER_CAMERA_HITS]++;
+    if (hit.primRef == INVALID_INDEX) {
+      radiance += ray.scale * frame.background;
+      continue;
+    }
+    vec3 scale = ray.scale * exp(-ray.sigma * hit.t);
+    SurfaceHit s = surfaceAt(ray.origin, ray.dir, hit);
+    Material m = materials[s.material];
+    bool entering = dot(ray.dir, s.geometricNormal) < 0.0;
+    vec3 n = entering ? s.shadingNormal : -s.shadingNormal;
+    vec3 nf = entering ? s.geometricNormal : -s.geometricNormal;
+    vec3 v = -ray.dir;
+
+    vec3 local = m.emission + frame.ambient * m.diffuse;
+    vec3 shadowOrigin = offsetRayOrigin(s.position, nf);
+    for (uint i = 0u; i < frame.lightCount; ++i) {
+      vec3 l, e;
+      float dist;
+      if (!lightSample(lights[i], s.position, l, e, dist)) continue;
+      if (dot(n, l) <= 0.0) continue;
+      countRays[COUNTER_SHADOW]++;
+      if (anyHit(shadowOrigin, l, dist)) continue;
+      local += e * phong(m, n, v, l);
+    }
+    radiance += scale * local;
+
+    if (ray.depth >= frame.maxDepth) continue;
+    float cosI = max(0.0, dot(v, n));
+    bool thin = (m.flags & MATERIAL_THIN_WALLED) != 0u;
+    float eta = (entering || thin) ? 1.0 / m.ior : m.ior;
+    vec3 wR, wT;
+    vec3 refracted = ray.dir;
+    bool canRefract = thin || refractDir(ray.dir, n, eta, refracted);
+    if ((m.flags & MATERIAL_FRESNEL_DIELECTRIC) != 0u) {
+      float f = fresnelDielectric(cosI, eta);
+      wR = m.reflection * f;
+      wT = m.transmission * (1.0 - f);
+    } else if ((m.flags & MATERIAL_SCHLICK_CONDUCTOR) != 0u) {
+      wR = fresnelSchlick(m.reflection, cosI);
+      wT = vec3(0.0);
+    } else {
+      wR = m.reflection;
+      wT = m.transmission;
+      if (!canRefract) { wR += wT; wT = vec3(0.0); }
+    }
+    if (!canRefract) wT = vec3(0.0);
+
+    // Push the refracted ray first so the reflected one is expanded next (depth-first).
+    vec3 weightT = ray.weight * wT;
+    if (maxComponent(weightT) >= frame.minContribution && sp < RAY_STACK_CAPACITY) {
+      vec3 sigmaT = thin ? ray.sigma : (entering ? m.absorption : vec3(0.0));
+      stack[sp++] = PendingRay(offsetRayOrigin(s.position, -nf), refracted, weightT,
+                               scale * wT, sigmaT, ray.depth + 1u);
+      countRays[COUNTER_REFRACTED]++;
+    } else if (maxComponent(weightT) >= frame.minContribution) {
+      countRays[COUNTER_STACK_OVERFLOW]++;
+    }
+    vec3 weightR = ray.weight * wR;
+    if (maxComponent(weightR) >= frame.minContribution && sp < RAY_STACK_CAPACITY) {
+      stack[sp++] = PendingRay(shadowOrigin, reflectDir(ray.dir, n), weightR, scale * wR,
+                               ray.sigma, ray.depth + 1u);
+      countRays[COUNTER_REFLECTED]++;
+    } else if (maxComponent(weightR) >= frame.minContribution) {
+      countRays[COUNTER_STACK_OVERFLOW]++;
+    }
+  }
+  return radiance;
+}
+
+void main() {
+  uvec2 pixel = gl_GlobalInvocationID.xy;
+  if (pixel.x >= frame.imageSize.x || pixel.y >= frame.imageSize.y) return;
+  for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
+  vec3 sumAll = vec3(0.0), sumOdd = vec3(0.0);
+  uint oddCount = 0u;
+  for (uint s = 0u; s < frame.samplesPerDispatch; ++s) {
+    uint sampleIndex = frame.sampleBase + s;
+    vec2 sub = pixelSamplePosition(pixelTable[sampleIndex % SAMPLE_TABLE_SIZE], pixel, frame.seed);
+    vec3 origin, dir;
+    pinholeRay(frame.camera, pixel, frame.imageSize, sub, origin, dir);
+    countRays[COUNTER_CAMERA]++;
+    vec3 l = traceRayTree(origin, dir);
+    sumAll += l;
+    if ((sampleIndex & 1u) != 0u) { sumOdd += l; ++oddCount; }
+  }
+  uint idx = pixel.y * frame.imageSize.x + pixel.x;
+  accum[idx] += vec4(sumAll, float(frame.samplesPerDispatch));
+  accumOdd[idx] += vec4(sumOdd, float(oddCount));
+  for (uint i = 0u; i < COUNTER_COUNT; ++i) {
+    if (countRays[i] != 0u) atomicAdd(counters[i], countRays[i]);
+  }
+}
