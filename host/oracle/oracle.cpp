@@ -1,0 +1,180 @@
+#include "oracle.h"
+
+#include <cmath>
+#include <limits>
+
+#include "intersect.h"
+#include "lighting.h"
+#include "optics.h"
+#include "scattering.h"
+#include "surface.h"
+
+namespace curtain::oracle {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+double maxComponent(const glm::dvec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
+
+// docs/whitted.md, "Robust offsets".
+double spawnEpsilon(const glm::dvec3& p) { return 1e-9 * (1.0 + glm::length(p)); }
+
+}  // namespace
+
+Stats& Stats::operator+=(const Stats& o) {
+  cameraRays += o.cameraRays;
+  reflectedRays += o.reflectedRays;
+  refractedRays += o.refractedRays;
+  shadowRays += o.shadowRays;
+  cameraHits += o.cameraHits;
+  return *this;
+}
+
+Status checkOracleSupport(const Scene& scene) {
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    if (!isSupportedLight(scene.lights[i])) {
+      return makeError(scene.source, "light " + std::to_string(i) + ": type " +
+                                         std::to_string(scene.lights[i].type) +
+                                         " is not a Whitted point, spot or directional light");
+    }
+  }
+  return {};
+}
+
+Oracle::Oracle(const Scene& scene)
+    : world_(flattenScene(scene)),
+      materials_(scene.materials),
+      lights_(scene.lights),
+      background_(scene.background),
+      ambient_(scene.ambient) {
+  CURTAIN_CHECK_LE(world_.triangles.size(), size_t(gpu::PRIM_INDEX_MASK));
+}
+
+Hit Oracle::closestHit(const Ray& ray, double tMin, double tMax) const {
+  return closestHitExcluding(ray, Exclusion{gpu::INVALID_INDEX, tMin}, tMax);
+}
+
+bool Oracle::occluded(const Ray& ray, double tMax) const {
+  return occludedExcluding(ray, Exclusion{gpu::INVALID_INDEX, 0.0}, tMax);
+}
+
+Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax) const {
+  // Find the closest primitive first, then build the hit record once.
+  double tBest = tMax;
+  uint32_t best = gpu::INVALID_INDEX;
+  glm::dvec2 bestBary(0.0);
+  for (uint32_t i = 0; i < world_.triangles.size(); ++i) {
+    uint32_t ref = makePrimRef(gpu::PRIM_TRIANGLE, i);
+    if (ref == ex.primRef) continue;
+    const WorldTriangle& tri = world_.triangles[i];
+    glm::dvec2 bary;
+    if (auto t = intersectTriangle(ray, tri.v0, tri.v1, tri.v2, ex.tMin, tBest, &bary)) {
+      tBest = *t;
+      best = ref;
+      bestBary = bary;
+    }
+  }
+  for (uint32_t i = 0; i < world_.spheres.size(); ++i) {
+    const WorldSphere& s = world_.spheres[i];
+    if (auto t = intersectSphere(ray, s.center, s.radius, ex.tMin, tBest)) {
+      tBest = *t;
+      best = makePrimRef(gpu::PRIM_SPHERE, i);
+    }
+  }
+  for (uint32_t i = 0; i < world_.cones.size(); ++i) {
+    const WorldCone& c = world_.cones[i];
+    if (auto t = intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tBest)) {
+      tBest = *t;
+      best = makePrimRef(gpu::PRIM_CONE, i);
+    }
+  }
+  if (best == gpu::INVALID_INDEX) return Hit{};
+  return makeHit(world_, ray, tBest, best, bestBary);
+}
+
+bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax) const {
+  for (uint32_t i = 0; i < world_.triangles.size(); ++i) {
+    if (makePrimRef(gpu::PRIM_TRIANGLE, i) == ex.primRef) continue;
+    const WorldTriangle& tri = world_.triangles[i];
+    if (intersectTriangle(ray, tri.v0, tri.v1, tri.v2, ex.tMin, tMax)) return true;
+  }
+  for (const WorldSphere& s : world_.spheres) {
+    if (intersectSphere(ray, s.center, s.radius, ex.tMin, tMax)) return true;
+  }
+  for (const WorldCone& c : world_.cones) {
+    if (intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tMax)) return true;
+  }
+  return false;
+}
+
+glm::dvec3 Oracle::radiance(const Ray& ray, const TraceOptions& options, Stats* stats) const {
+  Stats local;
+  local.cameraRays = 1;
+  glm::dvec3 l = trace(ray, 1, glm::dvec3(1.0), glm::dvec3(0.0), Exclusion{}, options, local);
+  if (stats) *stats += local;
+  return l;
+}
+
+glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
+                               const glm::dvec3& view, const Material& m, const Exclusion& ex,
+                               Stats& stats) const {
+  glm::dvec3 sum(0.0);
+  for (const Light& light : lights_) {
+    LightSample ls = sampleLight(light, p);
+    double cosL = glm::dot(n, ls.direction);
+    if (cosL <= 0.0) continue;
+    ++stats.shadowRays;
+    // A light below the facet's own plane (possible with interpolated shading normals) is blocked
+    // by the facet itself: the GPU's shadow ray, offset along Nf, crosses that facet at once.
+    if (glm::dot(nFace, ls.direction) < 0.0) continue;
+    if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance)) continue;
+    sum += ls.irradiance * phongTerms(m, n, ls.direction, view, cosL);
+  }
+  return sum;
+}
+
+glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
+                         const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
+                         Stats& stats) const {
+  Hit hit = closestHitExcluding(ray, ex, kInfinity);
+  if (!hit.hit) return background_;  // a miss is not attenuated
+  if (depth == 1) ++stats.cameraHits;
+
+  const Material& m = materials_[hit.material];
+  glm::dvec3 p = ray.origin + hit.t * ray.direction;
+  SurfaceFrame frame = orientSurface(ray.direction, hit);
+  Exclusion spawn{hit.primRef, spawnEpsilon(p)};
+
+  glm::dvec3 l = glm::dvec3(m.emission) + ambient_ * glm::dvec3(m.diffuse);
+  l += directLight(p, frame.n, frame.nFace, -ray.direction, m, spawn, stats);
+
+  if (depth < options.maxDepth) {
+    SecondaryWeights w = secondaryWeights(m, ray.direction, frame);
+    // Traced only when it can matter: max(throughput * w) >= minContribution, and never with zero
+    // weight (with minContribution = 0 that would grow a full binary tree of useless rays).
+    auto worthTracing = [&](const glm::dvec3& weight) {
+      double c = maxComponent(throughput * weight);
+      return c > 0.0 && c >= options.minContribution;
+    };
+    if (worthTracing(w.reflection)) {
+      ++stats.reflectedRays;
+      Ray r{p, glm::normalize(reflect(ray.direction, frame.n))};
+      l += w.reflection *
+           trace(r, depth + 1, throughput * w.reflection, sigma, spawn, options, stats);
+    }
+    if (w.refractedDirection && worthTracing(w.transmission)) {
+      ++stats.refractedRays;
+      Ray r{p, glm::normalize(*w.refractedDirection)};
+      glm::dvec3 inside = w.thinWalled ? sigma
+                          : frame.entering ? glm::dvec3(m.absorption)
+                                           : glm::dvec3(0.0);
+      l += w.transmission *
+           trace(r, depth + 1, throughput * w.transmission, inside, spawn, options, stats);
+    }
+  }
+  // Beer-Lambert over the segment just travelled (unit directions: t is a distance).
+  return l * glm::exp(-sigma * hit.t);
+}
+
+}  // namespace curtain::oracle

@@ -1,0 +1,81 @@
+// The CPU reference renderer: recursive Whitted ray tracing exactly as docs/whitted.md states it,
+// in double precision, brute force (every ray tests every primitive: no BVH to get wrong). It
+// shares the Scene model and the GPU struct layouts with the renderer but never its shader code,
+// so that agreement between the two means something (design.md §3, "shared data, not functions").
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "../core/error.h"
+#include "../core/scene.h"
+#include "ray.h"
+#include "world.h"
+
+namespace curtain::oracle {
+
+struct TraceOptions {
+  uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;  // ray-tree depth limit (1 = camera rays only)
+  double minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;  // drop secondary rays weighing less
+};
+
+// Rays traced, by kind, as the GPU counts them (gpu::COUNTER_*): one camera ray per radiance()
+// call, one reflected/refracted ray per secondary ray traced, one shadow ray per light that faces
+// the shading normal (docs/whitted.md step 4), and the camera rays that hit something.
+struct Stats {
+  uint64_t cameraRays = 0;
+  uint64_t reflectedRays = 0;
+  uint64_t refractedRays = 0;
+  uint64_t shadowRays = 0;
+  uint64_t cameraHits = 0;
+  Stats& operator+=(const Stats& o);
+  uint64_t totalRays() const { return cameraRays + reflectedRays + refractedRays + shadowRays; }
+};
+
+// Whether the oracle can render this scene: the contract covers point, spot and directional
+// lights only. An Error names the first light it cannot handle.
+Status checkOracleSupport(const Scene& scene);
+
+class Oracle {
+ public:
+  // Copies what it needs (flattened geometry, materials, lights, background, ambient), so the Scene
+  // need not outlive it. Unsupported light types abort in radiance(): use checkOracleSupport first.
+  explicit Oracle(const Scene& scene);
+
+  // The closest hit with tMin < t < tMax over every primitive (hit.hit false on a miss).
+  Hit closestHit(const Ray& ray, double tMin, double tMax) const;
+  // Whether anything at all is hit with 0 < t < tMax.
+  bool occluded(const Ray& ray, double tMax) const;
+
+  // Radiance arriving along a camera-like ray (depth 1, throughput 1, outside every volume).
+  // Thread-safe; counts rays into *stats when given.
+  glm::dvec3 radiance(const Ray& ray, const TraceOptions& options, Stats* stats = nullptr) const;
+
+  const World& world() const { return world_; }
+
+ private:
+  // A ray spawned from a surface ignores hits closer than epsilon (docs/whitted.md, "Robust
+  // offsets": 1e-9 (1 + |p|)) and, when it leaves a triangle, that triangle entirely: a ray that
+  // starts on a plane cannot meet it again at t > 0 (only rounding can make it seem to).
+  struct Exclusion {
+    uint32_t primRef = gpu::INVALID_INDEX;
+    double tMin = 0.0;
+  };
+  Hit closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax) const;
+  bool occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax) const;
+  glm::dvec3 trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
+                   const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
+                   Stats& stats) const;
+  glm::dvec3 directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
+                         const glm::dvec3& view, const Material& m, const Exclusion& ex,
+                         Stats& stats) const;
+
+  World world_;
+  std::vector<Material> materials_;
+  std::vector<Light> lights_;
+  glm::dvec3 background_;
+  glm::dvec3 ambient_;
+};
+
+}  // namespace curtain::oracle

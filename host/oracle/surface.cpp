@@ -1,0 +1,73 @@
+#include "surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "../core/error.h"
+#include "intersect.h"
+
+namespace curtain::oracle {
+
+namespace {
+
+void fillTriangle(const WorldTriangle& tri, glm::dvec2 bary, Hit& hit) {
+  hit.u = bary.x;
+  hit.v = bary.y;
+  hit.geometricNormal = tri.geometricNormal;
+  hit.shadingNormal = tri.geometricNormal;
+  if (tri.hasNormals) {
+    glm::dvec3 n = (1.0 - bary.x - bary.y) * tri.n0 + bary.x * tri.n1 + bary.y * tri.n2;
+    double len = glm::length(n);
+    if (len > 0.0) hit.shadingNormal = n / len;  // opposite normals can cancel: keep Ng then
+  }
+  hit.material = tri.material;
+}
+
+void fillSphere(const WorldSphere& s, const glm::dvec3& p, Hit& hit) {
+  glm::dvec3 n = glm::normalize(p - s.center);
+  hit.geometricNormal = n;
+  hit.shadingNormal = n;
+  double phi = std::atan2(n.z, n.x);
+  if (phi < 0.0) phi += 2.0 * std::numbers::pi;
+  hit.u = phi / (2.0 * std::numbers::pi);
+  hit.v = std::acos(std::clamp(n.y, -1.0, 1.0)) / std::numbers::pi;
+  hit.material = s.material;
+}
+
+void fillCone(const WorldCone& c, const glm::dvec3& p, Hit& hit) {
+  glm::dvec3 n = coneNormal(p, c.base, c.baseRadius, c.apex, c.apexRadius);
+  hit.geometricNormal = n;
+  hit.shadingNormal = n;
+  hit.u = 0.0;
+  hit.v = coneAxialFraction(p, c.base, c.apex);
+  hit.material = c.material;
+}
+
+}  // namespace
+
+Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm::dvec2 bary) {
+  Hit hit;
+  hit.hit = true;
+  hit.t = t;
+  hit.primRef = primRef;
+  glm::dvec3 p = ray.origin + t * ray.direction;
+  uint32_t index = primIndex(primRef);
+  switch (primKind(primRef)) {
+    case gpu::PRIM_TRIANGLE: fillTriangle(world.triangles[index], bary, hit); break;
+    case gpu::PRIM_SPHERE: fillSphere(world.spheres[index], p, hit); break;
+    case gpu::PRIM_CONE: fillCone(world.cones[index], p, hit); break;
+    default: CURTAIN_CHECK(!"unknown primitive kind");
+  }
+  return hit;
+}
+
+SurfaceFrame orientSurface(const glm::dvec3& rayDirection, const Hit& hit) {
+  SurfaceFrame f;
+  f.entering = glm::dot(rayDirection, hit.geometricNormal) < 0.0;
+  f.n = f.entering ? hit.shadingNormal : -hit.shadingNormal;
+  f.nFace = f.entering ? hit.geometricNormal : -hit.geometricNormal;
+  return f;
+}
+
+}  // namespace curtain::oracle
