@@ -1,0 +1,41 @@
+// glTF 2.0 (.gltf with external or data: buffers, and binary .glb) into a Scene.
+//
+// What is read: the node hierarchy of the default scene (or scene 0), with matrix or TRS
+// transforms; every triangle primitive (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN; POINTS and LINES
+// are skipped with a warning), indexed or not, sparse accessors applied; POSITION, NORMAL,
+// TEXCOORD_0; metallic-roughness materials and KHR_materials_transmission, _ior, _volume,
+// _specular, _emissive_strength (gltf_material.h); KHR_lights_punctual; EXT_mesh_gpu_instancing;
+// the first perspective camera. Textures are ignored (one warning).
+//
+// Geometry stays in object space: one Mesh per glTF primitive, shared by every node that uses its
+// mesh, and one MeshInstance per use carrying the node's world transform (so normals are in object
+// space and become world space through the inverse transpose downstream, which also covers
+// negative-determinant transforms).
+//
+// Errors name the file and the place: "Box.gltf: mesh 'Cube' (0) primitive 0: index 7 at position
+// 12 is out of range (8 vertices)"; a missing file is "<path>: file not found".
+#pragma once
+
+#include <filesystem>
+
+#include <glm/glm.hpp>
+
+#include "../error.h"
+#include "../scene.h"
+
+namespace curtain {
+
+// A whole scene from one glTF file. The camera is the first perspective camera met in the
+// node hierarchy (hasCamera = true); without one the camera frames the scene bounds
+// (frameSceneBounds) and hasCamera stays false. Background and ambient are black: glTF has none.
+// Unsupported extensions: required -> error "X.gltf: extension E is required but not supported";
+// only used -> one warning each in Scene::warnings, "X.gltf: ignoring extension E".
+Result<Scene> loadGltf(const std::filesystem::path& path);
+
+// Adds the file's meshes, instances (under `transform` * node transform), materials and lights to
+// `scene`; its cameras are ignored (the including scene has its own). Warnings go to
+// scene.warnings. Used by the Curtain JSON format's "gltf" entries. On error `scene` may hold a
+// partial import and should be discarded.
+Status appendGltf(Scene& scene, const std::filesystem::path& path, const glm::mat4& transform);
+
+}  // namespace curtain

@@ -1,0 +1,274 @@
+#include "json_scene.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "gltf_importer.h"
+#include "json_fields.h"
+#include "json_scene_parts.h"
+#include "scene_validation.h"
+
+namespace curtain {
+namespace {
+
+// The document level: top-level keys, material references, geometry and glTF includes.
+class JsonSceneParser {
+ public:
+  JsonSceneParser(Scene& scene, const std::string& file, const std::filesystem::path& baseDir)
+      : scene_(scene), file_(file), baseDir_(baseDir) {}
+
+  Status parse(const Json& document) {
+    JsonNode root{document, "", file_};
+    CURTAIN_TRY(checkKeys(root, {"camera", "settings", "background", "ambient", "materials",
+                                 "lights", "spheres", "cones", "meshes", "gltf"}));
+    if (root.has("settings")) {
+      Result<RenderSettings> s = parseJsonSettings(root.child("settings"), scene_.settings);
+      if (!s) return s.error();
+      scene_.settings = s.value();
+    }
+    if (root.has("background")) CURTAIN_TRY(readInto(root.child("background"), scene_.background));
+    if (root.has("ambient")) CURTAIN_TRY(readInto(root.child("ambient"), scene_.ambient));
+    // Materials first: geometry refers to them by name.
+    if (root.has("materials")) CURTAIN_TRY(parseMaterials(root.child("materials")));
+    CURTAIN_TRY(forEach(root, "lights", [&](const JsonNode& n) -> Status {
+      Result<Light> light = parseJsonLight(n);
+      if (!light) return light.error();
+      scene_.lights.push_back(light.value());
+      return {};
+    }));
+    CURTAIN_TRY(forEach(root, "spheres", [&](const JsonNode& n) { return parseSphere(n); }));
+    CURTAIN_TRY(forEach(root, "cones", [&](const JsonNode& n) { return parseCone(n); }));
+    CURTAIN_TRY(forEach(root, "meshes", [&](const JsonNode& n) { return parseMesh(n); }));
+    CURTAIN_TRY(forEach(root, "gltf", [&](const JsonNode& n) { return parseGltf(n); }));
+    if (root.has("camera")) {
+      Result<Camera> camera = parseJsonCamera(root.child("camera"));
+      if (!camera) return camera.error();
+      scene_.camera = camera.value();
+      scene_.hasCamera = true;
+    } else {
+      frameSceneBounds(scene_);
+      scene_.hasCamera = false;  // the framing is ours, not the file's
+    }
+    return {};
+  }
+
+ private:
+  static Status readInto(const JsonNode& node, glm::vec3& out) {
+    Result<glm::vec3> c = readColor(node);
+    if (!c) return c.error();
+    out = c.value();
+    return {};
+  }
+
+  template <typename F>
+  static Status forEach(const JsonNode& root, const char* key, F parseOne) {
+    if (!root.has(key)) return {};
+    JsonNode list = root.child(key);
+    CURTAIN_TRY(expectArray(list));
+    for (size_t i = 0; i < list.value.size(); ++i) CURTAIN_TRY(parseOne(list.element(i)));
+    return {};
+  }
+
+  Status parseMaterials(const JsonNode& node) {
+    if (!node.value.is_object()) {
+      return node.error("expected an object of named materials, got " + describeJson(node.value));
+    }
+    for (const auto& item : node.value.items()) {
+      JsonNode m = node.child(item.key());
+      if (item.key().empty()) return m.error("material names must not be empty");
+      Result<Material> material = parseJsonMaterial(m);
+      if (!material) return material.error();
+      materialIndex_[item.key()] = static_cast<uint32_t>(scene_.materials.size());
+      scene_.materials.push_back(material.value());
+      scene_.materialNames.push_back(item.key());
+    }
+    return {};
+  }
+
+  Result<uint32_t> readMaterial(const JsonNode& owner) {
+    CURTAIN_TRY(requireKey(owner, "material"));
+    JsonNode node = owner.child("material");
+    Result<std::string> name = readString(node);
+    if (!name) return name.error();
+    auto it = materialIndex_.find(name.value());
+    if (it != materialIndex_.end()) return it->second;
+    std::string known;
+    for (const std::string& n : scene_.materialNames) known += (known.empty() ? "" : ", ") + n;
+    return node.error("unknown material \"" + name.value() + "\" (defined: " +
+                      (known.empty() ? "none" : known) + ")");
+  }
+
+  // Reads a required key with `read`.
+  template <typename T, typename Read>
+  static Status required(const JsonNode& node, const char* key, T& out, Read read) {
+    CURTAIN_TRY(requireKey(node, key));
+    Result<T> v = read(node.child(key));
+    if (!v) return v.error();
+    out = v.value();
+    return {};
+  }
+
+  Status parseSphere(const JsonNode& node) {
+    CURTAIN_TRY(checkKeys(node, {"center", "radius", "material"}));
+    SphereDesc s;
+    CURTAIN_TRY(required(node, "center", s.center, readVec3));
+    CURTAIN_TRY(required(node, "radius", s.radius, readPositive));
+    Result<uint32_t> material = readMaterial(node);
+    if (!material) return material.error();
+    s.material = material.value();
+    scene_.spheres.push_back(s);
+    return {};
+  }
+
+  Status parseCone(const JsonNode& node) {
+    CURTAIN_TRY(checkKeys(node, {"base", "baseRadius", "apex", "apexRadius", "material"}));
+    ConeDesc c;
+    CURTAIN_TRY(required(node, "base", c.base, readVec3));
+    CURTAIN_TRY(required(node, "baseRadius", c.baseRadius, readNonNegative));
+    CURTAIN_TRY(required(node, "apex", c.apex, readVec3));
+    CURTAIN_TRY(required(node, "apexRadius", c.apexRadius, readNonNegative));
+    if (c.base == c.apex) return node.child("apex").error("coincides with base");
+    if (c.baseRadius == 0.0f && c.apexRadius == 0.0f) {
+      return node.error("baseRadius and apexRadius must not both be 0");
+    }
+    Result<uint32_t> material = readMaterial(node);
+    if (!material) return material.error();
+    c.material = material.value();
+    scene_.cones.push_back(c);
+    return {};
+  }
+
+  static Result<std::vector<glm::vec3>> readVec3List(const JsonNode& node) {
+    CURTAIN_TRY(expectArray(node));
+    std::vector<glm::vec3> out;
+    out.reserve(node.value.size());
+    for (size_t i = 0; i < node.value.size(); ++i) {
+      Result<glm::vec3> v = readVec3(node.element(i));
+      if (!v) return v.error();
+      out.push_back(v.value());
+    }
+    return out;
+  }
+
+  Status parseMesh(const JsonNode& node) {
+    CURTAIN_TRY(checkKeys(node, {"name", "positions", "indices", "normals", "material", "transform"}));
+    Mesh mesh;
+    mesh.name = "mesh " + node.pointer.substr(node.pointer.rfind('/') + 1);
+    if (node.has("name")) {
+      Result<std::string> name = readString(node.child("name"));
+      if (!name) return name.error();
+      mesh.name = name.value();
+    }
+    CURTAIN_TRY(required(node, "positions", mesh.positions, readVec3List));
+    if (mesh.positions.empty()) return node.child("positions").error("must not be empty");
+    CURTAIN_TRY(requireKey(node, "indices"));
+    JsonNode indices = node.child("indices");
+    CURTAIN_TRY(expectArray(indices));
+    if (indices.value.size() % 3 != 0) {
+      return indices.error("has " + std::to_string(indices.value.size()) +
+                           " indices, not a multiple of 3");
+    }
+    for (size_t i = 0; i < indices.value.size(); ++i) {
+      JsonNode index = indices.element(i);
+      Result<uint32_t> v = readInteger(index, 0, 0xFFFFFFFEu);
+      if (!v) return v.error();
+      if (v.value() >= mesh.positions.size()) {
+        return index.error("index " + std::to_string(v.value()) + " is out of range (" +
+                           std::to_string(mesh.positions.size()) + " vertices)");
+      }
+      mesh.indices.push_back(v.value());
+    }
+    if (node.has("normals")) {
+      JsonNode normals = node.child("normals");
+      Result<std::vector<glm::vec3>> n = readVec3List(normals);
+      if (!n) return n.error();
+      if (n.value().size() != mesh.positions.size()) {
+        return normals.error("has " + std::to_string(n.value().size()) + " normals for " +
+                             std::to_string(mesh.positions.size()) + " positions");
+      }
+      for (size_t i = 0; i < n.value().size(); ++i) {
+        if (glm::length(n.value()[i]) == 0.0f) return normals.element(i).error("normal is zero");
+        mesh.normals.push_back(glm::normalize(n.value()[i]));
+      }
+    }
+    Result<uint32_t> material = readMaterial(node);
+    if (!material) return material.error();
+    mesh.material = material.value();
+    MeshInstance instance{static_cast<uint32_t>(scene_.meshes.size()), glm::mat4(1.0f)};
+    if (node.has("transform")) {
+      Result<glm::mat4> t = parseJsonTransform(node.child("transform"));
+      if (!t) return t.error();
+      instance.objectToWorld = t.value();
+    }
+    CURTAIN_TRY(validateMesh(mesh, scene_.materials.size(), file_ + ": " + node.pointer));
+    scene_.meshes.push_back(std::move(mesh));
+    scene_.instances.push_back(instance);
+    return {};
+  }
+
+  Status parseGltf(const JsonNode& node) {
+    CURTAIN_TRY(checkKeys(node, {"file", "transform"}));
+    std::string file;
+    CURTAIN_TRY(required(node, "file", file, readString));
+    glm::mat4 transform(1.0f);
+    if (node.has("transform")) {
+      Result<glm::mat4> t = parseJsonTransform(node.child("transform"));
+      if (!t) return t.error();
+      transform = t.value();
+    }
+    std::filesystem::path path(file);
+    if (path.is_relative()) path = baseDir_ / path;
+    Status appended = appendGltf(scene_, path, transform);
+    if (!appended) return node.child("file").error(appended.error().message);
+    return {};
+  }
+
+  Scene& scene_;
+  const std::string& file_;
+  std::filesystem::path baseDir_;
+  std::map<std::string, uint32_t> materialIndex_;
+};
+
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string parseErrorText(const std::string& what) {
+  const size_t close = what.find("] ");
+  return close == std::string::npos ? what : what.substr(close + 2);
+}
+
+}  // namespace
+
+Result<Scene> parseJsonScene(const std::string& text, const std::string& nameForErrors,
+                             const std::filesystem::path& baseDir) {
+  Json document;
+  try {
+    // Comments are allowed: scenes are written and annotated by hand.
+    document = Json::parse(text, nullptr, true, true);
+  } catch (const Json::parse_error& e) {
+    return makeError(nameForErrors, "malformed JSON: " + parseErrorText(e.what()));
+  }
+  Scene scene;
+  scene.source = nameForErrors;
+  JsonSceneParser parser(scene, nameForErrors, baseDir);
+  CURTAIN_TRY(parser.parse(document));
+  CURTAIN_TRY(validateScene(scene));
+  return scene;
+}
+
+Result<Scene> loadJsonScene(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    return makeError(path.string(), std::filesystem::exists(path, ec) ? "not a regular file"
+                                                                       : "file not found");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return makeError(path.string(), "cannot read file");
+  Result<Scene> scene = parseJsonScene(text.str(), path.filename().string(), path.parent_path());
+  if (!scene) return scene.error();
+  scene.value().source = path.string();
+  return scene;
+}
+
+}  // namespace curtain

@@ -1,0 +1,45 @@
+// Checks that a Scene (or one mesh on its way into one) is safe to hand downstream: the BVH builder,
+// the GPU upload and the oracle assume finite coordinates and in-range indices and do not check
+// them again. Every importer calls validateScene on what it produces, so a bad file is a Result
+// error naming the file and the place, never a crash or a NaN image.
+//
+// `where` arguments are message prefixes naming the file and the place, e.g.
+// "Box.gltf: mesh 'Cube' (0) primitive 0"; the problem is appended after ": ".
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "../error.h"
+#include "../scene.h"
+
+namespace curtain {
+
+// Every index < vertexCount. Message: "<where>: index 7 at position 12 is out of range (8 vertices)".
+Status validateIndices(const std::vector<uint32_t>& indices, size_t vertexCount,
+                       const std::string& where);
+
+// Finite positions and normals; normals empty or one per position; uvs likewise.
+// Message: "<where>: position 3 is not finite (nan, 0, 1)".
+Status validateVertices(const Mesh& mesh, const std::string& where);
+
+// validateVertices, validateIndices, an index count that is a multiple of 3, and
+// mesh.material < materialCount.
+Status validateMesh(const Mesh& mesh, size_t materialCount, const std::string& where);
+
+// The whole scene: every mesh (named "mesh <i> '<name>'"), instance (mesh index, finite
+// transform), sphere (finite centre, positive finite radius, material), cone, material (finite
+// weights, positive ior) and light (finite position, direction, intensity). Messages start with
+// the file name of scene.source, e.g. "scene.json: sphere 2: radius -1 is not positive".
+Status validateScene(const Scene& scene);
+
+// The file-name part of scene.source used as the prefix of validation messages.
+std::string sourceDisplayName(const std::string& source);
+
+// "(x, y, z)" with the stream's default precision, for messages.
+std::string formatVec(glm::vec3 v);
+
+}  // namespace curtain
