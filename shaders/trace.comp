@@ -63,7 +63,8 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
       if (!lightSample(lights[i], s.position, l, e, dist)) continue;
       if (dot(n, l) <= 0.0) continue;
       countRays[COUNTER_SHADOW]++;
-      if (anyHit(shadowOrigin, l, dist)) continue;
+      // Below the facet's own plane (shading normals): the facet itself blocks the light.
+      if (dot(nf, l) <= 0.0 || anyHit(shadowOrigin, l, dist)) continue;
       local += e * phong(m, n, v, l);
     }
     radiance += scale * local;
@@ -88,6 +89,10 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
       if (!canRefract) { wR += wT; wT = vec3(0.0); }
     }
     if (!canRefract) wT = vec3(0.0);
+    // A direction on the wrong side of the geometric surface (shading normals) is not traced.
+    vec3 reflected = reflectDir(ray.dir, n);
+    if (dot(reflected, nf) <= 0.0) wR = vec3(0.0);
+    if (dot(refracted, nf) >= 0.0) wT = vec3(0.0);
 
     // Push the refracted ray first so the reflected one is expanded next (depth-first).
     vec3 weightT = ray.weight * wT;
@@ -101,7 +106,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
     }
     vec3 weightR = ray.weight * wR;
     if (maxComponent(weightR) >= frame.minContribution && sp < RAY_STACK_CAPACITY) {
-      stack[sp++] = PendingRay(shadowOrigin, reflectDir(ray.dir, n), weightR, scale * wR,
+      stack[sp++] = PendingRay(shadowOrigin, reflected, weightR, scale * wR,
                                ray.sigma, ray.depth + 1u);
       countRays[COUNTER_REFLECTED]++;
     } else if (maxComponent(weightR) >= frame.minContribution) {

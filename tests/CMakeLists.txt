@@ -7,7 +7,7 @@ set(CURTAIN_TEST_DEFS
     CURTAIN_REQUIRE_SCENES=$<BOOL:${CURTAIN_REQUIRE_SCENES}>
     CURTAIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CURTAIN_BINARY="${CMAKE_BINARY_DIR}/curtain")
-set(CURTAIN_TEST_ENV "CURTAIN_VALIDATION=1;XDG_RUNTIME_DIR=/tmp")
+set(CURTAIN_TEST_ENV "CURTAIN_VALIDATION=1\\;XDG_RUNTIME_DIR=/tmp")
 
 # One test executable per folder: tests/<group>/*.cpp -> test_<group>.
 function(curtain_test_group group)

@@ -127,7 +127,7 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     ++stats.shadowRays;
     // A light below the facet's own plane (possible with interpolated shading normals) is blocked
     // by the facet itself: the GPU's shadow ray, offset along Nf, crosses that facet at once.
-    if (glm::dot(nFace, ls.direction) < 0.0) continue;
+    if (glm::dot(nFace, ls.direction) <= 0.0) continue;
     if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance)) continue;
     sum += ls.irradiance * phongTerms(m, n, ls.direction, view, cosL);
   }
@@ -157,13 +157,17 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
       double c = maxComponent(throughput * weight);
       return c > 0.0 && c >= options.minContribution;
     };
-    if (worthTracing(w.reflection)) {
+    // A secondary direction on the wrong side of the geometric surface (possible with shading
+    // normals) is not traced: it would only re-enter the facet it leaves (docs/whitted.md).
+    glm::dvec3 reflected = glm::normalize(reflect(ray.direction, frame.n));
+    if (glm::dot(reflected, frame.nFace) > 0.0 && worthTracing(w.reflection)) {
       ++stats.reflectedRays;
-      Ray r{p, glm::normalize(reflect(ray.direction, frame.n))};
+      Ray r{p, reflected};
       l += w.reflection *
            trace(r, depth + 1, throughput * w.reflection, sigma, spawn, options, stats);
     }
-    if (w.refractedDirection && worthTracing(w.transmission)) {
+    if (w.refractedDirection && glm::dot(*w.refractedDirection, frame.nFace) < 0.0 &&
+        worthTracing(w.transmission)) {
       ++stats.refractedRays;
       Ray r{p, glm::normalize(*w.refractedDirection)};
       glm::dvec3 inside = w.thinWalled ? sigma

@@ -1,0 +1,24 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Test kernel: traces a batch of rays through the renderer's own BVH traversal (lib/bvh.glsl)
+// in closest-hit (mode 0) or any-hit (mode 1) form, for comparison with the CPU oracle.
+#include "lib/common.glsl"
+#include "lib/bvh.glsl"
+
+layout(local_size_x = LINEAR_GROUP_SIZE) in;
+layout(push_constant) uniform Params { uint rayCount; uint mode; } params;
+layout(scalar, binding = BINDING_TEST_RAYS) readonly buffer RayBuffer { TestRay rays[]; };
+layout(scalar, binding = BINDING_TEST_HITS) writeonly buffer HitBuffer { TestHit hits[]; };
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= params.rayCount) return;
+  TestRay r = rays[i];
+  if (params.mode == 0u) {
+    Hit h = closestHit(r.origin, r.direction, r.tMax);
+    hits[i] = TestHit(h.t, h.primRef, h.b1, h.b2);
+  } else {
+    bool occluded = anyHit(r.origin, r.direction, r.tMax);
+    hits[i] = TestHit(0.0, occluded ? 1u : 0u, 0.0, 0.0);
+  }
+}
