@@ -107,6 +107,9 @@ Result<Camera> parseJsonCamera(const JsonNode& node) {
   CURTAIN_TRY(optional(node, "up", cam.up, readDirection));
   const glm::vec3 forward = glm::normalize(cam.target - cam.position);
   if (glm::length(glm::cross(forward, cam.up)) < 1e-6f) {
+    if (!node.has("up")) {
+      return node.error("the default up [0, 1, 0] is parallel to the view direction; give \"up\"");
+    }
     return node.child("up").error("is parallel to the view direction");
   }
   float fov = 45.0f;
@@ -213,8 +216,9 @@ Result<Light> parseJsonLight(const JsonNode& node) {
   CURTAIN_TRY(optional(node, "innerAngle", inner, [](const JsonNode& n) { return readAngle(n, 90.0f, true); }));
   CURTAIN_TRY(optional(node, "outerAngle", outer, [](const JsonNode& n) { return readAngle(n, 90.0f, false); }));
   if (inner >= outer) {
-    return node.error("innerAngle " + std::to_string(inner) + " must be less than outerAngle " +
-                      std::to_string(outer));
+    std::ostringstream m;
+    m << "innerAngle " << inner << " must be less than outerAngle " << outer;
+    return node.error(m.str());
   }
   return makeSpotLight(position, direction, intensity, inner * kDegrees, outer * kDegrees);
 }
