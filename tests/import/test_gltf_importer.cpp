@@ -437,6 +437,13 @@ TEST(GltfMaterial, VolumeWithoutAttenuationDistanceRefractsWithoutAbsorption) {
   expectVec3(m.transmission, glm::vec3(1.0f));
 }
 
+TEST(GltfMaterial, IorBelowOneReadsAsOne) {
+  tinygltf::Material gm;
+  gm.extensions["KHR_materials_ior"] =
+      tinygltf::Value(tinygltf::Value::Object{{"ior", tinygltf::Value(0.0)}});
+  EXPECT_FLOAT_EQ(convertGltfMaterial(gm).ior, 1.0f);
+}
+
 TEST(GltfMaterial, PhongExponentFromRoughness) {
   EXPECT_FLOAT_EQ(phongExponentFromRoughness(1.0f), 1.0f);  // 2 - 2 = 0, clamped to 1
   EXPECT_FLOAT_EQ(phongExponentFromRoughness(0.5f), 30.0f);

@@ -140,7 +140,9 @@ Material convertGltfMaterial(const tinygltf::Material& material) {
   f.emission = vec3Of(material.emissiveFactor, glm::vec3(0.0f)) * strength;
   f.transmission =
       extNumber(extension(material, "KHR_materials_transmission"), "transmissionFactor", 0.0f);
-  f.ior = extNumber(extension(material, "KHR_materials_ior"), "ior", 1.5f);
+  // KHR_materials_ior's minimum is 1; anything below (the schema also admits 0) has no meaning
+  // for Snell's law here, so it is read as 1 rather than rejected.
+  f.ior = std::max(extNumber(extension(material, "KHR_materials_ior"), "ior", 1.5f), 1.0f);
   const tinygltf::Value& volume = extension(material, "KHR_materials_volume");
   f.hasVolume = hasExtension(material, "KHR_materials_volume");
   f.thickness = extNumber(volume, "thicknessFactor", 0.0f);
