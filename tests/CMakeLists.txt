@@ -7,7 +7,8 @@ set(CURTAIN_TEST_DEFS
     CURTAIN_REQUIRE_SCENES=$<BOOL:${CURTAIN_REQUIRE_SCENES}>
     CURTAIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CURTAIN_BINARY="${CMAKE_BINARY_DIR}/curtain")
-set(CURTAIN_TEST_ENV "CURTAIN_VALIDATION=1\\;XDG_RUNTIME_DIR=/tmp")
+# One variable only: gtest_discover_tests splits a list here and loses the LABELS after it.
+set(CURTAIN_TEST_ENV "CURTAIN_VALIDATION=1")
 
 # One test executable per folder: tests/<group>/*.cpp -> test_<group>.
 function(curtain_test_group group)

@@ -1,0 +1,169 @@
+// BVH invariants (design.md §4): every primitive exactly once, child bounds inside the parent,
+// primitive bounds inside their leaf, depth within the traversal stack, degenerate triangles left
+// out, and a clear error when a tree cannot fit the stack.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "core/bvh.h"
+#include "core/default_scene.h"
+#include "core/scene_loader.h"
+#include "support/test_support.h"
+
+namespace curtain::test {
+namespace {
+
+bool inside(const Bounds3& inner, glm::vec3 bmin, glm::vec3 bmax) {
+  return glm::all(glm::greaterThanEqual(inner.min, bmin)) && glm::all(glm::lessThanEqual(inner.max, bmax));
+}
+
+void checkInvariants(const GpuGeometry& g, const Bvh& bvh) {
+  size_t expected = g.spheres.size() + g.cones.size();
+  for (const gpu::Triangle& t : g.triangles) expected += !isDegenerate(t);
+  std::vector<int> seen(bvh.primRefs.size(), 0);
+  std::set<uint32_t> refs;
+  uint32_t maxDepth = 0;
+  // Walk from the root, checking containment and recording the leaf ranges.
+  std::vector<std::pair<uint32_t, uint32_t>> stack{{0u, 0u}};
+  size_t visited = 0;
+  while (!stack.empty()) {
+    auto [index, depth] = stack.back();
+    stack.pop_back();
+    ++visited;
+    maxDepth = std::max(maxDepth, depth);
+    const gpu::BvhNode& n = bvh.nodes[index];
+    if (n.primCount > 0) {
+      ASSERT_LE(n.leftOrFirst + n.primCount, bvh.primRefs.size());
+      EXPECT_LE(n.primCount, gpu::BVH_MAX_LEAF_SIZE);
+      for (uint32_t i = n.leftOrFirst; i < n.leftOrFirst + n.primCount; ++i) {
+        ++seen[i];
+        refs.insert(bvh.primRefs[i]);
+        EXPECT_TRUE(inside(primitiveBounds(g, bvh.primRefs[i]), n.boundsMin, n.boundsMax));
+      }
+      continue;
+    }
+    ASSERT_LT(n.leftOrFirst + 1, bvh.nodes.size());
+    for (uint32_t c : {n.leftOrFirst, n.leftOrFirst + 1}) {
+      const gpu::BvhNode& child = bvh.nodes[c];
+      EXPECT_TRUE(inside(Bounds3{child.boundsMin, child.boundsMax}, n.boundsMin, n.boundsMax));
+      stack.push_back({c, depth + 1});
+    }
+  }
+  EXPECT_EQ(visited, bvh.nodes.size()) << "every node reachable exactly once";
+  EXPECT_EQ(bvh.primRefs.size(), expected);
+  EXPECT_EQ(refs.size(), expected) << "each primitive exactly once";
+  for (int s : seen) EXPECT_EQ(s, 1);
+  EXPECT_LE(maxDepth, gpu::BVH_MAX_DEPTH);
+  EXPECT_EQ(maxDepth, bvh.stats.maxDepth);
+  EXPECT_LT(bvh.stats.maxDepth, gpu::BVH_STACK_SIZE);
+}
+
+Scene randomSoup(uint32_t triangles, uint32_t spheres, uint32_t seed) {
+  Scene s;
+  s.materials.push_back(makeDiffuseMaterial(glm::vec3(0.5f), true));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-10.0f, 10.0f), small(-0.5f, 0.5f);
+  Mesh m;
+  for (uint32_t i = 0; i < triangles; ++i) {
+    glm::vec3 c(u(rng), u(rng), u(rng));
+    for (int k = 0; k < 3; ++k) {
+      m.positions.push_back(c + glm::vec3(small(rng), small(rng), small(rng)));
+      m.indices.push_back(uint32_t(m.positions.size() - 1));
+    }
+  }
+  s.meshes.push_back(m);
+  s.instances.push_back({0, glm::mat4(1.0f)});
+  for (uint32_t i = 0; i < spheres; ++i) s.spheres.push_back({{u(rng), u(rng), u(rng)}, 0.3f, 0});
+  return s;
+}
+
+TEST(Bvh, DefaultSceneInvariants) {
+  GpuGeometry g = flattenGeometry(makeWhittedScene());
+  auto bvh = buildBinnedSahBvh(g);
+  ASSERT_TRUE(bvh.ok());
+  checkInvariants(g, bvh.value());
+}
+
+TEST(Bvh, RandomSoupInvariantsAndSahBeatsNaiveBound) {
+  GpuGeometry g = flattenGeometry(randomSoup(20000, 500, 5));
+  auto bvh = buildBinnedSahBvh(g);
+  ASSERT_TRUE(bvh.ok());
+  checkInvariants(g, bvh.value());
+  // A tree that split by index instead of by space would have every node spanning the whole
+  // cube: a cost near its node count, ~2N. A spatial tree over N scattered small primitives costs
+  // O(N^(1/3)) for the interior levels plus its leaves: ~120 here. N / 100 separates the two.
+  EXPECT_LT(bvh->stats.sahCost, 20500.0 / 100.0);
+  std::printf("[bvh] 20500 prims: %zu nodes, depth %u, SAH %.2f, leaves %u..%u\n", bvh->stats.nodeCount,
+              bvh->stats.maxDepth, bvh->stats.sahCost, bvh->stats.minLeafSize, bvh->stats.maxLeafSize);
+}
+
+TEST(Bvh, CoincidentCentroidsStillSplit) {
+  // 1000 identical spheres: binning cannot separate them, the builder must still terminate
+  // with leaves within the size limit.
+  Scene s;
+  s.materials.push_back(makeDiffuseMaterial(glm::vec3(0.5f), true));
+  for (int i = 0; i < 1000; ++i) s.spheres.push_back({{1, 2, 3}, 1.0f, 0});
+  GpuGeometry g = flattenGeometry(s);
+  auto bvh = buildBinnedSahBvh(g);
+  ASSERT_TRUE(bvh.ok());
+  checkInvariants(g, bvh.value());
+}
+
+TEST(Bvh, DegenerateTrianglesAreLeftOut) {
+  Scene s;
+  s.materials.push_back(makeDiffuseMaterial(glm::vec3(0.5f), true));
+  Mesh m;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {3, 0, 0}};
+  m.indices = {0, 1, 2,   // fine
+               0, 1, 3,   // collinear
+               4, 4, 4,   // repeated vertex
+               0, 1, 2};  // fine
+  s.meshes.push_back(m);
+  s.instances.push_back({0, glm::mat4(1.0f)});
+  GpuGeometry g = flattenGeometry(s);
+  ASSERT_EQ(g.triangles.size(), 4u);
+  auto bvh = buildBinnedSahBvh(g);
+  ASSERT_TRUE(bvh.ok());
+  EXPECT_EQ(bvh->primRefs.size(), 2u);
+  std::set<uint32_t> refs(bvh->primRefs.begin(), bvh->primRefs.end());
+  EXPECT_TRUE(refs.count(0) && refs.count(3));
+}
+
+TEST(Bvh, EmptySceneHasOneEmptyRoot) {
+  Scene s;
+  GpuGeometry g = flattenGeometry(s);
+  auto bvh = buildBinnedSahBvh(g);
+  ASSERT_TRUE(bvh.ok());
+  EXPECT_EQ(bvh->nodes.size(), 1u);
+  EXPECT_GT(bvh->nodes[0].boundsMin.x, bvh->nodes[0].boundsMax.x);
+}
+
+TEST(Bvh, TreeTooDeepForTheStackIsAnError) {
+  GpuGeometry g = flattenGeometry(randomSoup(5000, 0, 9));
+  BvhBuildOptions o;
+  o.maxDepth = 6;  // a 5000-primitive tree with leaves of <= 8 needs at least 10 levels
+  auto bvh = buildBinnedSahBvh(g, o);
+  ASSERT_FALSE(bvh.ok());
+  EXPECT_NE(bvh.error().message.find("more than 6 levels"), std::string::npos) << bvh.error().message;
+}
+
+TEST(Bvh, SharedScenesInvariants) {
+  for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
+                          "meshes/stanford-bunny/bun_zipper.obj"}) {
+    std::filesystem::path path = sharedScene(rel);
+    if (!haveSharedScene(path)) continue;
+    Result<Scene> s = loadScene(path);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    GpuGeometry g = flattenGeometry(s.value());
+    auto bvh = buildBinnedSahBvh(g);
+    ASSERT_TRUE(bvh.ok()) << bvh.error().message;
+    checkInvariants(g, bvh.value());
+    std::printf("[bvh] %-40s %zu prims: %zu nodes, depth %u, SAH %.2f, %.3f s\n", rel,
+                bvh->primRefs.size(), bvh->stats.nodeCount, bvh->stats.maxDepth, bvh->stats.sahCost,
+                bvh->stats.buildSeconds);
+  }
+}
+
+}  // namespace
+}  // namespace curtain::test

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The README's two commands:
+#   tools/quickstart.sh render   set up, build, render the built-in scene to whitted.png
+#   tools/quickstart.sh test     set up, build, run the whole test suite (what CI runs)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+mode=${1:-render}
+tools/setup.sh build
+# Mesa's WSI warns without a runtime folder; give it one when the environment has none.
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
+case "$mode" in
+  render)
+    build/curtain render -o whitted.png
+    echo "wrote $(pwd)/whitted.png"
+    ;;
+  test)
+    ctest --test-dir build --output-on-failure -j2 --timeout 900
+    ;;
+  *)
+    echo "usage: tools/quickstart.sh render|test" >&2
+    exit 2
+    ;;
+esac
