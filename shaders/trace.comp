@@ -47,7 +47,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
       radiance += ray.scale * frame.background;
       continue;
     }
-    vec3 scale = ray.scale * exp(-ray.sigma * hit.t);
+    vec3 scale = HAS_ABSORPTION ? ray.scale * exp(-ray.sigma * hit.t) : ray.scale;
     SurfaceHit s = surfaceAt(ray.origin, ray.dir, hit);
     Material m = materials[s.material];
     bool entering = dot(ray.dir, s.geometricNormal) < 0.0;
@@ -55,7 +55,9 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
     vec3 nf = entering ? s.geometricNormal : -s.geometricNormal;
     vec3 v = -ray.dir;
 
-    vec3 local = m.emission + frame.ambient * m.diffuse;
+    vec3 local = vec3(0.0);
+    if (HAS_EMISSION) local += m.emission;
+    if (HAS_AMBIENT) local += frame.ambient * m.diffuse;
     vec3 shadowOrigin = offsetRayOrigin(s.position, nf);
     for (uint i = 0u; i < frame.lightCount; ++i) {
       vec3 l, e;
@@ -69,35 +71,35 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
     }
     radiance += scale * local;
 
-    if (ray.depth >= frame.maxDepth) continue;
+    if (!(HAS_REFLECTION || HAS_REFRACTION) || ray.depth >= frame.maxDepth) continue;
     float cosI = max(0.0, dot(v, n));
-    bool thin = (m.flags & MATERIAL_THIN_WALLED) != 0u;
+    bool thin = HAS_THIN_WALLED && (m.flags & MATERIAL_THIN_WALLED) != 0u;
     float eta = (entering || thin) ? 1.0 / m.ior : m.ior;
     vec3 wR, wT;
     vec3 refracted = ray.dir;
-    bool canRefract = thin || refractDir(ray.dir, n, eta, refracted);
-    if ((m.flags & MATERIAL_FRESNEL_DIELECTRIC) != 0u) {
+    bool canRefract = HAS_REFRACTION && (thin || refractDir(ray.dir, n, eta, refracted));
+    if (HAS_FRESNEL && (m.flags & MATERIAL_FRESNEL_DIELECTRIC) != 0u) {
       float f = fresnelDielectric(cosI, eta);
       wR = m.reflection * f;
       wT = m.transmission * (1.0 - f);
-    } else if ((m.flags & MATERIAL_SCHLICK_CONDUCTOR) != 0u) {
+    } else if (HAS_SCHLICK && (m.flags & MATERIAL_SCHLICK_CONDUCTOR) != 0u) {
       wR = fresnelSchlick(m.reflection, cosI);
       wT = vec3(0.0);
     } else {
       wR = m.reflection;
       wT = m.transmission;
-      if (!canRefract) { wR += wT; wT = vec3(0.0); }
+      if (!canRefract && HAS_REFRACTION) { wR += wT; wT = vec3(0.0); }
     }
     if (!canRefract) wT = vec3(0.0);
     // A direction on the wrong side of the geometric surface (shading normals) is not traced.
     vec3 reflected = reflectDir(ray.dir, n);
-    if (dot(reflected, nf) <= 0.0) wR = vec3(0.0);
+    if (!HAS_REFLECTION || dot(reflected, nf) <= 0.0) wR = vec3(0.0);
     if (dot(refracted, nf) >= 0.0) wT = vec3(0.0);
 
     // Push the refracted ray first so the reflected one is expanded next (depth-first).
     vec3 weightT = ray.weight * wT;
     if (maxComponent(weightT) >= frame.minContribution && sp < RAY_STACK_CAPACITY) {
-      vec3 sigmaT = thin ? ray.sigma : (entering ? m.absorption : vec3(0.0));
+      vec3 sigmaT = (!HAS_ABSORPTION || thin) ? ray.sigma : (entering ? m.absorption : vec3(0.0));
       stack[sp++] = PendingRay(offsetRayOrigin(s.position, -nf), refracted, weightT,
                                scale * wT, sigmaT, ray.depth + 1u);
       countRays[COUNTER_REFRACTED]++;

@@ -91,8 +91,8 @@ int runInfo(const CliOptions& o) {
   std::string used, absent;
   for (const std::string& n : f.used()) used += " " + n;
   for (const std::string& n : f.absent()) absent += " " + n;
-  std::printf("features:%s\nabsent:%s\nlargest useful ray depth: %u\n", used.c_str(), absent.c_str(),
-              f.maxUsefulDepth);
+  std::printf("features:%s\nleft out:%s\nkernel variant: %s\nlargest useful ray depth: %u\n",
+              used.c_str(), absent.c_str(), f.variantName().c_str(), f.maxUsefulDepth);
   return 0;
 }
 
@@ -135,6 +135,9 @@ int runRender(const CliOptions& o) {
     j["width"] = ro.width;
     j["height"] = ro.height;
     j["max_depth"] = ro.maxDepth;
+    const FeatureSet& fs = renderer.value()->features();
+    j["variant"] = {{"name", fs.variantName()}, {"mask", fs.mask}, {"features", fs.used()},
+                    {"left_out", fs.absent()}, {"max_depth_used", renderer.value()->effectiveMaxDepth()}};
     j["bvh"] = {{"nodes", renderer.value()->bvh().stats.nodeCount},
                 {"depth", renderer.value()->bvh().stats.maxDepth},
                 {"sah_cost", renderer.value()->bvh().stats.sahCost}};

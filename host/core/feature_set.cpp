@@ -1,70 +1,118 @@
 #include "feature_set.h"
 
 #include <algorithm>
-#include <utility>
+#include <cstdio>
 
 namespace curtain {
 
 namespace {
-std::vector<std::pair<const char*, bool>> flags(const FeatureSet& f) {
-  return {{"triangles", f.triangles},        {"shading-normals", f.shadingNormals},
-          {"spheres", f.spheres},            {"cones", f.cones},
-          {"reflection", f.reflection},      {"refraction", f.refraction},
-          {"absorption", f.absorption},      {"fresnel", f.fresnel},
-          {"thin-walled", f.thinWalled},     {"emission", f.emission},
-          {"normalized-brdf", f.normalizedBrdf}, {"classic-brdf", f.classicBrdf},
-          {"point-lights", f.pointLights},   {"spot-lights", f.spotLights},
-          {"directional-lights", f.directionalLights}, {"area-lights", f.areaLights},
-          {"depth-of-field", f.depthOfField}, {"motion-blur", f.motionBlur}};
-}
+float maxOf(glm::vec3 v) { return std::max({v.r, v.g, v.b}); }
 }  // namespace
+
+const char* featureName(uint32_t f) {
+  switch (f) {
+    case gpu::FEATURE_TRIANGLES: return "triangles";
+    case gpu::FEATURE_SHADING_NORMALS: return "shading-normals";
+    case gpu::FEATURE_SPHERES: return "spheres";
+    case gpu::FEATURE_CONES: return "cones";
+    case gpu::FEATURE_REFLECTION: return "reflection";
+    case gpu::FEATURE_REFRACTION: return "refraction";
+    case gpu::FEATURE_ABSORPTION: return "absorption";
+    case gpu::FEATURE_FRESNEL: return "fresnel";
+    case gpu::FEATURE_SCHLICK: return "schlick";
+    case gpu::FEATURE_THIN_WALLED: return "thin-walled";
+    case gpu::FEATURE_EMISSION: return "emission";
+    case gpu::FEATURE_NORMALIZED_BRDF: return "normalized-brdf";
+    case gpu::FEATURE_CLASSIC_BRDF: return "classic-brdf";
+    case gpu::FEATURE_POINT_LIGHTS: return "point-lights";
+    case gpu::FEATURE_SPOT_LIGHTS: return "spot-lights";
+    case gpu::FEATURE_DIRECTIONAL_LIGHTS: return "directional-lights";
+    case gpu::FEATURE_AREA_LIGHTS: return "area-lights";
+    case gpu::FEATURE_GLOSSY: return "glossy";
+    case gpu::FEATURE_DEPTH_OF_FIELD: return "depth-of-field";
+    case gpu::FEATURE_MOTION_BLUR: return "motion-blur";
+    case gpu::FEATURE_AMBIENT: return "ambient";
+    case gpu::FEATURE_HEIGHTFIELDS: return "heightfields";
+    case gpu::FEATURE_CAMERA_FISHEYE: return "fisheye-camera";
+    case gpu::FEATURE_CAMERA_PANORAMA: return "panorama-camera";
+    case gpu::FEATURE_CAMERA_DOME: return "dome-camera";
+    default: return "unknown";
+  }
+}
 
 std::vector<std::string> FeatureSet::used() const {
   std::vector<std::string> out;
-  for (auto& [name, on] : flags(*this)) if (on) out.push_back(name);
+  for (uint32_t i = 0; i < gpu::FEATURE_COUNT; ++i) if (has(1u << i)) out.push_back(featureName(1u << i));
   return out;
 }
 
 std::vector<std::string> FeatureSet::absent() const {
   std::vector<std::string> out;
-  for (auto& [name, on] : flags(*this)) if (!on) out.push_back(name);
+  for (uint32_t i = 0; i < gpu::FEATURE_COUNT; ++i) if (!has(1u << i)) out.push_back(featureName(1u << i));
   return out;
+}
+
+std::string FeatureSet::variantName() const {
+  if (mask == gpu::FEATURE_ALL) return "full (all features)";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "specialised 0x%07x", mask);
+  return buf;
 }
 
 FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   FeatureSet f;
+  uint32_t& m = f.mask;
   for (const MeshInstance& inst : scene.instances) {
-    const Mesh& m = scene.meshes[inst.mesh];
-    if (!m.indices.empty()) f.triangles = true;
-    if (!m.normals.empty()) f.shadingNormals = true;
+    const Mesh& mesh = scene.meshes[inst.mesh];
+    if (!mesh.indices.empty()) m |= gpu::FEATURE_TRIANGLES;
+    if (!mesh.indices.empty() && !mesh.normals.empty()) m |= gpu::FEATURE_SHADING_NORMALS;
   }
-  f.spheres = !scene.spheres.empty();
-  f.cones = !scene.cones.empty();
-  for (const Material& m : scene.materials) {
-    const float r = std::max({m.reflection.r, m.reflection.g, m.reflection.b});
-    const float t = std::max({m.transmission.r, m.transmission.g, m.transmission.b});
-    const bool schlick = (m.flags & gpu::MATERIAL_SCHLICK_CONDUCTOR) != 0;
+  if (!scene.spheres.empty()) m |= gpu::FEATURE_SPHERES;
+  if (!scene.cones.empty()) m |= gpu::FEATURE_CONES;
+  for (const Material& mat : scene.materials) {
+    const bool transmits = maxOf(mat.transmission) > 0.0f;
+    const bool dielectric = (mat.flags & gpu::MATERIAL_FRESNEL_DIELECTRIC) != 0;
+    const bool schlick = (mat.flags & gpu::MATERIAL_SCHLICK_CONDUCTOR) != 0;
     // Schlick's term reflects at grazing angles even with F0 = 0.
-    f.reflection |= r > 0.0f || schlick || (t > 0.0f && (m.flags & gpu::MATERIAL_FRESNEL_DIELECTRIC));
-    f.refraction |= t > 0.0f;
-    f.absorption |= t > 0.0f && std::max({m.absorption.r, m.absorption.g, m.absorption.b}) > 0.0f;
-    f.fresnel |= (m.flags & (gpu::MATERIAL_FRESNEL_DIELECTRIC | gpu::MATERIAL_SCHLICK_CONDUCTOR)) != 0;
-    f.thinWalled |= t > 0.0f && (m.flags & gpu::MATERIAL_THIN_WALLED);
-    f.emission |= std::max({m.emission.r, m.emission.g, m.emission.b}) > 0.0f;
-    f.normalizedBrdf |= (m.flags & gpu::MATERIAL_NORMALIZED) != 0;
-    f.classicBrdf |= (m.flags & gpu::MATERIAL_NORMALIZED) == 0;
+    if (maxOf(mat.reflection) > 0.0f || schlick) m |= gpu::FEATURE_REFLECTION;
+    if (transmits) m |= gpu::FEATURE_REFRACTION;
+    // Without refraction the classic weights still send light that cannot leave (TIR) back as
+    // reflection, so a transmitting material can reflect even with kr = 0.
+    if (transmits) m |= gpu::FEATURE_REFLECTION;
+    if (transmits && maxOf(mat.absorption) > 0.0f) m |= gpu::FEATURE_ABSORPTION;
+    if (dielectric) m |= gpu::FEATURE_FRESNEL;
+    if (schlick) m |= gpu::FEATURE_SCHLICK;
+    if (transmits && (mat.flags & gpu::MATERIAL_THIN_WALLED)) m |= gpu::FEATURE_THIN_WALLED;
+    if (maxOf(mat.emission) > 0.0f) m |= gpu::FEATURE_EMISSION;
+    m |= (mat.flags & gpu::MATERIAL_NORMALIZED) ? gpu::FEATURE_NORMALIZED_BRDF : gpu::FEATURE_CLASSIC_BRDF;
+    if (mat.roughness > 0.0f && maxOf(mat.reflection) > 0.0f) m |= gpu::FEATURE_GLOSSY;
   }
   for (const Light& l : scene.lights) {
-    f.pointLights |= l.type == gpu::LIGHT_POINT;
-    f.spotLights |= l.type == gpu::LIGHT_SPOT;
-    f.directionalLights |= l.type == gpu::LIGHT_DIRECTIONAL;
-    f.areaLights |= l.type == gpu::LIGHT_RECTANGLE || l.type == gpu::LIGHT_DISK ||
-                    l.type == gpu::LIGHT_SPHERE;
+    if (l.type == gpu::LIGHT_POINT) m |= gpu::FEATURE_POINT_LIGHTS;
+    if (l.type == gpu::LIGHT_SPOT) m |= gpu::FEATURE_SPOT_LIGHTS;
+    if (l.type == gpu::LIGHT_DIRECTIONAL) m |= gpu::FEATURE_DIRECTIONAL_LIGHTS;
+    if (l.type == gpu::LIGHT_RECTANGLE || l.type == gpu::LIGHT_DISK || l.type == gpu::LIGHT_SPHERE) {
+      m |= gpu::FEATURE_AREA_LIGHTS;
+    }
   }
-  f.depthOfField = scene.camera.lensRadius > 0.0f;
-  f.motionBlur = scene.camera.shutterClose > scene.camera.shutterOpen;
-  f.projection = scene.camera.projection;
-  f.maxUsefulDepth = (f.reflection || f.refraction) ? std::max(1u, requestedMaxDepth) : 1u;
+  if (maxOf(scene.ambient) > 0.0f) m |= gpu::FEATURE_AMBIENT;
+  if (scene.camera.lensRadius > 0.0f) m |= gpu::FEATURE_DEPTH_OF_FIELD;
+  if (scene.camera.shutterClose > scene.camera.shutterOpen) m |= gpu::FEATURE_MOTION_BLUR;
+  if (scene.camera.projection == gpu::CAMERA_THIN_LENS && scene.camera.lensRadius > 0.0f) {
+    m |= gpu::FEATURE_DEPTH_OF_FIELD;
+  }
+  if (scene.camera.projection == gpu::CAMERA_FISHEYE) m |= gpu::FEATURE_CAMERA_FISHEYE;
+  if (scene.camera.projection == gpu::CAMERA_EQUIRECTANGULAR) m |= gpu::FEATURE_CAMERA_PANORAMA;
+  if (scene.camera.projection == gpu::CAMERA_DOME) m |= gpu::FEATURE_CAMERA_DOME;
+  const bool secondary = f.has(gpu::FEATURE_REFLECTION) || f.has(gpu::FEATURE_REFRACTION);
+  f.maxUsefulDepth = secondary ? std::max(1u, requestedMaxDepth) : 1u;
+  return f;
+}
+
+FeatureSet uberFeatureSet(uint32_t requestedMaxDepth) {
+  FeatureSet f;
+  f.mask = gpu::FEATURE_ALL;
+  f.maxUsefulDepth = std::max(1u, requestedMaxDepth);
   return f;
 }
 

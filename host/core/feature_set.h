@@ -1,41 +1,34 @@
-// What a scene uses (design.md §1): computed from the Scene alone. It decides which kernel
-// variant, buffers and sample tables a render needs; `curtain info` prints it.
+// What a scene uses (design.md §1): computed from the Scene alone. It selects the trace kernel's
+// variant (a bit mask of shaders/shared/features.h, passed as a specialisation constant), which
+// sample tables are made and the ray depth that can matter. `curtain info` and --stats print it.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "../../shaders/shared/features.h"
 #include "scene.h"
 
 namespace curtain {
 
 struct FeatureSet {
-  bool triangles = false;
-  bool shadingNormals = false;
-  bool spheres = false;
-  bool cones = false;
-  bool reflection = false;    // some material has a non-zero reflection weight
-  bool refraction = false;    // some material transmits
-  bool absorption = false;    // some transmitting material absorbs (Beer-Lambert)
-  bool fresnel = false;       // dielectric Fresnel or Schlick weights
-  bool thinWalled = false;
-  bool emission = false;
-  bool normalizedBrdf = false;
-  bool classicBrdf = false;
-  bool pointLights = false;
-  bool spotLights = false;
-  bool directionalLights = false;
-  bool areaLights = false;
-  bool depthOfField = false;
-  bool motionBlur = false;
-  uint32_t projection = gpu::CAMERA_PINHOLE;
+  uint32_t mask = 0;  // FEATURE_* bits
   // The deepest ray tree that can change the image: 1 when nothing reflects or refracts.
   uint32_t maxUsefulDepth = 1;
 
+  bool has(uint32_t feature) const { return (mask & feature) != 0; }
   std::vector<std::string> used() const;    // names of the features present
   std::vector<std::string> absent() const;  // names of those left out
+  // "specialised 0x1234 (triangles spheres ...)" or "full (all features)".
+  std::string variantName() const;
 };
 
+// The name of one FEATURE_* bit ("spheres", "depth-of-field", ...).
+const char* featureName(uint32_t feature);
+
 FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth);
+
+// The full variant: every code path compiled in (for comparison and the benchmark).
+FeatureSet uberFeatureSet(uint32_t requestedMaxDepth);
 
 }  // namespace curtain

@@ -6,6 +6,7 @@ namespace {
 
 template <typename T>
 Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what) {
+  if (data.empty()) return vk::Buffer{};  // left out: see gpu_scene.h
   Result<vk::Buffer> b = vk::Buffer::create(ctx, data.size() * sizeof(T),
                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                             vk::MemoryKind::DeviceLocal, what);
@@ -46,6 +47,10 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(materials, scene.materials, "materials")
   CURTAIN_UPLOAD(lights, scene.lights, "lights")
 #undef CURTAIN_UPLOAD
+  Result<vk::Buffer> placeholder = vk::Buffer::create(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                      vk::MemoryKind::DeviceLocal, "placeholder");
+  if (!placeholder.ok()) return placeholder.error();
+  s.placeholder = std::move(placeholder.value());
   s.bufferSizes = sceneBufferSizes(scene, g, bvh);
   return s;
 }

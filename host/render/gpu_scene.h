@@ -1,6 +1,7 @@
 // The Scene on the GPU: BVH nodes, primitive references, primitive buffers, materials, lights.
-// Buffers for primitive kinds the scene lacks hold 16 placeholder bytes (Vulkan needs a buffer
-// bound to every declared binding); issue 5's specialised kernels drop them altogether.
+// A buffer whose array is empty (a primitive kind or shading normals the scene lacks) is not
+// created: the kernel's variant compiles its code out, and the renderer binds one shared 16-byte
+// placeholder in its place (Vulkan wants a buffer behind every binding of the layout).
 #pragma once
 
 #include <string>
@@ -19,6 +20,8 @@ struct GpuBufferInfo {
 
 struct GpuScene {
   vk::Buffer nodes, primRefs, triangles, triangleNormals, spheres, cones, materials, lights;
+  vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
+  const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`
 };
 

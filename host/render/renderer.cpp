@@ -1,5 +1,6 @@
 #include "renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -51,6 +52,10 @@ Status Renderer::init() {
   Result<GpuScene> uploaded = uploadScene(ctx_, scene_, geometry, bvh_);
   if (!uploaded.ok()) return uploaded.error();
   gpu_ = std::move(uploaded.value());
+  features_ = options_.fullVariant ? uberFeatureSet(options_.maxDepth)
+                                   : analyzeScene(scene_, options_.maxDepth);
+  // A scene that nothing reflects or refracts needs camera rays only, whatever was asked.
+  const uint32_t maxDepth = std::min(options_.maxDepth, features_.maxUsefulDepth);
 
   const size_t pixels = size_t(options_.width) * options_.height;
   auto make = [&](vk::Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage, vk::MemoryKind kind,
@@ -83,22 +88,23 @@ Status Renderer::init() {
       {gpu::BINDING_TRIANGLE_NORMALS, S}, {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
       {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLES_PIXEL, S},
       {gpu::BINDING_ACCUM, S}, {gpu::BINDING_ACCUM_ODD, S}, {gpu::BINDING_COUNTERS, S}};
-  // Specialisation constant 0: the pending-ray stack capacity (maxDepth + 1).
+  // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
+  // mask that selects the variant.
   trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"), traceBindings,
-                                        std::vector<uint32_t>{options_.maxDepth + 1});
+                                        std::vector<uint32_t>{maxDepth + 1, features_.mask});
   resolve_ = std::make_unique<vk::Kernel>(
       ctx_, "resolve", curtain_shaders_find("resolve"),
       std::vector<B>{{gpu::BINDING_ACCUM, S}, {gpu::BINDING_OUTPUT, S}}, std::vector<uint32_t>{},
       uint32_t(sizeof(uint32_t)));
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
-  trace_->bind(gpu::BINDING_NODES, gpu_.nodes);
-  trace_->bind(gpu::BINDING_PRIM_REFS, gpu_.primRefs);
-  trace_->bind(gpu::BINDING_TRIANGLES, gpu_.triangles);
-  trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.triangleNormals);
-  trace_->bind(gpu::BINDING_SPHERES, gpu_.spheres);
-  trace_->bind(gpu::BINDING_CONES, gpu_.cones);
-  trace_->bind(gpu::BINDING_MATERIALS, gpu_.materials);
-  trace_->bind(gpu::BINDING_LIGHTS, gpu_.lights);
+  trace_->bind(gpu::BINDING_NODES, gpu_.bound(gpu_.nodes));
+  trace_->bind(gpu::BINDING_PRIM_REFS, gpu_.bound(gpu_.primRefs));
+  trace_->bind(gpu::BINDING_TRIANGLES, gpu_.bound(gpu_.triangles));
+  trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.bound(gpu_.triangleNormals));
+  trace_->bind(gpu::BINDING_SPHERES, gpu_.bound(gpu_.spheres));
+  trace_->bind(gpu::BINDING_CONES, gpu_.bound(gpu_.cones));
+  trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
+  trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
   trace_->bind(gpu::BINDING_SAMPLES_PIXEL, pixelTable_);
   trace_->bind(gpu::BINDING_ACCUM, accum_);
   trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
@@ -116,7 +122,7 @@ Status Renderer::init() {
   frame_.imageSize = glm::uvec2(options_.width, options_.height);
   frame_.background = scene_.background;
   frame_.ambient = scene_.ambient;
-  frame_.maxDepth = options_.maxDepth;
+  frame_.maxDepth = maxDepth;
   frame_.minContribution = options_.minContribution;
   frame_.lightCount = uint32_t(scene_.lights.size());
   frame_.seed = options_.seed;

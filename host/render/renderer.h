@@ -8,6 +8,7 @@
 
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh.h"
+#include "core/feature_set.h"
 #include "core/image_io.h"
 #include "core/scene.h"
 #include "gpu_scene.h"
@@ -21,6 +22,8 @@ struct RenderOptions {
   uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;
   float minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;
   uint32_t seed = 1;
+  // The trace kernel variant: specialised to the scene's FeatureSet (default), or the full one.
+  bool fullVariant = false;
 };
 
 struct RayCounts {
@@ -58,6 +61,8 @@ class Renderer {
   ErrorEstimate estimateError();
 
   const Bvh& bvh() const { return bvh_; }
+  const FeatureSet& features() const { return features_; }
+  uint32_t effectiveMaxDepth() const { return frame_.maxDepth; }
   const GpuScene& gpuScene() const { return gpu_; }
   const RenderOptions& options() const { return options_; }
   vk::Context& context() { return ctx_; }
@@ -66,12 +71,12 @@ class Renderer {
   Renderer(vk::Context& ctx, const Scene& scene, const RenderOptions& options)
       : ctx_(ctx), scene_(scene), options_(options) {}
   Status init();
-  void bindAll(vk::Kernel& kernel, bool trace);
 
   vk::Context& ctx_;
   Scene scene_;
   RenderOptions options_;
   Bvh bvh_;
+  FeatureSet features_;
   GpuScene gpu_;
   gpu::FrameParams frame_{};
   vk::Buffer frameBuffer_, pixelTable_, accum_, accumOdd_, counters_, output_;

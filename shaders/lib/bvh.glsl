@@ -4,32 +4,8 @@
 #define CURTAIN_LIB_BVH_GLSL
 #include "lib/scene_buffers.glsl"
 #include "lib/intersect.glsl"
+#include "lib/primitives.glsl"
 
-struct Hit {
-  float t;
-  uint primRef;  // INVALID_INDEX on a miss
-  float b1;      // barycentrics of v1 and v2 (triangles)
-  float b2;
-};
-
-// Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
-bool intersectPrimitive(vec3 org, vec3 dir, uint ref, float tMax, inout Hit hit) {
-  uint kind = ref >> PRIM_KIND_SHIFT;
-  uint index = ref & PRIM_INDEX_MASK;
-  float t, b1 = 0.0, b2 = 0.0;
-  bool found = false;
-  if (kind == PRIM_TRIANGLE) {
-    Triangle tri = triangles[index];
-    found = intersectTriangle(org, dir, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
-  } else if (kind == PRIM_SPHERE) {
-    Sphere s = spheres[index];
-    found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
-  } else if (kind == PRIM_CONE) {
-    found = intersectCone(org, dir, cones[index], tMax, t);
-  }
-  if (found) hit = Hit(t, ref, b1, b2);
-  return found;
-}
 
 Hit closestHit(vec3 org, vec3 dir, float tMax) {
   Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);

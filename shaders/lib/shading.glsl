@@ -4,6 +4,7 @@
 #define CURTAIN_LIB_SHADING_GLSL
 #include "lib/bvh.glsl"
 #include "lib/offset.glsl"
+#include "lib/features.glsl"
 
 struct SurfaceHit {
   vec3 position;
@@ -15,29 +16,29 @@ struct SurfaceHit {
 // Recomputes the hit point from the primitive rather than from org + t * dir: its error is then
 // relative to the point's own magnitude, which the origin offset is scaled for.
 SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
-  SurfaceHit s;
+  SurfaceHit s = SurfaceHit(vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0), 0u);
   uint kind = hit.primRef >> PRIM_KIND_SHIFT;
   uint index = hit.primRef & PRIM_INDEX_MASK;
-  if (kind == PRIM_TRIANGLE) {
+  if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
     Triangle tri = triangles[index];
     float b0 = 1.0 - hit.b1 - hit.b2;
     s.position = b0 * tri.v0 + hit.b1 * tri.v1 + hit.b2 * tri.v2;
     s.geometricNormal = normalize(cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
     s.shadingNormal = s.geometricNormal;
-    if ((tri.flags & TRIANGLE_HAS_NORMALS) != 0u) {
+    if (HAS_SHADING_NORMALS && (tri.flags & TRIANGLE_HAS_NORMALS) != 0u) {
       TriangleNormals n = triangleNormals[index];
       vec3 ns = b0 * n.n0 + hit.b1 * n.n1 + hit.b2 * n.n2;
       if (dot(ns, ns) > 0.0) s.shadingNormal = normalize(ns);
     }
     s.material = tri.material;
-  } else if (kind == PRIM_SPHERE) {
+  } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
     Sphere sp = spheres[index];
     vec3 n = normalize(org + hit.t * dir - sp.center);
     s.position = sp.center + sp.radius * n;
     s.geometricNormal = n;
     s.shadingNormal = n;
     s.material = sp.material;
-  } else {
+  } else if (HAS_CONES) {
     Cone c = cones[index];
     s.position = org + hit.t * dir;
     s.geometricNormal = coneNormal(c, s.position);
@@ -49,7 +50,7 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
 
 // Direction to the light, the irradiance-like factor E and the shadow-ray length for one light.
 bool lightSample(Light light, vec3 p, out vec3 toLight, out vec3 e, out float dist) {
-  if (light.type == LIGHT_DIRECTIONAL) {
+  if (HAS_DIRECTIONAL_LIGHTS && light.type == LIGHT_DIRECTIONAL) {
     toLight = -light.direction;
     e = light.intensity;
     dist = INFINITY;
@@ -61,7 +62,7 @@ bool lightSample(Light light, vec3 p, out vec3 toLight, out vec3 e, out float di
   dist = sqrt(d2);
   toLight = d / dist;
   e = (light.flags & LIGHT_INVERSE_SQUARE) != 0u ? light.intensity / d2 : light.intensity;
-  if (light.type == LIGHT_SPOT) {
+  if (HAS_SPOT_LIGHTS && light.type == LIGHT_SPOT) {
     float cosTheta = dot(-toLight, light.direction);
     float s = clamp((cosTheta - light.spotCosOuter) /
                         max(light.spotCosInner - light.spotCosOuter, 1e-6), 0.0, 1.0);
@@ -75,7 +76,9 @@ vec3 phong(Material m, vec3 n, vec3 v, vec3 l) {
   float nl = dot(n, l);
   vec3 r = 2.0 * nl * n - l;
   float s = pow(max(0.0, dot(r, v)), m.phongExponent);
-  if ((m.flags & MATERIAL_NORMALIZED) != 0u) {
+  // With only one of the two conventions present, the test is compiled out.
+  bool normalized = HAS_NORMALIZED_BRDF && (!HAS_CLASSIC_BRDF || (m.flags & MATERIAL_NORMALIZED) != 0u);
+  if (normalized) {
     return m.diffuse * (nl / PI) + m.specular * ((m.phongExponent + 2.0) / (2.0 * PI) * s * nl);
   }
   return m.diffuse * nl + m.specular * s;

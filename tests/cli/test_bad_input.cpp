@@ -158,7 +158,7 @@ TEST(CliInfo, DefaultSceneReport) {
   RunResult r = runCurtain("info");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* key : {"288 triangles", "2 spheres", "bvh:", "SAH cost", "gpu buffers:", "features:",
-                          "absent:", "refraction"}) {
+                          "left out:", "kernel variant: specialised", "refraction"}) {
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " in:\n" << r.output;
   }
 }

@@ -31,12 +31,12 @@ std::vector<gpu::TestHit> GpuRayTracer::run(const std::vector<gpu::TestRay>& ray
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryKind::DeviceLocal, "hits");
   EXPECT_TRUE(rayBuf.ok() && hitBuf.ok());
   rayBuf->uploadVector(rays);
-  kernel.bind(gpu::BINDING_NODES, gpu_.nodes);
-  kernel.bind(gpu::BINDING_PRIM_REFS, gpu_.primRefs);
-  kernel.bind(gpu::BINDING_TRIANGLES, gpu_.triangles);
-  kernel.bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.triangleNormals);
-  kernel.bind(gpu::BINDING_SPHERES, gpu_.spheres);
-  kernel.bind(gpu::BINDING_CONES, gpu_.cones);
+  kernel.bind(gpu::BINDING_NODES, gpu_.bound(gpu_.nodes));
+  kernel.bind(gpu::BINDING_PRIM_REFS, gpu_.bound(gpu_.primRefs));
+  kernel.bind(gpu::BINDING_TRIANGLES, gpu_.bound(gpu_.triangles));
+  kernel.bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.bound(gpu_.triangleNormals));
+  kernel.bind(gpu::BINDING_SPHERES, gpu_.bound(gpu_.spheres));
+  kernel.bind(gpu::BINDING_CONES, gpu_.bound(gpu_.cones));
   kernel.bind(gpu::BINDING_TEST_RAYS, rayBuf.value());
   kernel.bind(gpu::BINDING_TEST_HITS, hitBuf.value());
   uint32_t params[2] = {uint32_t(rays.size()), mode};

@@ -1,0 +1,35 @@
+// Dispatch from a primitive reference to its intersection routine; absent kinds are compiled out
+// (lib/features.glsl).
+#ifndef CURTAIN_LIB_PRIMITIVES_GLSL
+#define CURTAIN_LIB_PRIMITIVES_GLSL
+#include "lib/scene_buffers.glsl"
+#include "lib/intersect.glsl"
+#include "lib/features.glsl"
+
+struct Hit {
+  float t;
+  uint primRef;  // INVALID_INDEX on a miss
+  float b1;      // barycentrics of v1 and v2 (triangles)
+  float b2;
+};
+
+// Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
+bool intersectPrimitive(vec3 org, vec3 dir, uint ref, float tMax, inout Hit hit) {
+  uint kind = ref >> PRIM_KIND_SHIFT;
+  uint index = ref & PRIM_INDEX_MASK;
+  float t, b1 = 0.0, b2 = 0.0;
+  bool found = false;
+  if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
+    Triangle tri = triangles[index];
+    found = intersectTriangle(org, dir, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
+  } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
+    Sphere s = spheres[index];
+    found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
+  } else if (HAS_CONES && kind == PRIM_CONE) {
+    found = intersectCone(org, dir, cones[index], tMax, t);
+  }
+  if (found) hit = Hit(t, ref, b1, b2);
+  return found;
+}
+
+#endif
