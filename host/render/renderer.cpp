@@ -54,6 +54,7 @@ Status Renderer::init() {
   gpu_ = std::move(uploaded.value());
   features_ = options_.fullVariant ? uberFeatureSet(options_.maxDepth)
                                    : analyzeScene(scene_, options_.maxDepth);
+  if (options_.forcedFeatureMask != 0) features_.mask = options_.forcedFeatureMask;
   // A scene that nothing reflects or refracts needs camera rays only, whatever was asked.
   const uint32_t maxDepth = std::min(options_.maxDepth, features_.maxUsefulDepth);
 
@@ -95,7 +96,7 @@ Status Renderer::init() {
   resolve_ = std::make_unique<vk::Kernel>(
       ctx_, "resolve", curtain_shaders_find("resolve"),
       std::vector<B>{{gpu::BINDING_ACCUM, S}, {gpu::BINDING_OUTPUT, S}}, std::vector<uint32_t>{},
-      uint32_t(sizeof(uint32_t)));
+      uint32_t(2 * sizeof(uint32_t)));  // pixel count, swap red and blue
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
   trace_->bind(gpu::BINDING_NODES, gpu_.bound(gpu_.nodes));
   trace_->bind(gpu::BINDING_PRIM_REFS, gpu_.bound(gpu_.primRefs));
@@ -193,13 +194,46 @@ LinearImage Renderer::linearImage() {
   return img;
 }
 
+void Renderer::recordResolve(VkCommandBuffer cmd, bool swapRedBlue) {
+  const uint32_t pixels = options_.width * options_.height;
+  const uint32_t params[2] = {pixels, swapRedBlue ? 1u : 0u};
+  resolve_->dispatch(cmd, (pixels + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE, 1, 1,
+                     params);
+  vk::computeBarrier(cmd);
+}
+
+Status Renderer::resize(uint32_t width, uint32_t height) {
+  CURTAIN_TRY(checkImageSize(width, height));
+  if (width == options_.width && height == options_.height) return {};
+  const size_t pixels = size_t(width) * height;
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  vkDeviceWaitIdle(ctx_.device());  // the old buffers may still be in a submitted frame
+  Result<vk::Buffer> accum = vk::Buffer::create(ctx_, pixels * sizeof(glm::vec4), storage,
+                                                vk::MemoryKind::DeviceLocal, "accumulation buffer");
+  if (!accum.ok()) return accum.error();
+  Result<vk::Buffer> odd = vk::Buffer::create(ctx_, pixels * sizeof(glm::vec4), storage,
+                                              vk::MemoryKind::DeviceLocal, "odd-sample accumulation buffer");
+  if (!odd.ok()) return odd.error();
+  Result<vk::Buffer> out = vk::Buffer::create(ctx_, pixels * sizeof(uint32_t), storage,
+                                              vk::MemoryKind::HostVisible, "display image");
+  if (!out.ok()) return out.error();
+  accum_ = std::move(accum.value());
+  accumOdd_ = std::move(odd.value());
+  output_ = std::move(out.value());
+  trace_->bind(gpu::BINDING_ACCUM, accum_);
+  trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
+  resolve_->bind(gpu::BINDING_ACCUM, accum_);
+  resolve_->bind(gpu::BINDING_OUTPUT, output_);
+  options_.width = width;
+  options_.height = height;
+  frame_.imageSize = glm::uvec2(width, height);
+  setCamera(scene_.camera);  // the aspect ratio changed; also restarts accumulation
+  return {};
+}
+
 std::vector<uint8_t> Renderer::srgbImage() {
   const uint32_t pixels = options_.width * options_.height;
-  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-    resolve_->dispatch(cmd, (pixels + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE, 1, 1,
-                       &pixels);
-    vk::computeBarrier(cmd);
-  });
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) { recordResolve(cmd, false); });
   std::vector<uint8_t> out(size_t(pixels) * 4);
   output_.download(out.data(), out.size());
   return out;

@@ -24,6 +24,8 @@ struct RenderOptions {
   uint32_t seed = 1;
   // The trace kernel variant: specialised to the scene's FeatureSet (default), or the full one.
   bool fullVariant = false;
+  // Tests only: force this exact feature mask (0: none forced).
+  uint32_t forcedFeatureMask = 0;
 };
 
 struct RayCounts {
@@ -58,6 +60,13 @@ class Renderer {
 
   LinearImage linearImage();         // accumulated mean radiance
   std::vector<uint8_t> srgbImage();  // resolve kernel: 8-bit sRGB RGBA
+  // Records the resolve kernel into `cmd`, writing displayBuffer() (one packed uint per pixel,
+  // bytes R G B A, or B G R A with swapRedBlue for BGRA swapchains), then a barrier that makes it
+  // visible to transfers. The window copies that buffer into its swapchain image.
+  void recordResolve(VkCommandBuffer cmd, bool swapRedBlue);
+  const vk::Buffer& displayBuffer() const { return output_; }
+  // New image size (window resize): re-creates the per-pixel buffers and restarts accumulation.
+  Status resize(uint32_t width, uint32_t height);
   ErrorEstimate estimateError();
 
   const Bvh& bvh() const { return bvh_; }

@@ -244,6 +244,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->commandPool_));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   VK_CHECK(vkCreateFence(ctx->device_, &fci, nullptr, &ctx->fence_));
+  VkPipelineCacheCreateInfo pcci{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  VK_CHECK(vkCreatePipelineCache(ctx->device_, &pcci, nullptr, &ctx->pipelineCache_));
   return ctx;
 }
 
@@ -251,6 +253,7 @@ Context::~Context() {
   if (device_) {
     vkDeviceWaitIdle(device_);
     vkDestroyFence(device_, fence_, nullptr);
+    vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
     vkDestroyCommandPool(device_, commandPool_, nullptr);
     vkDestroyDevice(device_, nullptr);
   }

@@ -62,6 +62,10 @@ class Context {
   // Records commands with `record`, submits them to the queue and waits.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
+  // Compiled pipelines are cached by the driver under their SPIR-V and specialisation constants,
+  // so a kernel variant (one FeatureSet) is compiled once per process.
+  VkPipelineCache pipelineCache() const { return pipelineCache_; }
+
   uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
                           VkMemoryPropertyFlags preferred) const;
 
@@ -81,6 +85,7 @@ class Context {
   uint32_t queueFamily_ = 0;
   VkCommandPool commandPool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
+  VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   double timestampPeriodNs_ = 0.0;

@@ -48,7 +48,7 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
   cpci.stage.pName = "main";
   cpci.stage.pSpecializationInfo = entries.empty() ? nullptr : &si;
   cpci.layout = layout_;
-  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline_));
+  VK_CHECK(vkCreateComputePipelines(dev, ctx.pipelineCache(), 1, &cpci, nullptr, &pipeline_));
 
   std::vector<VkDescriptorPoolSize> sizes;
   if (storageCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storageCount});

@@ -1,0 +1,119 @@
+#include "ray_batch_tracer.h"
+
+#include <chrono>
+
+#include "../../shaders/shared/bindings.h"
+#include "embedded_shaders.h"
+#include "vk/check.h"
+
+namespace curtain {
+
+Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx, const Scene& scene,
+                                                               const BvhBuildOptions& options) {
+  std::unique_ptr<RayBatchTracer> t(new RayBatchTracer(ctx));
+  t->geometry_ = flattenGeometry(scene);
+  Result<Bvh> bvh = buildBinnedSahBvh(t->geometry_, options);
+  if (!bvh.ok()) return makeError(scene.source, bvh.error().message);
+  t->bvh_ = std::move(bvh.value());
+  Result<GpuScene> s = uploadScene(ctx, scene, t->geometry_, t->bvh_);
+  if (!s.ok()) return s.error();
+  t->gpu_ = std::move(s.value());
+
+  const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  t->kernel_ = std::make_unique<vk::Kernel>(
+      ctx, "trace_rays", curtain_shaders_find("trace_rays"),
+      std::vector<vk::KernelBinding>{{gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S},
+                                     {gpu::BINDING_TRIANGLES, S}, {gpu::BINDING_TRIANGLE_NORMALS, S},
+                                     {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
+                                     {gpu::BINDING_TEST_RAYS, S}, {gpu::BINDING_TEST_HITS, S}},
+      std::vector<uint32_t>{}, uint32_t(2 * sizeof(uint32_t)));
+  const GpuScene& g = t->gpu_;
+  t->kernel_->bind(gpu::BINDING_NODES, g.bound(g.nodes));
+  t->kernel_->bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
+  t->kernel_->bind(gpu::BINDING_TRIANGLES, g.bound(g.triangles));
+  t->kernel_->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
+  t->kernel_->bind(gpu::BINDING_SPHERES, g.bound(g.spheres));
+  t->kernel_->bind(gpu::BINDING_CONES, g.bound(g.cones));
+
+  if (ctx.timestampPeriodNs() > 0.0) {
+    VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    qci.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    qci.queryCount = 2;
+    VK_CHECK(vkCreateQueryPool(ctx.device(), &qci, nullptr, &t->queries_));
+  }
+  return t;
+}
+
+RayBatchTracer::~RayBatchTracer() {
+  if (queries_) vkDestroyQueryPool(ctx_.device(), queries_, nullptr);
+}
+
+Status RayBatchTracer::setRays(const std::vector<gpu::TestRay>& rays) {
+  CURTAIN_CHECK(!rays.empty());
+  if (rays.size() != rayCount_) {
+    rays_ = {};
+    hits_ = {};
+    Result<vk::Buffer> r = vk::Buffer::create(ctx_, rays.size() * sizeof(gpu::TestRay),
+                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                              vk::MemoryKind::DeviceLocal, "test rays");
+    if (!r.ok()) return r.error();
+    Result<vk::Buffer> h = vk::Buffer::create(ctx_, rays.size() * sizeof(gpu::TestHit),
+                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                              vk::MemoryKind::DeviceLocal, "test hits");
+    if (!h.ok()) return h.error();
+    rays_ = std::move(r.value());
+    hits_ = std::move(h.value());
+    kernel_->bind(gpu::BINDING_TEST_RAYS, rays_);
+    kernel_->bind(gpu::BINDING_TEST_HITS, hits_);
+    rayCount_ = uint32_t(rays.size());
+  }
+  rays_.uploadVector(rays);
+  return {};
+}
+
+TraceTiming RayBatchTracer::trace(TraceMode mode) {
+  CURTAIN_CHECK(rayCount_ > 0);
+  const uint32_t params[2] = {rayCount_, uint32_t(mode)};
+  const uint32_t groups = (rayCount_ + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE;
+  const auto start = std::chrono::steady_clock::now();
+  ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+    if (queries_) {
+      vkCmdResetQueryPool(cmd, queries_, 0, 2);
+      vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+    }
+    kernel_->dispatch(cmd, groups, 1, 1, params);
+    if (queries_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+    vk::computeBarrier(cmd);
+  });
+  TraceTiming timing;
+  timing.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (queries_) {
+    uint64_t ts[2] = {0, 0};
+    VK_CHECK(vkGetQueryPoolResults(ctx_.device(), queries_, 0, 2, sizeof(ts), ts, sizeof(uint64_t),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    timing.seconds = double(ts[1] - ts[0]) * ctx_.timestampPeriodNs() * 1e-9;
+    timing.fromTimestamps = true;
+  }
+  return timing;
+}
+
+std::vector<gpu::TestHit> RayBatchTracer::hits() { return hits_.downloadVector<gpu::TestHit>(rayCount_); }
+
+std::vector<gpu::TestHit> RayBatchTracer::closestHits(const std::vector<gpu::TestRay>& rays) {
+  Status s = setRays(rays);
+  CURTAIN_CHECK(s.ok());
+  trace(TraceMode::ClosestHit);
+  return hits();
+}
+
+std::vector<bool> RayBatchTracer::occluded(const std::vector<gpu::TestRay>& rays) {
+  Status s = setRays(rays);
+  CURTAIN_CHECK(s.ok());
+  trace(TraceMode::AnyHit);
+  std::vector<gpu::TestHit> h = hits();
+  std::vector<bool> out(h.size());
+  for (size_t i = 0; i < h.size(); ++i) out[i] = h[i].primRef != 0;
+  return out;
+}
+
+}  // namespace curtain
