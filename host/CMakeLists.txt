@@ -29,7 +29,9 @@ target_compile_options(curtain_vk PRIVATE ${CURTAIN_WARNINGS})
 # host/render: GPU scene upload and the renderer.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_library(curtain_render STATIC ${RENDER_SOURCES})
-target_link_libraries(curtain_render PUBLIC curtain_vk curtain_shaders)
+# GLFW: the preview window (render/window_glfw.cpp, `curtain view`).
+find_package(glfw3 REQUIRED)
+target_link_libraries(curtain_render PUBLIC curtain_vk curtain_shaders glfw)
 target_compile_options(curtain_render PRIVATE ${CURTAIN_WARNINGS})
 
 # host/app: the `curtain` command line.

@@ -5,7 +5,8 @@
 #include "lib/color.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
-layout(push_constant) uniform ResolveParams { uint pixelCount; } params;
+// swapRedBlue: 1 for a B8G8R8A8 window swapchain, which takes this buffer by a plain copy.
+layout(push_constant) uniform ResolveParams { uint pixelCount; uint swapRedBlue; } params;
 layout(scalar, binding = BINDING_ACCUM) readonly buffer AccumBuffer { vec4 accum[]; };
 layout(scalar, binding = BINDING_OUTPUT) writeonly buffer OutputBuffer { uint outputPixels[]; };
 
@@ -13,5 +14,6 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= params.pixelCount) return;
   vec4 a = accum[i];
-  outputPixels[i] = packSrgb8(a.w > 0.0 ? a.rgb / a.w : vec3(0.0));
+  vec3 c = a.w > 0.0 ? a.rgb / a.w : vec3(0.0);
+  outputPixels[i] = packSrgb8(params.swapRedBlue != 0u ? c.bgr : c);
 }

@@ -10,6 +10,9 @@ std::string usageText() {
          "  curtain render [SCENE] [-o out.png] [--exr out.exr] [--size WxH] [--spp N]\n"
          "                 [--max-depth D] [--seed S] [--device NAME|INDEX] [--stats stats.json]\n"
          "                 [--validation] [--quiet]\n"
+         "  curtain view [SCENE] [--size WxH] [--max-depth D] [--spp MAX] [--device NAME|INDEX]\n"
+         "               [--spp-per-frame N] [--frames N] [--screenshot out.png] [--script events.txt]\n"
+         "               [--validation]   (a window; F1 in it lists the keys)\n"
          "  curtain info [SCENE] [--device NAME|INDEX]\n"
          "SCENE is a .gltf/.glb, .json (Curtain), .nff or .obj file; without one, the built-in\n"
          "Whitted scene. See scenes/FORMAT.md.\n";
@@ -46,7 +49,8 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   o.command = args[0];
   if (o.command == "-h" || o.command == "--help") o.command = "help";
   if (o.command == "--version") o.command = "version";
-  if (o.command != "render" && o.command != "info" && o.command != "help" && o.command != "version") {
+  if (o.command != "render" && o.command != "view" && o.command != "info" && o.command != "help" &&
+      o.command != "version") {
     return Error{"unknown command '" + o.command + "'\n" + usageText()};
   }
   for (size_t i = 1; i < args.size(); ++i) {
@@ -87,6 +91,15 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       auto n = parseUnsigned("--seed", v.value(), 0, 0xFFFFFFFFu);
       if (!n.ok()) return n.error();
       o.seed = n.value();
+    } else if (a == "--frames" || a == "--spp-per-frame") {
+      CURTAIN_VALUE(v)
+      auto n = parseUnsigned(a, v.value(), 1, a == "--frames" ? 1000000 : 4096);
+      if (!n.ok()) return n.error();
+      (a == "--frames" ? o.frames : o.sppPerFrame) = n.value();
+    } else if (a == "--screenshot") {
+      CURTAIN_VALUE(v) o.screenshot = v.value();
+    } else if (a == "--script") {
+      CURTAIN_VALUE(v) o.script = v.value();
     } else if (a == "--validation") {
       o.validation = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -99,6 +112,9 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       return Error{"more than one scene given ('" + *o.scene + "' and '" + a + "')"};
     }
 #undef CURTAIN_VALUE
+  }
+  if (o.command != "view" && (o.frames || o.sppPerFrame || o.screenshot || o.script)) {
+    return Error{"--frames, --spp-per-frame, --screenshot and --script are options of `curtain view`"};
   }
   return o;
 }

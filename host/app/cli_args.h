@@ -10,7 +10,7 @@
 namespace curtain {
 
 struct CliOptions {
-  std::string command;               // render | info | help | version
+  std::string command;               // render | view | info | help | version
   std::optional<std::string> scene;  // none: the built-in default scene
   std::string output = "curtain.png";
   std::optional<std::string> exr;
@@ -19,6 +19,10 @@ struct CliOptions {
   std::string device;
   bool validation = false;
   bool quiet = false;
+  // view only: stop after N frames, save the last presented frame, replay input events, and a
+  // fixed number of samples per frame instead of sizing each frame to stay interactive.
+  std::optional<uint32_t> frames, sppPerFrame;
+  std::optional<std::string> screenshot, script;
 };
 
 Result<CliOptions> parseCommandLine(const std::vector<std::string>& args);

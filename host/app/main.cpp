@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli_args.h"
+#include "app/view_command.h"
 #include "core/default_scene.h"
 #include "core/feature_set.h"
 #include "core/gpu_geometry.h"
@@ -170,5 +171,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (o->command == "info") return runInfo(o.value());
+  if (o->command == "view") return runView(o.value());
   return runRender(o.value());
 }
