@@ -1,9 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The Whitted trace kernel: one invocation per pixel, samplesPerDispatch samples each. The ray
-// tree is flattened into an explicit stack of pending rays (docs/whitted.md); every node adds
+// The trace kernel: one invocation per pixel, samplesPerDispatch samples each. The ray tree is
+// flattened into an explicit stack of pending rays (docs/whitted.md); every node adds
 // throughput * (local lighting) to the pixel, so the order of expansion does not matter.
+// Distribution effects (docs/distribution.md) draw their sample values from host-made tables.
 #include "lib/common.glsl"
+#include "lib/frame.glsl"
 #include "lib/shading.glsl"
 #include "lib/optics.glsl"
 #include "lib/sampling.glsl"
@@ -15,10 +17,6 @@ layout(local_size_x = TRACE_GROUP_X, local_size_y = TRACE_GROUP_Y) in;
 // popped next), so the host sets it per render and the driver sizes the private array.
 layout(constant_id = 0) const uint RAY_STACK_CAPACITY = DEFAULT_MAX_DEPTH + 1u;
 
-layout(scalar, binding = BINDING_FRAME) uniform FrameBlock { FrameParams frame; };
-layout(scalar, binding = BINDING_MATERIALS) readonly buffer MaterialBuffer { Material materials[]; };
-layout(scalar, binding = BINDING_LIGHTS) readonly buffer LightBuffer { Light lights[]; };
-layout(scalar, binding = BINDING_SAMPLES_PIXEL) readonly buffer PixelTable { vec2 pixelTable[]; };
 layout(scalar, binding = BINDING_ACCUM) buffer AccumBuffer { vec4 accum[]; };
 layout(scalar, binding = BINDING_ACCUM_ODD) buffer AccumOddBuffer { vec4 accumOdd[]; };
 layout(scalar, binding = BINDING_COUNTERS) buffer CounterBuffer { uint counters[]; };
@@ -34,7 +32,31 @@ struct PendingRay {
 
 uint countRays[COUNTER_COUNT];
 
-vec3 traceRayTree(vec3 origin, vec3 dir) {
+// Direct light at a hit from every light, with one shadow ray each (whitted.md step 4; area
+// lights: one sample each, distribution.md).
+vec3 directLight(Material m, vec3 p, vec3 n, vec3 nf, vec3 v, vec3 shadowOrigin, uint bounce,
+                 uvec2 pixel, uint sampleIndex) {
+  vec3 sum = vec3(0.0);
+  for (uint i = 0u; i < frame.lightCount; ++i) {
+    Light light = lights[i];
+    vec3 l, e;
+    float dist;
+    if (HAS_AREA_LIGHTS && light.type >= LIGHT_RECTANGLE) {
+      vec2 u = samplePoint(lightDimension(bounce), bounce, i, pixel, sampleIndex);
+      if (!areaLightSample(light, p, u, l, e, dist)) continue;
+    } else if (!lightSample(light, p, l, e, dist)) {
+      continue;
+    }
+    if (dot(n, l) <= 0.0) continue;
+    countRays[COUNTER_SHADOW]++;
+    // Below the facet's own plane (shading normals): the facet itself blocks the light.
+    if (dot(nf, l) <= 0.0 || anyHit(shadowOrigin, l, dist)) continue;
+    sum += e * phong(m, n, v, l);
+  }
+  return sum;
+}
+
+vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
   PendingRay stack[RAY_STACK_CAPACITY];
   uint sp = 0u;
   stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u);
@@ -54,21 +76,13 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
     vec3 n = entering ? s.shadingNormal : -s.shadingNormal;
     vec3 nf = entering ? s.geometricNormal : -s.geometricNormal;
     vec3 v = -ray.dir;
+    uint bounce = ray.depth - 1u;
 
     vec3 local = vec3(0.0);
     if (HAS_EMISSION) local += m.emission;
     if (HAS_AMBIENT) local += frame.ambient * m.diffuse;
     vec3 shadowOrigin = offsetRayOrigin(s.position, nf);
-    for (uint i = 0u; i < frame.lightCount; ++i) {
-      vec3 l, e;
-      float dist;
-      if (!lightSample(lights[i], s.position, l, e, dist)) continue;
-      if (dot(n, l) <= 0.0) continue;
-      countRays[COUNTER_SHADOW]++;
-      // Below the facet's own plane (shading normals): the facet itself blocks the light.
-      if (dot(nf, l) <= 0.0 || anyHit(shadowOrigin, l, dist)) continue;
-      local += e * phong(m, n, v, l);
-    }
+    local += directLight(m, s.position, n, nf, v, shadowOrigin, bounce, pixel, sampleIndex);
     radiance += scale * local;
 
     if (!(HAS_REFLECTION || HAS_REFRACTION) || ray.depth >= frame.maxDepth) continue;
@@ -91,28 +105,38 @@ vec3 traceRayTree(vec3 origin, vec3 dir) {
       if (!canRefract && HAS_REFRACTION) { wR += wT; wT = vec3(0.0); }
     }
     if (!canRefract) wT = vec3(0.0);
-    // A direction on the wrong side of the geometric surface (shading normals) is not traced.
     vec3 reflected = reflectDir(ray.dir, n);
+    if (HAS_GLOSSY && m.roughness > 0.0) {
+      // Glossy reflection: one direction from the normalised Phong lobe around the mirror one.
+      float alpha = max(m.roughness * m.roughness, 1e-4);
+      float g = max(2.0 / (alpha * alpha) - 2.0, 0.0);
+      reflected = normalize(samplePhongLobe(reflected, g,
+                                            samplePoint(glossDimension(bounce), bounce, 0u, pixel, sampleIndex)));
+    }
+    // A direction on the wrong side of the geometric surface (shading normals) is not traced.
     if (!HAS_REFLECTION || dot(reflected, nf) <= 0.0) wR = vec3(0.0);
     if (dot(refracted, nf) >= 0.0) wT = vec3(0.0);
 
     // Push the refracted ray first so the reflected one is expanded next (depth-first).
     vec3 weightT = ray.weight * wT;
-    if (maxComponent(weightT) >= frame.minContribution && sp < RAY_STACK_CAPACITY) {
-      vec3 sigmaT = (!HAS_ABSORPTION || thin) ? ray.sigma : (entering ? m.absorption : vec3(0.0));
-      stack[sp++] = PendingRay(offsetRayOrigin(s.position, -nf), refracted, weightT,
-                               scale * wT, sigmaT, ray.depth + 1u);
-      countRays[COUNTER_REFRACTED]++;
-    } else if (maxComponent(weightT) >= frame.minContribution) {
-      countRays[COUNTER_STACK_OVERFLOW]++;
+    if (maxComponent(weightT) >= frame.minContribution && maxComponent(weightT) > 0.0) {
+      if (sp < RAY_STACK_CAPACITY) {
+        vec3 sigmaT = (!HAS_ABSORPTION || thin) ? ray.sigma : (entering ? m.absorption : vec3(0.0));
+        stack[sp++] = PendingRay(offsetRayOrigin(s.position, -nf), refracted, weightT, scale * wT,
+                                 sigmaT, ray.depth + 1u);
+        countRays[COUNTER_REFRACTED]++;
+      } else {
+        countRays[COUNTER_STACK_OVERFLOW]++;
+      }
     }
     vec3 weightR = ray.weight * wR;
-    if (maxComponent(weightR) >= frame.minContribution && sp < RAY_STACK_CAPACITY) {
-      stack[sp++] = PendingRay(shadowOrigin, reflected, weightR, scale * wR,
-                               ray.sigma, ray.depth + 1u);
-      countRays[COUNTER_REFLECTED]++;
-    } else if (maxComponent(weightR) >= frame.minContribution) {
-      countRays[COUNTER_STACK_OVERFLOW]++;
+    if (maxComponent(weightR) >= frame.minContribution && maxComponent(weightR) > 0.0) {
+      if (sp < RAY_STACK_CAPACITY) {
+        stack[sp++] = PendingRay(shadowOrigin, reflected, weightR, scale * wR, ray.sigma, ray.depth + 1u);
+        countRays[COUNTER_REFLECTED]++;
+      } else {
+        countRays[COUNTER_STACK_OVERFLOW]++;
+      }
     }
   }
   return radiance;
@@ -122,15 +146,25 @@ void main() {
   uvec2 pixel = gl_GlobalInvocationID.xy;
   if (pixel.x >= frame.imageSize.x || pixel.y >= frame.imageSize.y) return;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
+  g_hasMotion = frame.hasMotion != 0u;
   vec3 sumAll = vec3(0.0), sumOdd = vec3(0.0);
   uint oddCount = 0u;
   for (uint s = 0u; s < frame.samplesPerDispatch; ++s) {
     uint sampleIndex = frame.sampleBase + s;
-    vec2 sub = pixelSamplePosition(pixelTable[sampleIndex % SAMPLE_TABLE_SIZE], pixel, frame.seed);
+    vec2 sub = samplePoint(SAMPLE_DIM_PIXEL, 0u, 0u, pixel, sampleIndex);
+    if (frame.pixelFilter == FILTER_TENT) sub = vec2(tentWarp(sub.x), tentWarp(sub.y));
+    vec2 lens = HAS_DEPTH_OF_FIELD ? samplePoint(SAMPLE_DIM_LENS, 0u, 0u, pixel, sampleIndex) : vec2(0.5);
+    g_rayTime = frame.camera.shutterOpen;
+    if (HAS_MOTION_BLUR && g_hasMotion) {
+      g_rayTime = mix(frame.camera.shutterOpen, frame.camera.shutterClose,
+                      samplePoint(SAMPLE_DIM_TIME, 0u, 0u, pixel, sampleIndex).x);
+    }
     vec3 origin, dir;
-    pinholeRay(frame.camera, pixel, frame.imageSize, sub, origin, dir);
-    countRays[COUNTER_CAMERA]++;
-    vec3 l = traceRayTree(origin, dir);
+    vec3 l = vec3(0.0);
+    if (cameraRay(frame.camera, pixel, frame.imageSize, sub, lens, origin, dir)) {
+      countRays[COUNTER_CAMERA]++;
+      l = traceRayTree(origin, dir, pixel, sampleIndex);
+    }
     sumAll += l;
     if ((sampleIndex & 1u) != 0u) { sumOdd += l; ++oddCount; }
   }

@@ -174,17 +174,36 @@ Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
   const uint32_t kind = primRef >> gpu::PRIM_KIND_SHIFT;
   const uint32_t index = primRef & gpu::PRIM_INDEX_MASK;
   Bounds3 b;
+  // Moving primitives are bounded at both ends of the shutter: for linear motion the union
+  // contains every intermediate position.
   if (kind == gpu::PRIM_TRIANGLE) {
     const gpu::Triangle& t = g.triangles[index];
     b.extend(t.v0);
     b.extend(t.v1);
     b.extend(t.v2);
+    if (!g.triangleMotion.empty()) {
+      const gpu::TriangleMotion& m = g.triangleMotion[index];
+      for (float time : {g.shutterOpen, g.shutterClose}) {
+        b.extend(t.v0 + time * m.d0);
+        b.extend(t.v1 + time * m.d1);
+        b.extend(t.v2 + time * m.d2);
+      }
+      // The shader computes v + t d in float: pad by its rounding.
+      glm::vec3 pad = 1e-6f * glm::max(glm::abs(b.min), glm::abs(b.max));
+      b.min -= pad;
+      b.max += pad;
+    }
   } else if (kind == gpu::PRIM_SPHERE) {
     const gpu::Sphere& s = g.spheres[index];
     // Pad by a relative 1e-6 so that float rounding of centre +- radius never clips the surface.
     glm::vec3 r(s.radius * (1.0f + 1e-6f) + 1e-6f * glm::length(s.center));
-    b.extend(s.center - r);
-    b.extend(s.center + r);
+    glm::vec3 v = g.sphereMotion.empty() ? glm::vec3(0.0f) : g.sphereMotion[index].velocity;
+    for (float time : {g.shutterOpen, g.shutterClose}) {
+      glm::vec3 c = s.center + time * v;
+      glm::vec3 rr = r + 1e-6f * glm::abs(c);
+      b.extend(c - rr);
+      b.extend(c + rr);
+    }
   } else if (kind == gpu::PRIM_CONE) {
     const gpu::Cone& c = g.cones[index];
     glm::vec3 axis = c.apex - c.base;

@@ -85,19 +85,21 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
     if (transmits && (mat.flags & gpu::MATERIAL_THIN_WALLED)) m |= gpu::FEATURE_THIN_WALLED;
     if (maxOf(mat.emission) > 0.0f) m |= gpu::FEATURE_EMISSION;
     m |= (mat.flags & gpu::MATERIAL_NORMALIZED) ? gpu::FEATURE_NORMALIZED_BRDF : gpu::FEATURE_CLASSIC_BRDF;
-    if (mat.roughness > 0.0f && maxOf(mat.reflection) > 0.0f) m |= gpu::FEATURE_GLOSSY;
+    // Any rough material: the kernel samples the lobe whenever roughness > 0 and it reflects.
+    if (mat.roughness > 0.0f) m |= gpu::FEATURE_GLOSSY;
   }
   for (const Light& l : scene.lights) {
     if (l.type == gpu::LIGHT_POINT) m |= gpu::FEATURE_POINT_LIGHTS;
     if (l.type == gpu::LIGHT_SPOT) m |= gpu::FEATURE_SPOT_LIGHTS;
     if (l.type == gpu::LIGHT_DIRECTIONAL) m |= gpu::FEATURE_DIRECTIONAL_LIGHTS;
-    if (l.type == gpu::LIGHT_RECTANGLE || l.type == gpu::LIGHT_DISK || l.type == gpu::LIGHT_SPHERE) {
+    if (l.type == gpu::LIGHT_RECTANGLE || l.type == gpu::LIGHT_DISK || l.type == gpu::LIGHT_SPHERE ||
+        l.type == gpu::LIGHT_TRIANGLE) {
       m |= gpu::FEATURE_AREA_LIGHTS;
     }
   }
   if (maxOf(scene.ambient) > 0.0f) m |= gpu::FEATURE_AMBIENT;
   if (scene.camera.lensRadius > 0.0f) m |= gpu::FEATURE_DEPTH_OF_FIELD;
-  if (scene.camera.shutterClose > scene.camera.shutterOpen) m |= gpu::FEATURE_MOTION_BLUR;
+  if (hasMotion(scene)) m |= gpu::FEATURE_MOTION_BLUR;
   if (scene.camera.projection == gpu::CAMERA_THIN_LENS && scene.camera.lensRadius > 0.0f) {
     m |= gpu::FEATURE_DEPTH_OF_FIELD;
   }

@@ -6,6 +6,9 @@ namespace curtain {
 
 GpuGeometry flattenGeometry(const Scene& scene) {
   GpuGeometry g;
+  const bool motion = hasMotion(scene);
+  g.shutterOpen = scene.camera.shutterOpen;
+  g.shutterClose = motion ? scene.camera.shutterClose : scene.camera.shutterOpen;
   bool anyNormals = false;
   for (const MeshInstance& inst : scene.instances) anyNormals |= !scene.meshes[inst.mesh].normals.empty();
   g.triangles.reserve(triangleCount(scene));
@@ -31,10 +34,12 @@ GpuGeometry flattenGeometry(const Scene& scene) {
         g.triangleNormals.push_back(n);
       }
       g.triangles.push_back(t);
+      if (motion) g.triangleMotion.push_back({inst.velocity, inst.velocity, inst.velocity});
     }
   }
   for (const SphereDesc& s : scene.spheres) {
     g.spheres.push_back(gpu::Sphere{s.center, s.radius, s.material, 0u});
+    if (motion) g.sphereMotion.push_back({s.velocity});
   }
   for (const ConeDesc& c : scene.cones) {
     g.cones.push_back(gpu::Cone{c.base, c.baseRadius, c.apex, c.apexRadius, c.material, 0u});

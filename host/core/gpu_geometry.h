@@ -13,6 +13,11 @@ struct GpuGeometry {
   std::vector<gpu::TriangleNormals> triangleNormals;  // empty unless some mesh has normals
   std::vector<gpu::Sphere> spheres;
   std::vector<gpu::Cone> cones;
+  // Velocities, parallel to triangles and spheres; empty unless the scene has motion blur.
+  std::vector<gpu::TriangleMotion> triangleMotion;
+  std::vector<gpu::SphereMotion> sphereMotion;
+  float shutterOpen = 0.0f;  // primitives are bounded over [shutterOpen, shutterClose]
+  float shutterClose = 0.0f;
 };
 
 GpuGeometry flattenGeometry(const Scene& scene);

@@ -49,8 +49,10 @@ Bounds3 sceneBounds(const Scene& scene) {
     }
   }
   for (const SphereDesc& s : scene.spheres) {
-    b.extend(s.center - glm::vec3(s.radius));
-    b.extend(s.center + glm::vec3(s.radius));
+    for (float t : {scene.camera.shutterOpen, scene.camera.shutterClose}) {
+      b.extend(s.center + t * s.velocity - glm::vec3(s.radius));
+      b.extend(s.center + t * s.velocity + glm::vec3(s.radius));
+    }
   }
   for (const ConeDesc& c : scene.cones) {
     float r = std::max(c.baseRadius, c.apexRadius);
@@ -77,6 +79,13 @@ void frameSceneBounds(Scene& scene) {
   cam.position = c + glm::vec3(0.0f, 0.0f, distance);
   cam.focusDistance = distance;
   scene.hasCamera = true;
+}
+
+bool hasMotion(const Scene& scene) {
+  if (!(scene.camera.shutterClose > scene.camera.shutterOpen)) return false;
+  for (const SphereDesc& s : scene.spheres) if (s.velocity != glm::vec3(0.0f)) return true;
+  for (const MeshInstance& i : scene.instances) if (i.velocity != glm::vec3(0.0f)) return true;
+  return false;
 }
 
 size_t triangleCount(const Scene& scene) {

@@ -32,12 +32,14 @@ struct Mesh {
 struct MeshInstance {
   uint32_t mesh = 0;                 // index into Scene::meshes
   glm::mat4 objectToWorld{1.0f};
+  glm::vec3 velocity{0.0f};          // world-space translation per unit of scene time (motion blur)
 };
 
 struct SphereDesc {
   glm::vec3 center{0.0f};
   float radius = 1.0f;
   uint32_t material = 0;
+  glm::vec3 velocity{0.0f};  // centre moves by velocity * t (motion blur)
 };
 
 // An open truncated cone between two disks (a cylinder when the radii are equal).
@@ -112,6 +114,9 @@ Bounds3 sceneBounds(const Scene& scene);
 
 // Places the camera so that the scene's bounds fill the view (used when a file has no camera).
 void frameSceneBounds(Scene& scene);
+
+// True when something moves and the shutter is open for a while (motion blur).
+bool hasMotion(const Scene& scene);
 
 // Total triangle count over all instances.
 size_t triangleCount(const Scene& scene);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <system_error>
 
+#include "emissive_lights.h"
 #include "import/gltf_importer.h"
 #include "import/json_scene.h"
 #include "import/nff_importer.h"
@@ -11,7 +12,9 @@
 
 namespace curtain {
 
-Result<Scene> loadScene(const std::filesystem::path& path) {
+namespace {
+
+Result<Scene> loadByExtension(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return makeError(path.string(), "no such file");
   if (std::filesystem::is_directory(path, ec)) {
@@ -25,6 +28,14 @@ Result<Scene> loadScene(const std::filesystem::path& path) {
   if (ext == ".obj") return loadObj(path);
   return makeError(path.string(),
                    "unknown scene format '" + ext + "' (expected .gltf, .glb, .json, .nff or .obj)");
+}
+
+}  // namespace
+
+Result<Scene> loadScene(const std::filesystem::path& path) {
+  Result<Scene> scene = loadByExtension(path);
+  if (scene.ok()) appendEmissiveTriangleLights(scene.value());
+  return scene;
 }
 
 }  // namespace curtain

@@ -26,6 +26,8 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
       {"cones", g.cones.size() * sizeof(gpu::Cone)},
       {"materials", scene.materials.size() * sizeof(gpu::Material)},
       {"lights", scene.lights.size() * sizeof(gpu::Light)},
+      {"sphere motion", g.sphereMotion.size() * sizeof(gpu::SphereMotion)},
+      {"triangle motion", g.triangleMotion.size() * sizeof(gpu::TriangleMotion)},
   };
 }
 
@@ -46,6 +48,8 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(cones, g.cones, "cones")
   CURTAIN_UPLOAD(materials, scene.materials, "materials")
   CURTAIN_UPLOAD(lights, scene.lights, "lights")
+  CURTAIN_UPLOAD(sphereMotion, g.sphereMotion, "sphere motion")
+  CURTAIN_UPLOAD(triangleMotion, g.triangleMotion, "triangle motion")
 #undef CURTAIN_UPLOAD
   Result<vk::Buffer> placeholder = vk::Buffer::create(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                       vk::MemoryKind::DeviceLocal, "placeholder");

@@ -69,8 +69,16 @@ Status Renderer::init() {
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   CURTAIN_TRY(make(frameBuffer_, sizeof(gpu::FrameParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                    vk::MemoryKind::HostVisible, "frame parameters"));
-  CURTAIN_TRY(make(pixelTable_, gpu::SAMPLE_TABLE_SIZE * sizeof(glm::vec2), storage,
-                   vk::MemoryKind::DeviceLocal, "pixel sample table"));
+  // Sample tables for the dimensions this scene needs only (docs/distribution.md).
+  tables_ = makeSampleTables(options_.sampler, options_.seed,
+                             neededDimensions(options_.fullVariant ? analyzeScene(scene_, maxDepth) : features_));
+  CURTAIN_TRY(make(sampleTableBuffer_, tables_.values.size() * sizeof(glm::vec2), storage,
+                   vk::MemoryKind::DeviceLocal, "sample tables"));
+  if (!tables_.blueNoiseMask.empty()) {
+    CURTAIN_TRY(make(blueNoiseMask_, tables_.blueNoiseMask.size() * sizeof(float), storage,
+                     vk::MemoryKind::DeviceLocal, "blue-noise mask"));
+    blueNoiseMask_.uploadVector(tables_.blueNoiseMask);
+  }
   CURTAIN_TRY(make(accum_, pixels * sizeof(glm::vec4), storage, vk::MemoryKind::DeviceLocal,
                    "accumulation buffer"));
   CURTAIN_TRY(make(accumOdd_, pixels * sizeof(glm::vec4), storage, vk::MemoryKind::DeviceLocal,
@@ -79,7 +87,7 @@ Status Renderer::init() {
                    vk::MemoryKind::HostVisible, "ray counters"));
   CURTAIN_TRY(make(output_, pixels * sizeof(uint32_t), storage, vk::MemoryKind::HostVisible,
                    "display image"));
-  pixelTable_.uploadVector(makeStratified02Table(gpu::SAMPLE_TABLE_SIZE, options_.seed));
+  sampleTableBuffer_.uploadVector(tables_.values);
 
   using B = vk::KernelBinding;
   const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -87,7 +95,8 @@ Status Renderer::init() {
       {gpu::BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
       {gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S}, {gpu::BINDING_TRIANGLES, S},
       {gpu::BINDING_TRIANGLE_NORMALS, S}, {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
-      {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLES_PIXEL, S},
+      {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLE_TABLES, S},
+      {gpu::BINDING_BLUE_NOISE_MASK, S}, {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
       {gpu::BINDING_ACCUM, S}, {gpu::BINDING_ACCUM_ODD, S}, {gpu::BINDING_COUNTERS, S}};
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
   // mask that selects the variant.
@@ -106,7 +115,10 @@ Status Renderer::init() {
   trace_->bind(gpu::BINDING_CONES, gpu_.bound(gpu_.cones));
   trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
   trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
-  trace_->bind(gpu::BINDING_SAMPLES_PIXEL, pixelTable_);
+  trace_->bind(gpu::BINDING_SAMPLE_TABLES, sampleTableBuffer_);
+  trace_->bind(gpu::BINDING_BLUE_NOISE_MASK, gpu_.bound(blueNoiseMask_));
+  trace_->bind(gpu::BINDING_SPHERE_MOTION, gpu_.bound(gpu_.sphereMotion));
+  trace_->bind(gpu::BINDING_TRIANGLE_MOTION, gpu_.bound(gpu_.triangleMotion));
   trace_->bind(gpu::BINDING_ACCUM, accum_);
   trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
   trace_->bind(gpu::BINDING_COUNTERS, counters_);
@@ -127,6 +139,13 @@ Status Renderer::init() {
   frame_.minContribution = options_.minContribution;
   frame_.lightCount = uint32_t(scene_.lights.size());
   frame_.seed = options_.seed;
+  frame_.samplerKind = options_.sampler == sampling::SamplerKind::Random       ? gpu::SAMPLER_RANDOM
+                       : options_.sampler == sampling::SamplerKind::BlueNoise ? gpu::SAMPLER_BLUE_NOISE
+                                                                              : gpu::SAMPLER_STRATIFIED;
+  frame_.pixelFilter = options_.pixelFilter;
+  frame_.tableSize = tables_.tableSize;
+  frame_.hasMotion = gpu_.sphereMotion.valid() || gpu_.triangleMotion.valid() ? 1u : 0u;
+  for (uint32_t d = 0; d < gpu::SAMPLE_DIM_COUNT; ++d) frame_.tableOffsets[d] = tables_.offsets[d];
   setCamera(scene_.camera);
   return {};
 }

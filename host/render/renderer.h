@@ -9,6 +9,7 @@
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh.h"
 #include "core/feature_set.h"
+#include "core/sample_points.h"
 #include "core/image_io.h"
 #include "core/scene.h"
 #include "gpu_scene.h"
@@ -22,6 +23,8 @@ struct RenderOptions {
   uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;
   float minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;
   uint32_t seed = 1;
+  sampling::SamplerKind sampler = sampling::SamplerKind::Stratified;
+  uint32_t pixelFilter = gpu::FILTER_BOX;
   // The trace kernel variant: specialised to the scene's FeatureSet (default), or the full one.
   bool fullVariant = false;
   // Tests only: force this exact feature mask (0: none forced).
@@ -71,6 +74,8 @@ class Renderer {
 
   const Bvh& bvh() const { return bvh_; }
   const FeatureSet& features() const { return features_; }
+  const SampleTables& sampleTables() const { return tables_; }
+  const Scene& scene() const { return scene_; }
   uint32_t effectiveMaxDepth() const { return frame_.maxDepth; }
   const GpuScene& gpuScene() const { return gpu_; }
   const RenderOptions& options() const { return options_; }
@@ -86,9 +91,10 @@ class Renderer {
   RenderOptions options_;
   Bvh bvh_;
   FeatureSet features_;
+  SampleTables tables_;
   GpuScene gpu_;
   gpu::FrameParams frame_{};
-  vk::Buffer frameBuffer_, pixelTable_, accum_, accumOdd_, counters_, output_;
+  vk::Buffer frameBuffer_, sampleTableBuffer_, blueNoiseMask_, accum_, accumOdd_, counters_, output_;
   std::unique_ptr<vk::Kernel> trace_, resolve_;
   VkQueryPool queries_ = VK_NULL_HANDLE;
   uint32_t samplesDone_ = 0;

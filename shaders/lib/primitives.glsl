@@ -6,6 +6,30 @@
 #include "lib/intersect.glsl"
 #include "lib/features.glsl"
 
+// The scene time of the ray being traced (motion blur): set per camera sample by the kernel, read
+// here so that the traversal's interface (lib/bvh.glsl) does not change.
+float g_rayTime = 0.0;
+// Whether the motion buffers exist: the full variant compiles the motion code in for every scene.
+bool g_hasMotion = false;
+
+// A primitive's geometry at g_rayTime (docs/distribution.md, "Motion").
+Triangle triangleAtTime(uint index) {
+  Triangle tri = triangles[index];
+  if (HAS_MOTION_BLUR && g_hasMotion) {
+    TriangleMotion m = triangleMotion[index];
+    tri.v0 += g_rayTime * m.d0;
+    tri.v1 += g_rayTime * m.d1;
+    tri.v2 += g_rayTime * m.d2;
+  }
+  return tri;
+}
+
+Sphere sphereAtTime(uint index) {
+  Sphere s = spheres[index];
+  if (HAS_MOTION_BLUR && g_hasMotion) s.center += g_rayTime * sphereMotion[index].velocity;
+  return s;
+}
+
 struct Hit {
   float t;
   uint primRef;  // INVALID_INDEX on a miss
@@ -20,10 +44,10 @@ bool intersectPrimitive(vec3 org, vec3 dir, uint ref, float tMax, inout Hit hit)
   float t, b1 = 0.0, b2 = 0.0;
   bool found = false;
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
-    Triangle tri = triangles[index];
+    Triangle tri = triangleAtTime(index);
     found = intersectTriangle(org, dir, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
-    Sphere s = spheres[index];
+    Sphere s = sphereAtTime(index);
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
   } else if (HAS_CONES && kind == PRIM_CONE) {
     found = intersectCone(org, dir, cones[index], tMax, t);

@@ -8,4 +8,6 @@ layout(scalar, binding = BINDING_TRIANGLES) readonly buffer TriangleBuffer { Tri
 layout(scalar, binding = BINDING_TRIANGLE_NORMALS) readonly buffer TriangleNormalBuffer { TriangleNormals triangleNormals[]; };
 layout(scalar, binding = BINDING_SPHERES) readonly buffer SphereBuffer { Sphere spheres[]; };
 layout(scalar, binding = BINDING_CONES) readonly buffer ConeBuffer { Cone cones[]; };
+layout(scalar, binding = BINDING_SPHERE_MOTION) readonly buffer SphereMotionBuffer { SphereMotion sphereMotion[]; };
+layout(scalar, binding = BINDING_TRIANGLE_MOTION) readonly buffer TriangleMotionBuffer { TriangleMotion triangleMotion[]; };
 #endif

@@ -5,6 +5,7 @@
 #include "lib/bvh.glsl"
 #include "lib/offset.glsl"
 #include "lib/features.glsl"
+#include "lib/warps.glsl"
 
 struct SurfaceHit {
   vec3 position;
@@ -20,7 +21,7 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
   uint kind = hit.primRef >> PRIM_KIND_SHIFT;
   uint index = hit.primRef & PRIM_INDEX_MASK;
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
-    Triangle tri = triangles[index];
+    Triangle tri = triangleAtTime(index);
     float b0 = 1.0 - hit.b1 - hit.b2;
     s.position = b0 * tri.v0 + hit.b1 * tri.v1 + hit.b2 * tri.v2;
     s.geometricNormal = normalize(cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
@@ -32,7 +33,7 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
     }
     s.material = tri.material;
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
-    Sphere sp = spheres[index];
+    Sphere sp = sphereAtTime(index);
     vec3 n = normalize(org + hit.t * dir - sp.center);
     s.position = sp.center + sp.radius * n;
     s.geometricNormal = n;
@@ -68,6 +69,53 @@ bool lightSample(Light light, vec3 p, out vec3 toLight, out vec3 e, out float di
                         max(light.spotCosInner - light.spotCosOuter, 1e-6), 0.0, 1.0);
     e *= s * s;
   }
+  return true;
+}
+
+// One sample of an area light seen from p (docs/distribution.md, "Area lights"): the direction
+// and distance of the shadow ray, and E = L A cosL / d^2. False when the sampled point faces away.
+bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 toLight, out vec3 e, out float dist) {
+  vec3 y, n;
+  float area;
+  toLight = vec3(0.0);
+  e = vec3(0.0);
+  dist = 0.0;
+  if (light.type == LIGHT_RECTANGLE) {
+    vec3 c = cross(light.edgeU, light.edgeV);
+    area = length(c);
+    n = c / area;
+    y = light.position + (u.x - 0.5) * light.edgeU + (u.y - 0.5) * light.edgeV;
+  } else if (light.type == LIGHT_TRIANGLE) {
+    vec3 c = cross(light.edgeU, light.edgeV);
+    float l = length(c);
+    area = 0.5 * l;
+    n = c / l;
+    float su = sqrt(u.x);
+    y = light.position + su * (1.0 - u.y) * light.edgeU + su * u.y * light.edgeV;
+  } else if (light.type == LIGHT_DISK) {
+    vec2 d = light.radius * concentricDisk(u);
+    vec3 t, b;
+    orthonormalBasis(light.direction, t, b);
+    y = light.position + d.x * t + d.y * b;
+    area = PI * light.radius * light.radius;
+    n = light.direction;
+  } else {
+    float z = 1.0 - 2.0 * u.x;
+    float r = sqrt(max(0.0, 1.0 - z * z));
+    float phi = 2.0 * PI * u.y;
+    n = vec3(r * cos(phi), r * sin(phi), z);
+    y = light.position + light.radius * n;
+    area = 4.0 * PI * light.radius * light.radius;
+  }
+  vec3 d = y - p;
+  float d2 = dot(d, d);
+  if (!(d2 > 0.0)) return false;
+  float len = sqrt(d2);
+  toLight = d / len;
+  float cosL = -dot(n, toLight);
+  if (cosL <= 0.0) return false;
+  e = light.intensity * (area * cosL / d2);
+  dist = len * (1.0 - 1e-4);  // stop short of the emitter so that it does not block itself
   return true;
 }
 

@@ -11,7 +11,7 @@ CURTAIN_CONST(uint, BINDING_TRIANGLE_NORMALS, 4u);  // TriangleNormals[]
 CURTAIN_CONST(uint, BINDING_SPHERES, 5u);        // Sphere[]
 CURTAIN_CONST(uint, BINDING_MATERIALS, 6u);      // Material[]
 CURTAIN_CONST(uint, BINDING_LIGHTS, 7u);         // Light[]
-CURTAIN_CONST(uint, BINDING_SAMPLES_PIXEL, 8u);  // vec2[SAMPLE_TABLE_SIZE]
+CURTAIN_CONST(uint, BINDING_SAMPLE_TABLES, 8u);  // vec2[]: every table, see FrameParams
 CURTAIN_CONST(uint, BINDING_ACCUM, 9u);          // vec4[pixels]: radiance sum, sample count
 CURTAIN_CONST(uint, BINDING_ACCUM_ODD, 10u);     // vec4[pixels]: sum over odd samples only
 CURTAIN_CONST(uint, BINDING_COUNTERS, 11u);      // uint[COUNTER_COUNT]
@@ -19,5 +19,8 @@ CURTAIN_CONST(uint, BINDING_OUTPUT, 12u);        // resolve: uint[pixels] packed
 CURTAIN_CONST(uint, BINDING_CONES, 13u);         // Cone[]
 CURTAIN_CONST(uint, BINDING_TEST_RAYS, 14u);     // TestRay[]
 CURTAIN_CONST(uint, BINDING_TEST_HITS, 15u);     // TestHit[]
+CURTAIN_CONST(uint, BINDING_SPHERE_MOTION, 16u);    // SphereMotion[]
+CURTAIN_CONST(uint, BINDING_TRIANGLE_MOTION, 17u);  // TriangleMotion[]
+CURTAIN_CONST(uint, BINDING_BLUE_NOISE_MASK, 18u);  // float[BLUE_NOISE_MASK_SIZE^2]
 CURTAIN_END_SHARED
 #endif

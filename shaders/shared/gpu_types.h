@@ -99,6 +99,7 @@ CURTAIN_CONST(uint, LIGHT_DIRECTIONAL, 2u);
 CURTAIN_CONST(uint, LIGHT_RECTANGLE, 3u);
 CURTAIN_CONST(uint, LIGHT_DISK, 4u);
 CURTAIN_CONST(uint, LIGHT_SPHERE, 5u);
+CURTAIN_CONST(uint, LIGHT_TRIANGLE, 6u);  // an emissive triangle: position v0, edges v1-v0, v2-v0
 // Radiant intensity with 1/d^2 falloff (glTF). Without it the light does not fall off (NFF).
 CURTAIN_CONST(uint, LIGHT_INVERSE_SQUARE, 1u);
 
@@ -109,9 +110,9 @@ struct Light {
   uint flags;         // LIGHT_INVERSE_SQUARE
   vec3 intensity;     // W/sr (point, spot), W/m^2 (directional), radiance (area lights)
   float spotCosInner; // cos of the inner cone angle (full intensity inside)
-  vec3 edgeU;         // rectangle: first edge; disk: first axis
+  vec3 edgeU;         // rectangle: first full edge (position is the centre); triangle: v1 - v0
   float spotCosOuter; // cos of the outer cone angle (zero outside)
-  vec3 edgeV;         // rectangle: second edge; disk: second axis
+  vec3 edgeV;         // rectangle: second full edge; triangle: v2 - v0 (disk: normal = direction)
   float radius;       // disk and sphere lights
 };
 
@@ -137,6 +138,23 @@ struct CameraParams {
   float fisheyeFov;     // full field of view of the fisheye, radians
 };
 
+// Sample-table dimensions (docs/distribution.md). Light and gloss have one table per bounce for
+// the first SAMPLE_TABLE_BOUNCES bounces; deeper bounces reuse the last one with another shift.
+CURTAIN_CONST(uint, SAMPLE_DIM_PIXEL, 0u);
+CURTAIN_CONST(uint, SAMPLE_DIM_LENS, 1u);
+CURTAIN_CONST(uint, SAMPLE_DIM_TIME, 2u);
+CURTAIN_CONST(uint, SAMPLE_DIM_LIGHT, 3u);  // 3..6
+CURTAIN_CONST(uint, SAMPLE_DIM_GLOSS, 7u);  // 7..10
+CURTAIN_CONST(uint, SAMPLE_TABLE_BOUNCES, 4u);
+CURTAIN_CONST(uint, SAMPLE_DIM_COUNT, 12u);  // 11 used, one pad
+CURTAIN_CONST(uint, BLUE_NOISE_MASK_SIZE, 64u);
+
+CURTAIN_CONST(uint, SAMPLER_RANDOM, 0u);
+CURTAIN_CONST(uint, SAMPLER_STRATIFIED, 1u);
+CURTAIN_CONST(uint, SAMPLER_BLUE_NOISE, 2u);
+CURTAIN_CONST(uint, FILTER_BOX, 0u);
+CURTAIN_CONST(uint, FILTER_TENT, 1u);
+
 struct FrameParams {
   CameraParams camera;
   uvec2 imageSize;        // pixels
@@ -148,8 +166,24 @@ struct FrameParams {
   float minContribution;  // drop pending rays whose weight falls below this
   uint lightCount;
   uint seed;
-  uint pad0;
+  uint samplerKind;       // SAMPLER_*: how per-pixel shifts are made
+  uint pixelFilter;       // FILTER_*
+  uint tableSize;         // points per sample table
+  uint hasMotion;         // 1 when the motion buffers exist (the full variant checks it)
   uint pad1;
+  uint pad2;
+  uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
+};
+
+// World-space velocities of moving primitives (per unit of scene time), parallel to their
+// primitive buffers; only made for scenes with motion blur.
+struct SphereMotion {
+  vec3 velocity;
+};
+struct TriangleMotion {
+  vec3 d0;
+  vec3 d1;
+  vec3 d2;
 };
 
 // Rays traced, by kind; the trace kernel adds each invocation's counts once at its end.
