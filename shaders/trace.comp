@@ -159,9 +159,15 @@ void main() {
       g_rayTime = mix(frame.camera.shutterOpen, frame.camera.shutterClose,
                       samplePoint(SAMPLE_DIM_TIME, 0u, 0u, pixel, sampleIndex).x);
     }
+    uvec2 film = frame.imageSize;
+    if (frame.cornerRays != 0u) {
+      // The SPD's convention: 513 x 513 rays through the corners of a 512 x 512 image.
+      film -= uvec2(1u);
+      sub = vec2(0.0);
+    }
     vec3 origin, dir;
     vec3 l = vec3(0.0);
-    if (cameraRay(frame.camera, pixel, frame.imageSize, sub, lens, origin, dir)) {
+    if (cameraRay(frame.camera, pixel, film, sub, lens, origin, dir)) {
       countRays[COUNTER_CAMERA]++;
       l = traceRayTree(origin, dir, pixel, sampleIndex);
     }

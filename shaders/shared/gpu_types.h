@@ -170,7 +170,7 @@ struct FrameParams {
   uint pixelFilter;       // FILTER_*
   uint tableSize;         // points per sample table
   uint hasMotion;         // 1 when the motion buffers exist (the full variant checks it)
-  uint pad1;
+  uint cornerRays;        // 1: one ray through each pixel corner of a (width-1)x(height-1) film (SPD)
   uint pad2;
   uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
 };

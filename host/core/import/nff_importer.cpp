@@ -15,8 +15,8 @@
 //    minContribution must be 0 and maxDepth 5 to compare; the importer keeps the defaults);
 //  - a reflection ray at every hit on a reflective (Ks > 0) or transmitting surface and a
 //    refraction ray (Snell) at every hit on a transmitter, the reflection ray still cast on total
-//    internal reflection; note this traces reflection rays off the gears' transmitters with Ks = 0,
-//    which Curtain's zero-weight rule skips;
+//    internal reflection. The SPD's Readme says every transmitter is also reflective; the
+//    gears' transmitters have Ks = 0, so such a transmitter reflects its Fresnel share (below);
 //  - one shadow ray per light, only when the surface normal faces the light (even on transmitters);
 //  - spheres, cylinders and cones as true curved primitives, not tessellated; opaque objects
 //    one-sided, the teapot double-sided; patches smooth-shaded;
@@ -321,6 +321,13 @@ class NffParser {
       m.phongExponent = f[5];
       m.transmission = glm::vec3(f[6]);
       m.ior = f[6] > 0.0f ? f[7] : 1.0f;
+      if (f[6] > 0.0f && f[4] == 0.0f) {
+        // "Every transmitter is also reflective" (SPD Readme): with no Ks of its own, a
+        // transmitter reflects what the dielectric Fresnel equations give for its ior and
+        // transmits the rest of T.
+        m.reflection = glm::vec3(1.0f);
+        m.flags |= gpu::MATERIAL_FRESNEL_DIELECTRIC;
+      }
       scene_.materials.push_back(m);
       scene_.materialNames.push_back("nff f line " + std::to_string(line));
     }
