@@ -143,6 +143,7 @@ Status Renderer::init() {
                        : options_.sampler == sampling::SamplerKind::BlueNoise ? gpu::SAMPLER_BLUE_NOISE
                                                                               : gpu::SAMPLER_STRATIFIED;
   frame_.pixelFilter = options_.pixelFilter;
+  frame_.cornerRays = options_.cornerRays ? 1u : 0u;
   frame_.tableSize = tables_.tableSize;
   frame_.hasMotion = gpu_.sphereMotion.valid() || gpu_.triangleMotion.valid() ? 1u : 0u;
   for (uint32_t d = 0; d < gpu::SAMPLE_DIM_COUNT; ++d) frame_.tableOffsets[d] = tables_.offsets[d];
@@ -162,7 +163,8 @@ void Renderer::reset() {
 
 void Renderer::setCamera(const Camera& camera) {
   scene_.camera = camera;
-  frame_.camera = makeCameraParams(camera, options_.width, options_.height);
+  frame_.camera = options_.cornerRays ? makeCameraParams(camera, options_.width - 1, options_.height - 1)
+                                      : makeCameraParams(camera, options_.width, options_.height);
   reset();
 }
 

@@ -25,6 +25,9 @@ struct RenderOptions {
   uint32_t seed = 1;
   sampling::SamplerKind sampler = sampling::SamplerKind::Stratified;
   uint32_t pixelFilter = gpu::FILTER_BOX;
+  // The SPD's ray statistics convention: one ray through each pixel corner, so a width x height
+  // image covers a (width-1) x (height-1) film (513 x 513 rays for 512 x 512).
+  bool cornerRays = false;
   // The trace kernel variant: specialised to the scene's FeatureSet (default), or the full one.
   bool fullVariant = false;
   // Tests only: force this exact feature mask (0: none forced).
