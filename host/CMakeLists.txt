@@ -15,6 +15,16 @@ if(ORACLE_SOURCES)
   target_compile_options(curtain_oracle PRIVATE ${CURTAIN_WARNINGS})
 endif()
 
+# host/embree: Embree 3 over the same geometry, the second intersection oracle and the benchmark's
+# reference; linked only by tools/bench_trace and tests/embree (Debian: libembree-dev).
+find_package(embree 3 QUIET)
+file(GLOB EMBREE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embree/*.cpp)
+if(embree_FOUND AND EMBREE_SOURCES AND TARGET curtain_oracle)
+  add_library(curtain_embree STATIC ${EMBREE_SOURCES})
+  target_link_libraries(curtain_embree PUBLIC curtain_oracle embree)
+  target_compile_options(curtain_embree PRIVATE ${CURTAIN_WARNINGS})
+endif()
+
 # The Vulkan side is only added once its sources exist, so the CPU libraries configure alone.
 if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   return()

@@ -48,5 +48,6 @@ if(TARGET curtain)
   curtain_test_group(gpu LIBS curtain_render curtain_oracle curtain_test_shaders)
   curtain_test_group(cli LIBS curtain_core)
   curtain_test_group(window LIBS curtain_render)
+  curtain_test_group(embree LIBS curtain_render curtain_embree)
 endif()
 

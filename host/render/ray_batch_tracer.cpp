@@ -3,10 +3,24 @@
 #include <chrono>
 
 #include "../../shaders/shared/bindings.h"
+#include "../../shaders/shared/features.h"
 #include "embedded_shaders.h"
 #include "vk/check.h"
 
 namespace curtain {
+
+namespace {
+
+uint32_t primitiveFeatureMask(const GpuGeometry& g) {
+  uint32_t mask = gpu::FEATURE_ALL & ~(gpu::FEATURE_TRIANGLES | gpu::FEATURE_SPHERES |
+                                       gpu::FEATURE_CONES | gpu::FEATURE_MOTION_BLUR);
+  if (!g.triangles.empty()) mask |= gpu::FEATURE_TRIANGLES;
+  if (!g.spheres.empty()) mask |= gpu::FEATURE_SPHERES;
+  if (!g.cones.empty()) mask |= gpu::FEATURE_CONES;
+  return mask;
+}
+
+}  // namespace
 
 Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx, const Scene& scene,
                                                                const BvhBuildOptions& options) {
@@ -25,8 +39,11 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
       std::vector<vk::KernelBinding>{{gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S},
                                      {gpu::BINDING_TRIANGLES, S}, {gpu::BINDING_TRIANGLE_NORMALS, S},
                                      {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
+                                     {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
                                      {gpu::BINDING_TEST_RAYS, S}, {gpu::BINDING_TEST_HITS, S}},
-      std::vector<uint32_t>{}, uint32_t(2 * sizeof(uint32_t)));
+      // Specialisation constant 1, the feature mask: only the primitive kinds the scene has, and
+      // no motion (test rays carry no time), so the traversal is the renderer's specialised one.
+      std::vector<uint32_t>{0u, primitiveFeatureMask(t->geometry_)}, uint32_t(2 * sizeof(uint32_t)));
   const GpuScene& g = t->gpu_;
   t->kernel_->bind(gpu::BINDING_NODES, g.bound(g.nodes));
   t->kernel_->bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
@@ -34,6 +51,9 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   t->kernel_->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
   t->kernel_->bind(gpu::BINDING_SPHERES, g.bound(g.spheres));
   t->kernel_->bind(gpu::BINDING_CONES, g.bound(g.cones));
+  // Static rays only: the kernel's g_hasMotion stays false, these are never read.
+  t->kernel_->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
+  t->kernel_->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));
 
   if (ctx.timestampPeriodNs() > 0.0) {
     VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};

@@ -18,9 +18,9 @@
 #include "core/default_scene.h"
 #include "core/scene_loader.h"
 #include "gpu_fixture.h"
-#include "gpu_ray_tracer.h"
 #include "oracle/oracle.h"
 #include "render/camera_params.h"
+#include "render/ray_batch_tracer.h"
 #include "support/test_support.h"
 
 namespace curtain::test {
@@ -76,7 +76,10 @@ struct Agreement {
 
 Agreement compareClosestHits(vk::Context& ctx, const Scene& scene, const std::string& name) {
   std::vector<gpu::TestRay> rays = makeRays(scene, 256, 200, 50000, 7);
-  GpuRayTracer gpuTracer(ctx, scene);
+  auto tracer = RayBatchTracer::create(ctx, scene);
+  EXPECT_TRUE(tracer.ok()) << (tracer.ok() ? "" : tracer.error().message);
+  if (!tracer.ok()) return {};
+  RayBatchTracer& gpuTracer = *tracer.value();
   std::vector<gpu::TestHit> gpuHits = gpuTracer.closestHits(rays);
   oracle::Oracle oracle(scene);
   std::vector<oracle::Hit> ref(rays.size());
@@ -147,8 +150,9 @@ TEST_F(HitAgreement, AnyHitMatchesOracleOcclusion) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> len(0.1f, 12.0f);
   for (gpu::TestRay& r : rays) r.tMax = len(rng);
-  GpuRayTracer gpuTracer(ctx(), scene);
-  std::vector<bool> gpuOcc = gpuTracer.occluded(rays);
+  auto tracer = RayBatchTracer::create(ctx(), scene);
+  ASSERT_TRUE(tracer.ok()) << tracer.error().message;
+  std::vector<bool> gpuOcc = tracer.value()->occluded(rays);
   oracle::Oracle oracle(scene);
   std::vector<char> ref(rays.size());
   parallelFor(rays.size(), [&](size_t i) { ref[i] = oracle.occluded(toOracle(rays[i]), rays[i].tMax); });

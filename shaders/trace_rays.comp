@@ -1,7 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Test kernel: traces a batch of rays through the renderer's own BVH traversal (lib/bvh.glsl)
-// in closest-hit (mode 0) or any-hit (mode 1) form, for comparison with the CPU oracle.
+// Ray batches through the renderer's own BVH traversal (lib/bvh.glsl)
+// in closest-hit (mode 0) or any-hit (mode 1) form: host/render/ray_batch_tracer.h runs it for the
+// GPU tests (against the CPU oracle and Embree) and tools/bench_trace (against Embree).
 #include "lib/common.glsl"
 #include "lib/bvh.glsl"
 

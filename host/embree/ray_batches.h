@@ -1,0 +1,33 @@
+// The benchmark's ray batches, made on the host once per scene: camera rays, shadow rays from the
+// camera rays' hits to every light the surface faces (finite tMax), mirror reflections at those
+// hits, and uniformly random rays inside the scene bounds. The hits that seed shadow and
+// reflection rays come from Embree, so neither tracer under test chooses its own rays.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "embree_scene.h"
+
+namespace curtain::embree {
+
+enum class RayKind { Primary, Shadow, Secondary, Random };
+const char* rayKindName(RayKind kind);  // "primary", "shadow", "secondary", "random"
+bool parseRayKind(const std::string& name, RayKind& kind);
+
+struct RayBatchOptions {
+  uint32_t width = 960, height = 540;  // camera rays: one through each pixel centre, row order
+  uint32_t randomCount = 0;            // random rays; 0: width * height
+  uint32_t seed = 1;
+};
+
+// An Error when the scene's camera is not a pinhole (the only projection the batches support).
+Result<std::vector<gpu::TestRay>> makeRayBatch(const curtain::Scene& scene, const Scene& embreeScene,
+                                               RayKind kind, const RayBatchOptions& options);
+
+// Wächter & Binder, "A Fast and Robust Method for Avoiding Self-Intersection" (Ray Tracing Gems
+// ch. 6): p moved along unit n by a fixed number of float ulps, or by 2^-16 near zero.
+glm::vec3 offsetRayOrigin(glm::vec3 p, glm::vec3 n);
+
+}  // namespace curtain::embree

@@ -1,0 +1,144 @@
+// Embree 3 as a second, independent intersection oracle (issue 7): Curtain's GPU traversal
+// (RayBatchTracer: shaders/trace_rays.comp over lib/bvh.glsl) against Embree on the benchmark's
+// ray kinds (camera, shadow, reflection, random; host/embree/ray_batches.h), at small sizes, on
+// the seven standard SPD databases and the built-in scene. Embree shares nothing with Curtain's
+// BVH or GLSL: its own BVH and float triangle test; spheres and cones through user geometry with
+// the CPU oracle's double-precision tests; robust traversal (RTC_SCENE_FLAG_ROBUST).
+//
+// Tolerance: the counting of host/embree/hit_agreement.h, which is that of the GPU-vs-oracle test
+// (tests/gpu/test_hit_agreement.cpp): same primitive and |dt| <= 1e-4 t agree (both are float
+// results with a few ulps, ~1e-6, of relative error; 1e-4 leaves room for grazing angles), equal
+// distances on different primitives are ties (shared edges, touching spheres). Two correct float
+// tracers can still disagree on rays that graze a silhouette within rounding, or on shadow rays
+// whose segment ends within rounding of a surface; such rays are a tiny fraction of any batch, so up
+// to 1 in 10^4 mismatches is allowed per scene and query, and every count is printed.
+//
+// KNOWN LIMITATION, counted apart: Curtain's float cone test (lib/intersect.glsl) forms
+// C = |f|^2 - (f.a)^2 - r^2 from the origin's offset f, which cancels to relative noise
+// eps |f|^2 / r^2 for a thin cone seen from far away: on the SPD tree (4095 cones) and rings
+// (4200 cylinders) about 1 camera ray in 600 then hits a different cone than the exact test.
+// Moving the origin along the ray to near the cone first (as for spheres, Ray Tracing Gems ch. 7)
+// removes them here (0 left) but trades against the near-surface cases of tests/shaderlib's cone
+// test, so it is left to the intersection code's owner; until then the mismatches where either
+// answer is a cone may reach 1 in 500, and the others keep the 1 in 10^4 bound.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "core/default_scene.h"
+#include "core/scene_loader.h"
+#include "embree/embree_trace.h"
+#include "embree/hit_agreement.h"
+#include "embree/ray_batches.h"
+#include "gpu/gpu_fixture.h"
+#include "render/ray_batch_tracer.h"
+#include "support/test_support.h"
+
+namespace curtain::test {
+namespace {
+
+using embree::HitAgreement;
+using embree::RayKind;
+
+struct SceneAgreement {
+  HitAgreement closest, any;
+  bool hasCones = false;
+};
+
+SceneAgreement compareWithEmbree(vk::Context& ctx, const Scene& scene, const std::string& name) {
+  SceneAgreement out;
+  auto tracer = RayBatchTracer::create(ctx, scene);
+  EXPECT_TRUE(tracer.ok()) << (tracer.ok() ? "" : tracer.error().message);
+  if (!tracer.ok()) return out;
+  out.hasCones = !tracer.value()->geometry().cones.empty();
+  embree::SceneOptions eo;
+  eo.nativeSpheres = false;  // the oracle's double-precision sphere, not Embree's float one
+  eo.robust = true;
+  auto reference = embree::Scene::create(tracer.value()->geometry(), eo);
+  EXPECT_TRUE(reference.ok()) << (reference.ok() ? "" : reference.error().message);
+  if (!reference.ok()) return out;
+  embree::RayBatchOptions ro;
+  ro.width = 192;
+  ro.height = 108;
+  for (RayKind kind : {RayKind::Primary, RayKind::Shadow, RayKind::Secondary, RayKind::Random}) {
+    auto rays = embree::makeRayBatch(scene, *reference.value(), kind, ro);
+    EXPECT_TRUE(rays.ok()) << (rays.ok() ? "" : rays.error().message);
+    if (!rays.ok() || rays.value().empty()) continue;
+    std::vector<gpu::TestHit> gpuHits = tracer.value()->closestHits(rays.value()), ref;
+    embree::traceBatch(*reference.value(), rays.value(), embree::Query::ClosestHit, {}, ref);
+    HitAgreement c = embree::compareClosestHits(gpuHits, ref);
+    std::vector<bool> occluded = tracer.value()->occluded(rays.value());
+    std::vector<gpu::TestHit> gpuOcc(occluded.size());
+    for (size_t i = 0; i < occluded.size(); ++i) gpuOcc[i].primRef = occluded[i] ? 1u : 0u;
+    embree::traceBatch(*reference.value(), rays.value(), embree::Query::AnyHit, {}, ref);
+    HitAgreement a = embree::compareOcclusion(gpuOcc, ref);
+    std::printf("[embree agreement] %-18s %-9s %6zu rays | closest: %zu hit, %zu agree, %zu ties, "
+                "%zu mismatches (%zu on cones), max rel t %.1e | any: %zu occluded, %zu mismatches\n",
+                name.c_str(), embree::rayKindName(kind), c.rays, c.hits, c.agree, c.ties,
+                c.mismatches, c.coneMismatches, c.maxRelT, a.hits, a.mismatches);
+    out.closest += c;
+    out.any += a;
+  }
+  return out;
+}
+
+void expectAgreement(const SceneAgreement& s) {
+  EXPECT_GT(s.closest.rays, 40000u);
+  EXPECT_GT(s.closest.hits, s.closest.rays / 10) << "the ray batches should hit the scene";
+  EXPECT_LE(s.closest.mismatches - s.closest.coneMismatches, s.closest.rays / 10000);
+  EXPECT_LE(s.closest.coneMismatches, s.closest.rays / 500) << "thin-cone precision (known)";
+  EXPECT_LE(s.closest.maxRelT, 1e-4);
+  // Any-hit answers carry no primitive, so the cone limitation cannot be told apart there: the
+  // bound is the cone one where the scene has cones.
+  EXPECT_LE(s.any.mismatches, (s.hasCones ? s.any.rays / 500 : s.any.rays / 10000));
+}
+
+class EmbreeAgreement : public GpuTest {};
+
+TEST_F(EmbreeAgreement, BuiltInScene) {
+  expectAgreement(compareWithEmbree(ctx(), makeWhittedScene(), "builtin"));
+}
+
+TEST_F(EmbreeAgreement, StandardSpdScenes) {
+  for (const char* rel : {"spd/balls-s4.nff", "spd/gears-s4.nff", "spd/mount-s6.nff", "spd/rings-s7.nff",
+                          "spd/teapot-s6.nff", "spd/tetra-s6.nff", "spd/tree-s11.nff"}) {
+    std::filesystem::path path = sharedScene(rel);
+    if (!haveSharedScene(path)) continue;
+    Result<Scene> s = loadScene(path);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    expectAgreement(compareWithEmbree(ctx(), s.value(), rel));
+  }
+}
+
+// Embree's own sphere points (float, the benchmark's default) against the oracle's double sphere
+// through user geometry: how exact the faster primitive is, on the sphereflake.
+TEST(EmbreeSpheres, NativePointsMatchAnalyticSpheres) {
+  std::filesystem::path path = sharedScene("spd/balls-s4.nff");
+  CURTAIN_REQUIRE_SHARED_SCENE(path);
+  Result<Scene> s = loadScene(path);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  GpuGeometry g = flattenGeometry(s.value());
+  embree::SceneOptions exact;
+  exact.nativeSpheres = false;
+  auto native = embree::Scene::create(g), analytic = embree::Scene::create(g, exact);
+  ASSERT_TRUE(native.ok() && analytic.ok());
+  embree::RayBatchOptions ro;
+  ro.width = 192;
+  ro.height = 108;
+  HitAgreement total;
+  for (RayKind kind : {RayKind::Primary, RayKind::Secondary, RayKind::Random}) {
+    auto rays = embree::makeRayBatch(s.value(), *analytic.value(), kind, ro);
+    ASSERT_TRUE(rays.ok());
+    std::vector<gpu::TestHit> a, b;
+    embree::traceBatch(*native.value(), rays.value(), embree::Query::ClosestHit, {}, a);
+    embree::traceBatch(*analytic.value(), rays.value(), embree::Query::ClosestHit, {}, b);
+    total += embree::compareClosestHits(a, b);
+  }
+  std::printf("[embree spheres] native vs analytic: %zu rays, %zu hit, %zu agree, %zu ties, "
+              "%zu mismatches, max rel t %.1e\n",
+              total.rays, total.hits, total.agree, total.ties, total.mismatches, total.maxRelT);
+  EXPECT_LE(total.mismatches, total.rays / 10000);
+}
+
+}  // namespace
+}  // namespace curtain::test

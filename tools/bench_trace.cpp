@@ -1,0 +1,296 @@
+// bench_trace: Curtain's GPU traversal against Embree 3 on the same rays (issue 7).
+//
+//   build/tools/bench_trace [SCENE ...] [--rays primary,shadow,secondary,random] [--size WxH]
+//                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]
+//
+// SCENE is a scene file or "builtin" (core/default_scene.h); without one, the seven standard SPD
+// databases at their default sizes (../shared/scenes/spd/README.md) and the built-in scene. Ray
+// batches are made once per scene (host/embree/ray_batches.h) and traced, closest hit and any hit,
+// by Curtain's kernel (shaders/trace_rays.comp through the renderer's lib/bvh.glsl) and by Embree
+// one ray at a time (rtcIntersect1 / rtcOccluded1) and in 8- and 16-wide packets, each on
+// --threads threads. Times are medians of --reps runs after one warm-up; Curtain's are kernel times
+// from Vulkan timestamp queries where the device has them, wall time of the submission otherwise
+// (the report says which). Results: a table on stdout, DIR/bench_trace.csv and DIR/bench_trace.json.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/default_scene.h"
+#include "core/scene_loader.h"
+#include "embree/embree_trace.h"
+#include "embree/hit_agreement.h"
+#include "embree/ray_batches.h"
+#include "render/ray_batch_tracer.h"
+#include "vk/context.h"
+
+using namespace curtain;
+namespace eb = curtain::embree;
+
+namespace {
+
+struct Args {
+  std::vector<std::string> scenes;
+  std::vector<eb::RayKind> kinds{eb::RayKind::Primary, eb::RayKind::Shadow, eb::RayKind::Secondary,
+                                 eb::RayKind::Random};
+  uint32_t width = 960, height = 540;
+  uint32_t reps = 5;
+  unsigned threads = 2;
+  bool packets = true;
+  std::string out = "bench-results";
+  std::string device;
+};
+
+const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mount-s6.nff",
+                                "spd/rings-s7.nff",  "spd/teapot-s6.nff", "spd/tetra-s6.nff",
+                                "spd/tree-s11.nff",  "builtin"};
+
+[[noreturn]] void usage(const std::string& why) {
+  std::fprintf(stderr, "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
+               "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
+               "[--no-packets] [--device NAME]\n", why.c_str());
+  std::exit(2);
+}
+
+Args parseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(s + " needs a value");
+      return argv[++i];
+    };
+    if (s == "--rays") {
+      a.kinds.clear();
+      std::stringstream list(value());
+      for (std::string k; std::getline(list, k, ',');) {
+        eb::RayKind kind;
+        if (!eb::parseRayKind(k, kind)) usage("unknown ray kind '" + k + "'");
+        a.kinds.push_back(kind);
+      }
+    } else if (s == "--size") {
+      const std::string v = value();
+      if (std::sscanf(v.c_str(), "%ux%u", &a.width, &a.height) != 2 || !a.width || !a.height) {
+        usage("--size: expected WxH, got '" + v + "'");
+      }
+    } else if (s == "--reps") {
+      a.reps = uint32_t(std::max(1, std::atoi(value().c_str())));
+    } else if (s == "--threads") {
+      a.threads = unsigned(std::max(1, std::atoi(value().c_str())));
+    } else if (s == "--out") {
+      a.out = value();
+    } else if (s == "--device") {
+      a.device = value();
+    } else if (s == "--no-packets") {
+      a.packets = false;
+    } else if (s.starts_with("--")) {
+      usage("unknown option " + s);
+    } else {
+      a.scenes.push_back(s);
+    }
+  }
+  if (a.scenes.empty()) a.scenes.assign(std::begin(kDefaultScenes), std::end(kDefaultScenes));
+  return a;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct SceneStats {
+  std::string name;
+  size_t primitives = 0;
+  double curtainBuild = 0, embreeBuild = 0, sah = 0;
+  size_t nodes = 0;
+  double curtainBytesPerPrim = 0, embreeReportedBytes = 0, embreeBytesPerPrim = 0;
+};
+
+struct Row {
+  std::string scene, kind, query;
+  size_t rays = 0;
+  double curtain = 0, embree1 = 0, embree8 = 0, embree16 = 0;  // Mrays/s (0: not run)
+  eb::HitAgreement agreement;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args args = parseArgs(argc, argv);
+  vk::ContextOptions co;
+  co.device = args.device;
+  auto ctx = vk::Context::create(co);
+  if (!ctx.ok()) {
+    std::fprintf(stderr, "bench_trace: %s\n", ctx.error().message.c_str());
+    return 1;
+  }
+  const bool timestamps = ctx.value()->timestampPeriodNs() > 0.0;
+  const std::filesystem::path scenesDir = [] {
+    const char* env = std::getenv("CURTAIN_SCENES_DIR");
+    return std::filesystem::path(env ? env : CURTAIN_SCENES_DIR);
+  }();
+  std::printf("bench_trace: device %s; Curtain times: %s; Embree %s on %u threads; %ux%u; "
+              "median of %u runs after a warm-up\n",
+              ctx.value()->deviceName().c_str(),
+              timestamps ? "Vulkan timestamp queries (kernel only)" : "wall time (no timestamps)",
+              "3", args.threads, args.width, args.height, args.reps);
+
+  std::vector<SceneStats> sceneStats;
+  std::vector<Row> rows;
+  for (const std::string& name : args.scenes) {
+    Result<Scene> loaded = name == "builtin" ? Result<Scene>(makeWhittedScene())
+                                             : loadScene(std::filesystem::exists(name) ? std::filesystem::path(name) : scenesDir / name);
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "bench_trace: %s: %s (skipped)\n", name.c_str(), loaded.error().message.c_str());
+      continue;
+    }
+    const Scene& scene = loaded.value();
+    auto tracer = RayBatchTracer::create(*ctx.value(), scene);
+    if (!tracer.ok()) {
+      std::fprintf(stderr, "bench_trace: %s: %s (skipped)\n", name.c_str(), tracer.error().message.c_str());
+      continue;
+    }
+    RayBatchTracer& curtain = *tracer.value();
+    const GpuGeometry& g = curtain.geometry();
+    auto escene = eb::Scene::create(g);
+    if (!escene.ok()) {
+      std::fprintf(stderr, "bench_trace: %s: %s (skipped)\n", name.c_str(), escene.error().message.c_str());
+      continue;
+    }
+    const eb::Scene& embree = *escene.value();
+    const bool ray16 = args.packets && embree.nativeRay16();
+    const bool ray8 = args.packets && embree.nativeRay8();
+
+    SceneStats st;
+    st.name = name;
+    const BvhStats& bs = curtain.bvh().stats;
+    st.primitives = bs.primitiveCount;
+    st.curtainBuild = bs.buildSeconds;
+    st.embreeBuild = embree.stats().buildSeconds;
+    st.sah = bs.sahCost;
+    st.nodes = bs.nodeCount;
+    const double primBytes = double(g.triangles.size() * sizeof(gpu::Triangle) +
+                                    g.spheres.size() * sizeof(gpu::Sphere) + g.cones.size() * sizeof(gpu::Cone));
+    const double prims = double(std::max<size_t>(1, st.primitives));
+    st.curtainBytesPerPrim = (double(curtain.bvh().nodes.size() * sizeof(gpu::BvhNode) +
+                                     curtain.bvh().primRefs.size() * sizeof(uint32_t)) + primBytes) / prims;
+    st.embreeReportedBytes = double(embree.stats().memoryBytes);
+    // Embree reads triangle vertices from the shared GpuGeometry array and cones through
+    // callbacks: its footprint is what it reports plus those arrays.
+    st.embreeBytesPerPrim = (st.embreeReportedBytes + double(embree.stats().sharedBytes)) / prims;
+    sceneStats.push_back(st);
+    std::printf("\n%s: %zu primitives | Curtain BVH %.3f s, SAH %.2f, %zu nodes, %.1f B/prim | "
+                "Embree %s BVH %.3f s, %.1f B/prim (reported %.2f MB + shared arrays)\n",
+                name.c_str(), st.primitives, st.curtainBuild, st.sah, st.nodes, st.curtainBytesPerPrim,
+                embree.version().c_str(), st.embreeBuild, st.embreeBytesPerPrim, st.embreeReportedBytes / 1e6);
+    std::printf("  %-9s %-7s %9s | %8s %8s %8s %8s | %6s | %s\n", "rays", "query", "count", "Curtain",
+                "Embree1", "Embree8", "Embree16", "C/E1", "agreement with Embree (agree/ties/mismatch)");
+
+    for (eb::RayKind kind : args.kinds) {
+      eb::RayBatchOptions ro;
+      ro.width = args.width;
+      ro.height = args.height;
+      Result<std::vector<gpu::TestRay>> batch = eb::makeRayBatch(scene, embree, kind, ro);
+      if (!batch.ok()) {
+        std::fprintf(stderr, "  %s: %s (skipped)\n", eb::rayKindName(kind), batch.error().message.c_str());
+        continue;
+      }
+      const std::vector<gpu::TestRay>& rays = batch.value();
+      if (rays.empty()) continue;
+      Status up = curtain.setRays(rays);
+      if (!up.ok()) {
+        std::fprintf(stderr, "  %s: %s (skipped)\n", eb::rayKindName(kind), up.error().message.c_str());
+        continue;
+      }
+      const double mrays = double(rays.size()) * 1e-6;
+      for (eb::Query q : {eb::Query::ClosestHit, eb::Query::AnyHit}) {
+        Row row{name, eb::rayKindName(kind), q == eb::Query::ClosestHit ? "closest" : "any", rays.size()};
+        const TraceMode mode = q == eb::Query::ClosestHit ? TraceMode::ClosestHit : TraceMode::AnyHit;
+        std::vector<double> t;
+        curtain.trace(mode);  // warm-up: first-use costs (lavapipe compiles the pipeline lazily)
+        for (uint32_t r = 0; r < args.reps; ++r) t.push_back(curtain.trace(mode).seconds);
+        row.curtain = mrays / median(t);
+        std::vector<gpu::TestHit> curtainHits = curtain.hits();
+
+        std::vector<gpu::TestHit> embreeHits, scratch;
+        auto timeEmbree = [&](unsigned packet, std::vector<gpu::TestHit>& out) {
+          eb::BatchOptions bo;
+          bo.threads = args.threads;
+          bo.packet = packet;
+          bo.coherent = packet > 1 && kind == eb::RayKind::Primary;
+          std::vector<double> te;
+          eb::traceBatch(embree, rays, q, bo, out);
+          for (uint32_t r = 0; r < args.reps; ++r) te.push_back(eb::traceBatch(embree, rays, q, bo, out));
+          return mrays / median(te);
+        };
+        row.embree1 = timeEmbree(1, embreeHits);
+        if (ray8) row.embree8 = timeEmbree(8, scratch);
+        if (ray16) row.embree16 = timeEmbree(16, scratch);
+        row.agreement = q == eb::Query::AnyHit ? eb::compareOcclusion(curtainHits, embreeHits)
+                                               : eb::compareClosestHits(curtainHits, embreeHits);
+        const eb::HitAgreement& a = row.agreement;
+        std::printf("  %-9s %-7s %9zu | %8.2f %8.2f %8.2f %8.2f | %6.3f | %zu/%zu/%zu (%.4f%% mismatch, %zu hit)\n",
+                    row.kind.c_str(), row.query.c_str(), row.rays, row.curtain, row.embree1, row.embree8,
+                    row.embree16, row.curtain / row.embree1, a.agree, a.ties, a.mismatches,
+                    100.0 * double(a.mismatches) / double(row.rays), a.hits);
+        std::fflush(stdout);
+        rows.push_back(row);
+      }
+    }
+  }
+
+  std::filesystem::create_directories(args.out);
+  const std::filesystem::path csvPath = std::filesystem::path(args.out) / "bench_trace.csv";
+  std::ofstream csv(csvPath);
+  csv << "scene,rays,query,count,curtain_mrays,embree1_mrays,embree8_mrays,embree16_mrays,ratio_curtain_embree1,"
+         "agree,ties,mismatches,curtain_timing,reps,threads,width,height\n";
+  nlohmann::json js;
+  js["device"] = ctx.value()->deviceName();
+  js["curtain_timing"] = timestamps ? "vulkan-timestamps" : "wall";
+  js["reps"] = args.reps;
+  js["statistic"] = "median";
+  js["threads"] = args.threads;
+  js["size"] = {args.width, args.height};
+  for (const SceneStats& s : sceneStats) {
+    js["scenes"].push_back({{"scene", s.name}, {"primitives", s.primitives},
+                            {"curtain_build_s", s.curtainBuild}, {"embree_build_s", s.embreeBuild},
+                            {"sah_cost", s.sah}, {"nodes", s.nodes},
+                            {"curtain_bytes_per_prim", s.curtainBytesPerPrim},
+                            {"embree_reported_bytes", s.embreeReportedBytes},
+                            {"embree_bytes_per_prim", s.embreeBytesPerPrim}});
+  }
+  for (const Row& r : rows) {
+    csv << r.scene << ',' << r.kind << ',' << r.query << ',' << r.rays << ',' << r.curtain << ','
+        << r.embree1 << ',' << r.embree8 << ',' << r.embree16 << ',' << r.curtain / r.embree1 << ','
+        << r.agreement.agree << ',' << r.agreement.ties << ',' << r.agreement.mismatches << ','
+        << (timestamps ? "vulkan-timestamps" : "wall") << ',' << args.reps << ',' << args.threads << ','
+        << args.width << ',' << args.height << '\n';
+    js["results"].push_back({{"scene", r.scene}, {"rays", r.kind}, {"query", r.query}, {"count", r.rays},
+                             {"curtain_mrays", r.curtain}, {"embree1_mrays", r.embree1},
+                             {"embree8_mrays", r.embree8}, {"embree16_mrays", r.embree16},
+                             {"ratio_curtain_embree1", r.curtain / r.embree1},
+                             {"agree", r.agreement.agree}, {"ties", r.agreement.ties},
+                             {"mismatches", r.agreement.mismatches}});
+  }
+  std::ofstream(std::filesystem::path(args.out) / "bench_trace.json") << js.dump(2) << '\n';
+  // Geometric means of the ratio over the SPD scenes, per query: the issue's goal is >= 0.5.
+  for (const char* q : {"closest", "any"}) {
+    double logSum = 0.0;
+    size_t n = 0;
+    for (const Row& r : rows) {
+      if (r.query == q && r.scene.starts_with("spd/")) {
+        logSum += std::log(r.curtain / r.embree1);
+        ++n;
+      }
+    }
+    if (n) std::printf("\ngeometric mean Curtain/Embree1 (%s hit, SPD scenes, %zu rows): %.3f", q, n, std::exp(logSum / double(n)));
+  }
+  std::printf("\nresults: %s, %s\n", csvPath.c_str(), (std::filesystem::path(args.out) / "bench_trace.json").c_str());
+  return 0;
+}
