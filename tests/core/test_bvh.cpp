@@ -150,7 +150,7 @@ TEST(Bvh, TreeTooDeepForTheStackIsAnError) {
 
 TEST(Bvh, SharedScenesInvariants) {
   for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
-                          "meshes/stanford-bunny/bun_zipper.obj"}) {
+                          "meshes/stanford-bunny/stanford-bunny.obj"}) {
     std::filesystem::path path = sharedScene(rel);
     if (!haveSharedScene(path)) continue;
     Result<Scene> s = loadScene(path);
