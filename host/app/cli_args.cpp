@@ -3,12 +3,15 @@
 #include <cerrno>
 #include <cstdlib>
 
+#include "app/sampling_report.h"
+
 namespace curtain {
 
 std::string usageText() {
   return "usage:\n"
          "  curtain render [SCENE] [-o out.png] [--exr out.exr] [--size WxH] [--spp N]\n"
          "                 [--max-depth D] [--seed S] [--device NAME|INDEX] [--stats stats.json]\n"
+         "                 [--sampler random|stratified|bluenoise] [--filter box|tent]\n"
          "                 [--validation] [--quiet]\n"
          "  curtain view [SCENE] [--size WxH] [--max-depth D] [--spp MAX] [--device NAME|INDEX]\n"
          "               [--spp-per-frame N] [--frames N] [--screenshot out.png] [--script events.txt]\n"
@@ -91,6 +94,16 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       auto n = parseUnsigned("--seed", v.value(), 0, 0xFFFFFFFFu);
       if (!n.ok()) return n.error();
       o.seed = n.value();
+    } else if (a == "--sampler") {
+      CURTAIN_VALUE(v)
+      auto kind = parseSamplerOption("--sampler", v.value());
+      if (!kind.ok()) return kind.error();
+      o.sampler = kind.value();
+    } else if (a == "--filter") {
+      CURTAIN_VALUE(v)
+      auto filter = parsePixelFilter("--filter", v.value());
+      if (!filter.ok()) return filter.error();
+      o.pixelFilter = filter.value();
     } else if (a == "--frames" || a == "--spp-per-frame") {
       CURTAIN_VALUE(v)
       auto n = parseUnsigned(a, v.value(), 1, a == "--frames" ? 1000000 : 4096);
@@ -115,6 +128,9 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   }
   if (o.command != "view" && (o.frames || o.sppPerFrame || o.screenshot || o.script)) {
     return Error{"--frames, --spp-per-frame, --screenshot and --script are options of `curtain view`"};
+  }
+  if (o.command != "render" && (o.sampler || o.pixelFilter)) {
+    return Error{"--sampler and --filter are options of `curtain render`"};
   }
   return o;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/sampling/sample_table.h"
 
 namespace curtain {
 
@@ -16,6 +17,9 @@ struct CliOptions {
   std::optional<std::string> exr;
   std::optional<std::string> stats;
   std::optional<uint32_t> width, height, spp, maxDepth, seed;
+  // render only: the sample tables' kind and the pixel filter (FILTER_*); defaults in RenderOptions.
+  std::optional<sampling::SamplerKind> sampler;
+  std::optional<uint32_t> pixelFilter;
   std::string device;
   bool validation = false;
   bool quiet = false;

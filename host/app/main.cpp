@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli_args.h"
+#include "app/sampling_report.h"
 #include "app/view_command.h"
 #include "core/default_scene.h"
 #include "core/feature_set.h"
@@ -44,6 +45,7 @@ const char* lightTypeName(uint32_t t) {
     case gpu::LIGHT_RECTANGLE: return "rectangle";
     case gpu::LIGHT_DISK: return "disk";
     case gpu::LIGHT_SPHERE: return "sphere";
+    case gpu::LIGHT_TRIANGLE: return "triangle";
     default: return "unknown";
   }
 }
@@ -69,9 +71,11 @@ int runInfo(const CliOptions& o) {
   }
   std::printf("lights: %zu\n", s.lights.size());
   for (const Light& l : s.lights) {
-    std::printf("  %-11s at %s intensity %s%s\n", lightTypeName(l.type), vec3Text(l.position).c_str(),
-                vec3Text(l.intensity).c_str(),
-                (l.flags & gpu::LIGHT_INVERSE_SQUARE) ? " (1/d^2)" : " (no falloff)");
+    // Area lights carry a radiance; falloff flags only mean something for punctual lights.
+    const bool area = l.type >= gpu::LIGHT_RECTANGLE;
+    std::printf("  %-11s at %s %s %s%s\n", lightTypeName(l.type), vec3Text(l.position).c_str(),
+                area ? "radiance" : "intensity", vec3Text(l.intensity).c_str(),
+                area ? "" : (l.flags & gpu::LIGHT_INVERSE_SQUARE) ? " (1/d^2)" : " (no falloff)");
   }
   std::printf("camera: from %s at %s up %s vfov %.2f deg\n", vec3Text(s.camera.position).c_str(),
               vec3Text(s.camera.target).c_str(), vec3Text(s.camera.up).c_str(),
@@ -94,6 +98,8 @@ int runInfo(const CliOptions& o) {
   for (const std::string& n : f.absent()) absent += " " + n;
   std::printf("features:%s\nleft out:%s\nkernel variant: %s\nlargest useful ray depth: %u\n",
               used.c_str(), absent.c_str(), f.variantName().c_str(), f.maxUsefulDepth);
+  const std::vector<uint32_t> dims = neededDimensions(f);
+  std::printf("sample dimensions: %zu (%s)\n", dims.size(), sampleDimensionList(dims).c_str());
   return 0;
 }
 
@@ -107,6 +113,8 @@ int runRender(const CliOptions& o) {
   ro.maxDepth = o.maxDepth.value_or(scene.settings.maxDepth);
   ro.seed = o.seed.value_or(scene.settings.seed);
   ro.minContribution = scene.settings.minContribution;
+  ro.sampler = o.sampler.value_or(ro.sampler);
+  ro.pixelFilter = o.pixelFilter.value_or(ro.pixelFilter);
   if (Status st = checkImageSize(ro.width, ro.height); !st.ok()) return fail(makeError("--size", st.error().message));
 
   vk::ContextOptions co;
@@ -128,7 +136,11 @@ int runRender(const CliOptions& o) {
   if (o.exr) {
     if (Status st = writeImage(*o.exr, renderer.value()->linearImage()); !st.ok()) return fail(st.error());
   }
-  if (!o.quiet) std::fprintf(stderr, "%s", summaryText(summary).c_str());
+  const SampleTables& tables = renderer.value()->sampleTables();
+  if (!o.quiet) {
+    std::fprintf(stderr, "%s%s", summaryText(summary).c_str(),
+                 samplingSummaryText(tables, ro.pixelFilter).c_str());
+  }
   if (o.stats) {
     nlohmann::json j = summaryJson(summary);
     j["scene"] = scene.source;
@@ -139,6 +151,7 @@ int runRender(const CliOptions& o) {
     const FeatureSet& fs = renderer.value()->features();
     j["variant"] = {{"name", fs.variantName()}, {"mask", fs.mask}, {"features", fs.used()},
                     {"left_out", fs.absent()}, {"max_depth_used", renderer.value()->effectiveMaxDepth()}};
+    j["sampling"] = samplingJson(tables, ro.pixelFilter);
     j["bvh"] = {{"nodes", renderer.value()->bvh().stats.nodeCount},
                 {"depth", renderer.value()->bvh().stats.maxDepth},
                 {"sah_cost", renderer.value()->bvh().stats.sahCost}};

@@ -9,6 +9,7 @@ void appendEmissiveTriangleLights(Scene& scene) {
   size_t added = 0, skipped = 0;
   for (const MeshInstance& inst : scene.instances) {
     const Mesh& mesh = scene.meshes[inst.mesh];
+    if (mesh.lightSurface) continue;  // its area light is already in Scene::lights
     if (mesh.material >= scene.materials.size()) continue;
     const Material& m = scene.materials[mesh.material];
     if (!(std::max({m.emission.r, m.emission.g, m.emission.b}) > 0.0f)) continue;

@@ -11,7 +11,8 @@ namespace curtain {
 // (each light costs one shadow ray per shading point).
 inline constexpr size_t kMaxEmissiveTriangleLights = 1024;
 
-// Appends one LIGHT_TRIANGLE per emissive, non-degenerate triangle (static geometry only).
+// Appends one LIGHT_TRIANGLE per emissive, non-degenerate triangle (static geometry only), except
+// on meshes flagged Mesh::lightSurface (the visible face of a light that is already there).
 void appendEmissiveTriangleLights(Scene& scene);
 
 }  // namespace curtain

@@ -26,6 +26,9 @@ struct Mesh {
   std::vector<glm::vec2> uvs;      // empty, or one per position
   std::vector<uint32_t> indices;   // three per triangle, each < positions.size()
   uint32_t material = 0;           // index into Scene::materials
+  // The visible face of an analytic area light (JSON "visible": true): it is seen, but the light
+  // already lights the scene, so appendEmissiveTriangleLights does not make it triangle lights.
+  bool lightSurface = false;
 };
 
 // A mesh placed in the world.

@@ -315,7 +315,7 @@ TEST(JsonSceneErrors, LightMessages) {
             "scene.json: /lights/0: missing required key \"type\"");
   EXPECT_EQ(parseError(R"({"lights": [{"type": "area"}]})"),
             "scene.json: /lights/0/type: expected one of \"point\", \"spot\", \"directional\", "
-            "got \"area\"");
+            "\"rectangle\", \"disk\", \"sphere\", got \"area\"");
   EXPECT_EQ(parseError(R"({"lights": [{"type": "point", "position": [0, 0, 0], "irradiance": 1}]})"),
             "scene.json: /lights/0/irradiance: unknown key (allowed: type, position, intensity, "
             "falloff)");
@@ -356,7 +356,8 @@ TEST(JsonSceneErrors, SphereMessages) {
   EXPECT_EQ(parseError(withMaterial(R"("spheres": [{"center": [0, 0, 0], "radius": 1}])")),
             "scene.json: /spheres/0: missing required key \"material\"");
   EXPECT_EQ(parseError(withMaterial(R"("spheres": [{"centre": [0, 0, 0], "radius": 1, "material": "m"}])")),
-            "scene.json: /spheres/0/centre: unknown key (allowed: center, radius, material)");
+            "scene.json: /spheres/0/centre: unknown key (allowed: center, radius, material, "
+            "velocity)");
 }
 
 TEST(JsonScene, Cones) {
@@ -519,7 +520,7 @@ TEST(JsonSceneErrors, GltfIncludeMessages) {
             "scene.json: /gltf/0/file: bad.gltf: mesh 'Tri' (0) primitive 0: index 9 at position 2 "
             "is out of range (3 vertices)");
   EXPECT_EQ(parseError(R"({"gltf": [{"path": "bad.gltf"}]})", dir),
-            "scene.json: /gltf/0/path: unknown key (allowed: file, transform)");
+            "scene.json: /gltf/0/path: unknown key (allowed: file, transform, velocity)");
   EXPECT_EQ(parseError(R"({"gltf": [{"file": 3}]})", dir),
             "scene.json: /gltf/0/file: expected a string, got 3");
 }
@@ -582,11 +583,11 @@ TEST(JsonScene, FormatDocumentationExampleParses) {
   std::ofstream(dir / "models/box.gltf") << test::triangleGltf().dump();
   Scene s = parseOk(example, dir);
   EXPECT_TRUE(s.hasCamera);
-  EXPECT_EQ(s.lights.size(), 4u);
+  EXPECT_EQ(s.lights.size(), 7u);  // four punctual, three area lights
   EXPECT_EQ(s.spheres.size(), 2u);
   EXPECT_EQ(s.cones.size(), 1u);
-  EXPECT_EQ(s.meshes.size(), 3u);
-  EXPECT_EQ(s.materials.size(), 7u);
+  EXPECT_EQ(s.meshes.size(), 5u);     // with the visible rectangle light's face and back
+  EXPECT_EQ(s.materials.size(), 9u);  // six named, the glTF's, the rectangle light's two
   EXPECT_EQ(s.settings.width, 800u);
 }
 

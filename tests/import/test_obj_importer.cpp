@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/import/obj_importer.h"
+#include "core/scene_loader.h"
 #include "support/test_support.h"
 
 namespace curtain {
@@ -118,26 +119,40 @@ TEST(ObjImporter, UnknownIllumWarnsAndReadsAs2) {
   EXPECT_NE(s.warnings[0].find("illum 12"), std::string::npos) << s.warnings[0];
 }
 
-TEST(ObjImporter, EmissiveSquareGetsAPointLight) {
+// A 2 x 1 emitter at y = 1 facing down (its winding) over a floor at y = 0.
+std::filesystem::path writeEmitterFiles() {
   writeFile("emitter.mtl", "newmtl glow\nKd 0.5 0.5 0.5\nKe 2 4 8\nillum 2\n"
                            "newmtl floor\nKd 1 1 1\nillum 2\n");
-  // A 2 x 1 emitter at y = 1 facing down over a floor at y = 0.
-  Scene s = loadOk(writeFile("emitter.obj",
-                             "mtllib emitter.mtl\nv 0 1 0\nv 0 1 1\nv 2 1 1\nv 2 1 0\n"
-                             "v -1 0 -1\nv 3 0 -1\nv 3 0 2\nv -1 0 2\n"
-                             "usemtl glow\nf 1 2 3 4\nusemtl floor\nf 5 8 7 6\n"));
+  return writeFile("emitter.obj",
+                   "mtllib emitter.mtl\nv 0 1 0\nv 2 1 0\nv 2 1 1\nv 0 1 1\n"
+                   "v -1 0 -1\nv 3 0 -1\nv 3 0 2\nv -1 0 2\n"
+                   "usemtl glow\nf 1 2 3 4\nusemtl floor\nf 5 8 7 6\n");
+}
+
+TEST(ObjImporter, EmissiveMeshKeepsItsEmissionAndAddsNoLight) {
+  // Emitters light the scene as area lights made by loadScene, so the importer adds no stand-in.
+  Scene s = loadOk(writeEmitterFiles());
   ASSERT_EQ(s.meshes.size(), 2u);
   EXPECT_EQ(s.materials[0].emission, glm::vec3(2, 4, 8));
-  ASSERT_EQ(s.lights.size(), 1u);
-  const Light& l = s.lights[0];
-  EXPECT_EQ(l.type, gpu::LIGHT_POINT);
-  EXPECT_EQ(l.flags, gpu::LIGHT_INVERSE_SQUARE);
-  EXPECT_EQ(l.intensity, glm::vec3(2, 4, 8) * 2.0f);  // Ke * area
-  const float offset = 1e-3f * glm::length(glm::vec3(4, 1, 3));
-  EXPECT_NEAR(l.position.x, 1.0f, 1e-6f);
-  EXPECT_NEAR(l.position.y, 1.0f - offset, 1e-6f);  // below the emitter, toward the scene
-  EXPECT_NEAR(l.position.z, 0.5f, 1e-6f);
-  EXPECT_EQ(s.warnings.size(), 1u);
+  EXPECT_TRUE(s.lights.empty());
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings[0];
+}
+
+TEST(ObjImporter, LoadSceneMakesEmissiveTrianglesAreaLights) {
+  Result<Scene> r = loadScene(writeEmitterFiles());
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const Scene& s = r.value();
+  ASSERT_EQ(s.lights.size(), 2u);  // the quad's two triangles; the floor does not emit
+  float area = 0.0f;
+  for (const Light& l : s.lights) {
+    EXPECT_EQ(l.type, gpu::LIGHT_TRIANGLE);
+    EXPECT_EQ(l.intensity, glm::vec3(2, 4, 8));  // radiance Ke, not a power
+    EXPECT_NEAR(l.direction.y, -1.0f, 1e-6f);     // emits down, toward the floor
+    EXPECT_NEAR(l.position.y, 1.0f, 1e-6f);
+    area += 0.5f * glm::length(glm::cross(l.edgeU, l.edgeV));
+  }
+  EXPECT_FLOAT_EQ(area, 2.0f);
+  EXPECT_TRUE(s.warnings.empty());
 }
 
 TEST(ObjImporter, NormalsUvsAndDeduplication) {
@@ -199,30 +214,42 @@ TEST(ObjImporter, MissingMaterialLibraryWarns) {
 struct CornellCounts {
   const char* file;
   size_t triangles;  // README: faces after fan triangulation
-  size_t lights;
+  size_t lights;     // triangles of the ceiling lamp (one quad each), made lights by loadScene
 };
 
 const CornellCounts kCornell[] = {
-    {"CornellBox-Original.obj", 36, 1},     {"CornellBox-Mirror.obj", 36, 1},
-    {"CornellBox-Sphere.obj", 2188, 1},     {"CornellBox-Water.obj", 7088, 1},
-    {"CornellBox-Glossy.obj", 1112, 1},     {"CornellBox-Empty-RG.obj", 12, 1},
-    {"CornellBox-Empty-CO.obj", 12, 1},     {"CornellBox-Empty-White.obj", 12, 1},
-    {"CornellBox-Empty-Squashed.obj", 12, 1},
+    {"CornellBox-Original.obj", 36, 2},     {"CornellBox-Mirror.obj", 36, 2},
+    {"CornellBox-Sphere.obj", 2188, 2},     {"CornellBox-Water.obj", 7088, 2},
+    {"CornellBox-Glossy.obj", 1112, 2},     {"CornellBox-Empty-RG.obj", 12, 2},
+    {"CornellBox-Empty-CO.obj", 12, 2},     {"CornellBox-Empty-White.obj", 12, 2},
+    {"CornellBox-Empty-Squashed.obj", 12, 2},
 };
+
+Scene loadSceneOk(const std::filesystem::path& path) {
+  Result<Scene> r = loadScene(path);
+  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
+  return r.ok() ? std::move(r).value() : Scene{};
+}
 
 class CornellBox : public testing::TestWithParam<CornellCounts> {};
 
 TEST_P(CornellBox, LoadsLitAndFramed) {
   std::filesystem::path path = test::sharedScene(std::string("cornell-box/") + GetParam().file);
   CURTAIN_REQUIRE_SHARED_SCENE(path);
-  Scene s = loadOk(path);
+  EXPECT_TRUE(loadOk(path).lights.empty());  // the importer alone adds none
+  Scene s = loadSceneOk(path);
   EXPECT_EQ(triangleCount(s), GetParam().triangles);
   ASSERT_EQ(s.lights.size(), GetParam().lights);
-  // The light is inside the box, just under the ceiling quad.
+  // The lamp's triangles are at the ceiling and emit down, into the box.
   Bounds3 b = sceneBounds(s);
-  const glm::vec3 p = s.lights[0].position;
-  EXPECT_TRUE(glm::all(glm::greaterThan(p, b.min)) && glm::all(glm::lessThan(p, b.max)));
-  EXPECT_GT(p.y, b.max.y - 0.05f);
+  for (const Light& l : s.lights) {
+    EXPECT_EQ(l.type, gpu::LIGHT_TRIANGLE);
+    for (glm::vec3 p : {l.position, l.position + l.edgeU, l.position + l.edgeV}) {
+      EXPECT_TRUE(glm::all(glm::greaterThanEqual(p, b.min)) && glm::all(glm::lessThanEqual(p, b.max)));
+      EXPECT_GT(p.y, b.max.y - 0.05f);
+    }
+    EXPECT_LT(l.direction.y, -0.99f);
+  }
   // Camera in front of the open side (+z), looking toward -z, red wall on the left.
   EXPECT_TRUE(s.hasCamera);
   EXPECT_GT(s.camera.position.z, b.max.z);
@@ -264,15 +291,19 @@ TEST(CornellBoxes, OriginalMaterialsAndLight) {
   EXPECT_EQ(left.ior, 1.5f);
   EXPECT_EQ(left.flags, gpu::MATERIAL_NORMALIZED);
   EXPECT_EQ(named(s, "rightWall").diffuse, glm::vec3(0.14f, 0.45f, 0.091f));
-  // The light quad: x -0.24..0.23, z -0.22..0.16 at y = 1.98, facing down.
-  ASSERT_EQ(s.lights.size(), 1u);
-  const float area = 0.47f * 0.38f;
-  EXPECT_NEAR(s.lights[0].intensity.x, 17.0f * area, 1e-4f);
-  EXPECT_NEAR(s.lights[0].intensity.z, 4.0f * area, 1e-4f);
-  EXPECT_NEAR(s.lights[0].position.x, -0.005f, 1e-5f);
-  EXPECT_NEAR(s.lights[0].position.z, -0.03f, 1e-5f);
-  EXPECT_LT(s.lights[0].position.y, 1.98f);
-  EXPECT_GT(s.lights[0].position.y, 1.97f);
+  // The light quad: x -0.24..0.23, z -0.22..0.16 at y = 1.98, facing down; through loadScene
+  // its two triangles are area lights of radiance Ke.
+  Scene lit = loadSceneOk(path);
+  ASSERT_EQ(lit.lights.size(), 2u);
+  float area = 0.0f;
+  for (const Light& l : lit.lights) {
+    EXPECT_EQ(l.type, gpu::LIGHT_TRIANGLE);
+    EXPECT_EQ(l.intensity, glm::vec3(17, 12, 4));
+    EXPECT_NEAR(l.position.y, 1.98f, 1e-6f);
+    EXPECT_NEAR(l.direction.y, -1.0f, 1e-6f);
+    area += 0.5f * glm::length(glm::cross(l.edgeU, l.edgeV));
+  }
+  EXPECT_NEAR(area, 0.47f * 0.38f, 1e-5f);
 }
 
 TEST(CornellBoxes, MirrorAndGlass) {

@@ -142,6 +142,13 @@ Result<glm::vec4> readVec4(const JsonNode& node) {
   return glm::vec4(v.value()[0], v.value()[1], v.value()[2], v.value()[3]);
 }
 
+Result<glm::vec3> readDirection(const JsonNode& node) {
+  Result<glm::vec3> v = readVec3(node);
+  if (!v) return v;
+  if (glm::length(v.value()) == 0.0f) return node.error("direction must not be zero");
+  return glm::normalize(v.value());
+}
+
 Result<glm::vec3> readColor(const JsonNode& node) {
   const Error bad = node.error("expected a non-negative number or an array of 3 non-negative "
                                "numbers, got " + describeJson(node.value));

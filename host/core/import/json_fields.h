@@ -53,8 +53,26 @@ Result<std::string> readString(const JsonNode& node);
 Result<std::string> readChoice(const JsonNode& node, std::initializer_list<const char*> choices);
 Result<glm::vec3> readVec3(const JsonNode& node);        // [x, y, z]
 Result<glm::vec4> readVec4(const JsonNode& node);        // [x, y, z, w]
+Result<glm::vec3> readDirection(const JsonNode& node);   // a non-zero vec3, normalised
 // An RGB triple [r, g, b] or one number for all three, every channel >= 0.
 Result<glm::vec3> readColor(const JsonNode& node);
 Result<std::vector<float>> readNumbers(const JsonNode& node, size_t count);
+
+// Reads `key` of `node` with `read` into `out` when present; an absent key keeps `out`.
+template <typename T, typename Read>
+Status readOptionalKey(const JsonNode& node, const char* key, T& out, Read read) {
+  if (!node.has(key)) return {};
+  Result<T> value = read(node.child(key));
+  if (!value) return value.error();
+  out = value.value();
+  return {};
+}
+
+// As readOptionalKey, but an absent key is "missing required key".
+template <typename T, typename Read>
+Status readRequiredKey(const JsonNode& node, const char* key, T& out, Read read) {
+  CURTAIN_TRY(requireKey(node, key));
+  return readOptionalKey(node, key, out, read);
+}
 
 }  // namespace curtain

@@ -32,9 +32,10 @@ class JsonSceneParser {
     // Materials first: geometry refers to them by name.
     if (root.has("materials")) CURTAIN_TRY(parseMaterials(root.child("materials")));
     CURTAIN_TRY(forEach(root, "lights", [&](const JsonNode& n) -> Status {
-      Result<Light> light = parseJsonLight(n);
+      Result<JsonLight> light = parseJsonLight(n);
       if (!light) return light.error();
-      scene_.lights.push_back(light.value());
+      scene_.lights.push_back(light.value().light);
+      if (light.value().visible) appendLightSurface(scene_, light.value().light, "light " + n.pointer);
       return {};
     }));
     CURTAIN_TRY(forEach(root, "spheres", [&](const JsonNode& n) { return parseSphere(n); }));
@@ -49,6 +50,11 @@ class JsonSceneParser {
     } else {
       frameSceneBounds(scene_);
       scene_.hasCamera = false;  // the framing is ours, not the file's
+    }
+    if (moves_ && !hasMotion(scene_)) {
+      scene_.warnings.push_back(file_ + ": objects have a \"velocity\" but the camera's shutter "
+                                "interval is empty, so nothing is blurred (give \"shutter\": "
+                                "[open, close])");
     }
     return {};
   }
@@ -109,11 +115,20 @@ class JsonSceneParser {
     return {};
   }
 
+  // "velocity": world units per unit of scene time; the object is at position + t * velocity
+  // at time t of the camera's shutter (docs/distribution.md, "Motion").
+  Status readVelocity(const JsonNode& node, glm::vec3& velocity) {
+    CURTAIN_TRY(readOptionalKey(node, "velocity", velocity, readVec3));
+    moves_ = moves_ || velocity != glm::vec3(0.0f);
+    return {};
+  }
+
   Status parseSphere(const JsonNode& node) {
-    CURTAIN_TRY(checkKeys(node, {"center", "radius", "material"}));
+    CURTAIN_TRY(checkKeys(node, {"center", "radius", "material", "velocity"}));
     SphereDesc s;
     CURTAIN_TRY(required(node, "center", s.center, readVec3));
     CURTAIN_TRY(required(node, "radius", s.radius, readPositive));
+    CURTAIN_TRY(readVelocity(node, s.velocity));
     Result<uint32_t> material = readMaterial(node);
     if (!material) return material.error();
     s.material = material.value();
@@ -152,7 +167,8 @@ class JsonSceneParser {
   }
 
   Status parseMesh(const JsonNode& node) {
-    CURTAIN_TRY(checkKeys(node, {"name", "positions", "indices", "normals", "material", "transform"}));
+    CURTAIN_TRY(checkKeys(node, {"name", "positions", "indices", "normals", "material", "transform",
+                                 "velocity"}));
     Mesh mesh;
     mesh.name = "mesh " + node.pointer.substr(node.pointer.rfind('/') + 1);
     if (node.has("name")) {
@@ -201,6 +217,7 @@ class JsonSceneParser {
       if (!t) return t.error();
       instance.objectToWorld = t.value();
     }
+    CURTAIN_TRY(readVelocity(node, instance.velocity));
     CURTAIN_TRY(validateMesh(mesh, scene_.materials.size(), file_ + ": " + node.pointer));
     scene_.meshes.push_back(std::move(mesh));
     scene_.instances.push_back(instance);
@@ -208,7 +225,7 @@ class JsonSceneParser {
   }
 
   Status parseGltf(const JsonNode& node) {
-    CURTAIN_TRY(checkKeys(node, {"file", "transform"}));
+    CURTAIN_TRY(checkKeys(node, {"file", "transform", "velocity"}));
     std::string file;
     CURTAIN_TRY(required(node, "file", file, readString));
     glm::mat4 transform(1.0f);
@@ -217,10 +234,15 @@ class JsonSceneParser {
       if (!t) return t.error();
       transform = t.value();
     }
+    glm::vec3 velocity(0.0f);
+    CURTAIN_TRY(readVelocity(node, velocity));
     std::filesystem::path path(file);
     if (path.is_relative()) path = baseDir_ / path;
+    const size_t firstInstance = scene_.instances.size();
     Status appended = appendGltf(scene_, path, transform);
     if (!appended) return node.child("file").error(appended.error().message);
+    // The whole file moves as one rigid body on top of any motion of its own.
+    for (size_t i = firstInstance; i < scene_.instances.size(); ++i) scene_.instances[i].velocity += velocity;
     return {};
   }
 
@@ -228,6 +250,7 @@ class JsonSceneParser {
   const std::string& file_;
   std::filesystem::path baseDir_;
   std::map<std::string, uint32_t> materialIndex_;
+  bool moves_ = false;  // some "velocity" is not zero
 };
 
 // nlohmann's message without its "[json.exception.parse_error.101] " prefix.

@@ -1,6 +1,8 @@
 // Curtain's own JSON scene format: classic Whitted scenes written by hand (materials with kd, ks,
 // shininess, kr, kt, ior; point, spot and directional lights; spheres, cones, inline meshes) plus
-// glTF files placed under transforms. The format is documented in scenes/FORMAT.md.
+// glTF files placed under transforms, and the distribution effects: rectangle, disk and sphere
+// area lights, rough materials, a thin-lens and non-pinhole cameras, and moving objects
+// ("velocity") under a shutter interval. The format is documented in scenes/FORMAT.md.
 //
 // Parsing is strict: unknown keys, wrong types and out-of-range values are errors naming the file
 // and the JSON pointer, e.g. "scene.json: /spheres/2/radius: expected a positive number, got -1".

@@ -11,22 +11,6 @@ namespace {
 
 constexpr float kDegrees = 3.14159265358979f / 180.0f;
 
-// Reads `key` of `node` with `read` into `out` when present; absent keys keep `out`.
-template <typename T, typename Read>
-Status optional(const JsonNode& node, const char* key, T& out, Read read) {
-  if (!node.has(key)) return {};
-  Result<T> value = read(node.child(key));
-  if (!value) return value.error();
-  out = value.value();
-  return {};
-}
-
-template <typename T, typename Read>
-Status required(const JsonNode& node, const char* key, T& out, Read read) {
-  CURTAIN_TRY(requireKey(node, key));
-  return optional(node, key, out, read);
-}
-
 // An angle in degrees in (0, maxDegrees] (or [0, maxDegrees] when zero is allowed).
 Result<float> readAngle(const JsonNode& node, float maxDegrees, bool allowZero) {
   Result<float> v = readNumber(node);
@@ -38,13 +22,6 @@ Result<float> readAngle(const JsonNode& node, float maxDegrees, bool allowZero) 
                       describeJson(node.value));
   }
   return v.value();
-}
-
-Result<glm::vec3> readDirection(const JsonNode& node) {
-  Result<glm::vec3> v = readVec3(node);
-  if (!v) return v;
-  if (glm::length(v.value()) == 0.0f) return node.error("direction must not be zero");
-  return glm::normalize(v.value());
 }
 
 Result<uint32_t> readProjection(const JsonNode& node) {
@@ -72,8 +49,8 @@ Result<glm::mat4> readRotation(const JsonNode& node) {
   CURTAIN_TRY(checkKeys(node, {"axis", "angle"}));
   glm::vec3 axis(0.0f);
   float angle = 0.0f;
-  CURTAIN_TRY(required(node, "axis", axis, readDirection));
-  CURTAIN_TRY(required(node, "angle", angle, readNumber));
+  CURTAIN_TRY(readRequiredKey(node, "axis", axis, readDirection));
+  CURTAIN_TRY(readRequiredKey(node, "angle", angle, readNumber));
   return glm::rotate(glm::mat4(1.0f), angle * kDegrees, axis);
 }
 
@@ -95,16 +72,49 @@ Result<glm::vec3> readScale(const JsonNode& node) {
   return s;
 }
 
+// Point, spot and directional lights (`type` already checked).
+Result<Light> parsePunctualLight(const JsonNode& node, const std::string& type) {
+  glm::vec3 position(0.0f), direction(0.0f, -1.0f, 0.0f), intensity(1.0f);
+  if (type == "directional") {
+    CURTAIN_TRY(checkKeys(node, {"type", "direction", "irradiance"}));
+    CURTAIN_TRY(readRequiredKey(node, "direction", direction, readDirection));
+    CURTAIN_TRY(readOptionalKey(node, "irradiance", intensity, readColor));
+    return makeDirectionalLight(direction, intensity);
+  }
+  if (type == "point") {
+    CURTAIN_TRY(checkKeys(node, {"type", "position", "intensity", "falloff"}));
+    CURTAIN_TRY(readRequiredKey(node, "position", position, readVec3));
+    CURTAIN_TRY(readOptionalKey(node, "intensity", intensity, readColor));
+    std::string falloff = "inverse-square";
+    CURTAIN_TRY(readOptionalKey(node, "falloff", falloff, [](const JsonNode& n) { return readChoice(n, {"inverse-square", "none"}); }));
+    return makePointLight(position, intensity, falloff == "inverse-square");
+  }
+  CURTAIN_TRY(checkKeys(node, {"type", "position", "direction", "intensity", "innerAngle", "outerAngle"}));
+  CURTAIN_TRY(readRequiredKey(node, "position", position, readVec3));
+  CURTAIN_TRY(readRequiredKey(node, "direction", direction, readDirection));
+  CURTAIN_TRY(readOptionalKey(node, "intensity", intensity, readColor));
+  // KHR_lights_punctual's defaults and limits: 0 <= inner < outer <= 90 degrees.
+  float inner = 0.0f, outer = 45.0f;
+  CURTAIN_TRY(readOptionalKey(node, "innerAngle", inner, [](const JsonNode& n) { return readAngle(n, 90.0f, true); }));
+  CURTAIN_TRY(readOptionalKey(node, "outerAngle", outer, [](const JsonNode& n) { return readAngle(n, 90.0f, false); }));
+  if (inner >= outer) {
+    std::ostringstream m;
+    m << "innerAngle " << inner << " must be less than outerAngle " << outer;
+    return node.error(m.str());
+  }
+  return makeSpotLight(position, direction, intensity, inner * kDegrees, outer * kDegrees);
+}
+
 }  // namespace
 
 Result<Camera> parseJsonCamera(const JsonNode& node) {
   CURTAIN_TRY(checkKeys(node, {"position", "lookAt", "up", "fov", "aperture", "focusDistance",
                                "projection", "fisheyeFov", "shutter"}));
   Camera cam;
-  CURTAIN_TRY(required(node, "position", cam.position, readVec3));
-  CURTAIN_TRY(required(node, "lookAt", cam.target, readVec3));
+  CURTAIN_TRY(readRequiredKey(node, "position", cam.position, readVec3));
+  CURTAIN_TRY(readRequiredKey(node, "lookAt", cam.target, readVec3));
   if (cam.target == cam.position) return node.child("lookAt").error("coincides with position");
-  CURTAIN_TRY(optional(node, "up", cam.up, readDirection));
+  CURTAIN_TRY(readOptionalKey(node, "up", cam.up, readDirection));
   const glm::vec3 forward = glm::normalize(cam.target - cam.position);
   if (glm::length(glm::cross(forward, cam.up)) < 1e-6f) {
     if (!node.has("up")) {
@@ -113,15 +123,15 @@ Result<Camera> parseJsonCamera(const JsonNode& node) {
     return node.child("up").error("is parallel to the view direction");
   }
   float fov = 45.0f;
-  CURTAIN_TRY(optional(node, "fov", fov, [](const JsonNode& n) { return readAngle(n, 179.0f, false); }));
+  CURTAIN_TRY(readOptionalKey(node, "fov", fov, [](const JsonNode& n) { return readAngle(n, 179.0f, false); }));
   cam.verticalFovRadians = fov * kDegrees;
-  CURTAIN_TRY(optional(node, "aperture", cam.lensRadius, readNonNegative));
+  CURTAIN_TRY(readOptionalKey(node, "aperture", cam.lensRadius, readNonNegative));
   cam.focusDistance = glm::length(cam.target - cam.position);
-  CURTAIN_TRY(optional(node, "focusDistance", cam.focusDistance, readPositive));
+  CURTAIN_TRY(readOptionalKey(node, "focusDistance", cam.focusDistance, readPositive));
   cam.projection = cam.lensRadius > 0.0f ? gpu::CAMERA_THIN_LENS : gpu::CAMERA_PINHOLE;
-  CURTAIN_TRY(optional(node, "projection", cam.projection, readProjection));
+  CURTAIN_TRY(readOptionalKey(node, "projection", cam.projection, readProjection));
   float fisheye = 180.0f;
-  CURTAIN_TRY(optional(node, "fisheyeFov", fisheye, [](const JsonNode& n) { return readAngle(n, 360.0f, false); }));
+  CURTAIN_TRY(readOptionalKey(node, "fisheyeFov", fisheye, [](const JsonNode& n) { return readAngle(n, 360.0f, false); }));
   cam.fisheyeFovRadians = fisheye * kDegrees;
   if (node.has("shutter")) {
     JsonNode shutter = node.child("shutter");
@@ -141,12 +151,12 @@ Result<RenderSettings> parseJsonSettings(const JsonNode& node, const RenderSetti
   CURTAIN_TRY(checkKeys(node, {"width", "height", "spp", "maxDepth", "seed", "minContribution"}));
   RenderSettings s = defaults;
   auto dimension = [](const JsonNode& n) { return readInteger(n, 1, 65536); };
-  CURTAIN_TRY(optional(node, "width", s.width, dimension));
-  CURTAIN_TRY(optional(node, "height", s.height, dimension));
-  CURTAIN_TRY(optional(node, "spp", s.samplesPerPixel, [](const JsonNode& n) { return readInteger(n, 1, 1u << 24); }));
-  CURTAIN_TRY(optional(node, "maxDepth", s.maxDepth, [](const JsonNode& n) { return readInteger(n, 1, gpu::MAX_RAY_DEPTH_LIMIT); }));
-  CURTAIN_TRY(optional(node, "seed", s.seed, [](const JsonNode& n) { return readInteger(n, 0, 0xFFFFFFFFu); }));
-  CURTAIN_TRY(optional(node, "minContribution", s.minContribution, readNonNegative));
+  CURTAIN_TRY(readOptionalKey(node, "width", s.width, dimension));
+  CURTAIN_TRY(readOptionalKey(node, "height", s.height, dimension));
+  CURTAIN_TRY(readOptionalKey(node, "spp", s.samplesPerPixel, [](const JsonNode& n) { return readInteger(n, 1, 1u << 24); }));
+  CURTAIN_TRY(readOptionalKey(node, "maxDepth", s.maxDepth, [](const JsonNode& n) { return readInteger(n, 1, gpu::MAX_RAY_DEPTH_LIMIT); }));
+  CURTAIN_TRY(readOptionalKey(node, "seed", s.seed, [](const JsonNode& n) { return readInteger(n, 0, 0xFFFFFFFFu); }));
+  CURTAIN_TRY(readOptionalKey(node, "minContribution", s.minContribution, readNonNegative));
   return s;
 }
 
@@ -156,15 +166,15 @@ Result<Material> parseJsonMaterial(const JsonNode& node) {
   Material m{};
   m.phongExponent = 1.0f;
   m.ior = 1.0f;
-  CURTAIN_TRY(optional(node, "kd", m.diffuse, readColor));
-  CURTAIN_TRY(optional(node, "ks", m.specular, readColor));
-  CURTAIN_TRY(optional(node, "shininess", m.phongExponent, readNonNegative));
-  CURTAIN_TRY(optional(node, "kr", m.reflection, readColor));
-  CURTAIN_TRY(optional(node, "kt", m.transmission, readColor));
-  CURTAIN_TRY(optional(node, "ior", m.ior, readPositive));
-  CURTAIN_TRY(optional(node, "absorption", m.absorption, readColor));
-  CURTAIN_TRY(optional(node, "emission", m.emission, readColor));
-  CURTAIN_TRY(optional(node, "roughness", m.roughness, [](const JsonNode& n) -> Result<float> {
+  CURTAIN_TRY(readOptionalKey(node, "kd", m.diffuse, readColor));
+  CURTAIN_TRY(readOptionalKey(node, "ks", m.specular, readColor));
+  CURTAIN_TRY(readOptionalKey(node, "shininess", m.phongExponent, readNonNegative));
+  CURTAIN_TRY(readOptionalKey(node, "kr", m.reflection, readColor));
+  CURTAIN_TRY(readOptionalKey(node, "kt", m.transmission, readColor));
+  CURTAIN_TRY(readOptionalKey(node, "ior", m.ior, readPositive));
+  CURTAIN_TRY(readOptionalKey(node, "absorption", m.absorption, readColor));
+  CURTAIN_TRY(readOptionalKey(node, "emission", m.emission, readColor));
+  CURTAIN_TRY(readOptionalKey(node, "roughness", m.roughness, [](const JsonNode& n) -> Result<float> {
     Result<float> r = readNumber(n);
     if (!r || r.value() < 0.0f || r.value() > 1.0f) {
       return n.error("expected a number from 0 to 1, got " + describeJson(n.value));
@@ -177,7 +187,7 @@ Result<Material> parseJsonMaterial(const JsonNode& node) {
                                                     {"thin", gpu::MATERIAL_THIN_WALLED}};
   for (const auto& [key, flag] : flags) {
     bool on = false;
-    CURTAIN_TRY(optional(node, key, on, readBool));
+    CURTAIN_TRY(readOptionalKey(node, key, on, readBool));
     if (on) m.flags |= flag;
   }
   // One Fresnel rule per material (docs/whitted.md, step 5).
@@ -187,40 +197,16 @@ Result<Material> parseJsonMaterial(const JsonNode& node) {
   return m;
 }
 
-Result<Light> parseJsonLight(const JsonNode& node) {
+Result<JsonLight> parseJsonLight(const JsonNode& node) {
   if (!node.value.is_object()) return node.error("expected an object, got " + describeJson(node.value));
   CURTAIN_TRY(requireKey(node, "type"));
-  Result<std::string> type = readChoice(node.child("type"), {"point", "spot", "directional"});
+  Result<std::string> type = readChoice(node.child("type"), {"point", "spot", "directional",
+                                                             "rectangle", "disk", "sphere"});
   if (!type) return type.error();
-  glm::vec3 position(0.0f), direction(0.0f, -1.0f, 0.0f), intensity(1.0f);
-  if (type.value() == "directional") {
-    CURTAIN_TRY(checkKeys(node, {"type", "direction", "irradiance"}));
-    CURTAIN_TRY(required(node, "direction", direction, readDirection));
-    CURTAIN_TRY(optional(node, "irradiance", intensity, readColor));
-    return makeDirectionalLight(direction, intensity);
-  }
-  if (type.value() == "point") {
-    CURTAIN_TRY(checkKeys(node, {"type", "position", "intensity", "falloff"}));
-    CURTAIN_TRY(required(node, "position", position, readVec3));
-    CURTAIN_TRY(optional(node, "intensity", intensity, readColor));
-    std::string falloff = "inverse-square";
-    CURTAIN_TRY(optional(node, "falloff", falloff, [](const JsonNode& n) { return readChoice(n, {"inverse-square", "none"}); }));
-    return makePointLight(position, intensity, falloff == "inverse-square");
-  }
-  CURTAIN_TRY(checkKeys(node, {"type", "position", "direction", "intensity", "innerAngle", "outerAngle"}));
-  CURTAIN_TRY(required(node, "position", position, readVec3));
-  CURTAIN_TRY(required(node, "direction", direction, readDirection));
-  CURTAIN_TRY(optional(node, "intensity", intensity, readColor));
-  // KHR_lights_punctual's defaults and limits: 0 <= inner < outer <= 90 degrees.
-  float inner = 0.0f, outer = 45.0f;
-  CURTAIN_TRY(optional(node, "innerAngle", inner, [](const JsonNode& n) { return readAngle(n, 90.0f, true); }));
-  CURTAIN_TRY(optional(node, "outerAngle", outer, [](const JsonNode& n) { return readAngle(n, 90.0f, false); }));
-  if (inner >= outer) {
-    std::ostringstream m;
-    m << "innerAngle " << inner << " must be less than outerAngle " << outer;
-    return node.error(m.str());
-  }
-  return makeSpotLight(position, direction, intensity, inner * kDegrees, outer * kDegrees);
+  if (isAreaLightType(type.value())) return parseJsonAreaLight(node, type.value());
+  Result<Light> punctual = parsePunctualLight(node, type.value());
+  if (!punctual) return punctual.error();
+  return JsonLight{punctual.value(), false};
 }
 
 Result<glm::mat4> parseJsonTransform(const JsonNode& node) {
@@ -242,9 +228,9 @@ Result<glm::mat4> parseJsonTransform(const JsonNode& node) {
   CURTAIN_TRY(checkKeys(node, {"translate", "rotate", "scale", "matrix"}));
   glm::vec3 t(0.0f), s(1.0f);
   glm::mat4 r(1.0f);
-  CURTAIN_TRY(optional(node, "translate", t, readVec3));
-  CURTAIN_TRY(optional(node, "rotate", r, readRotation));
-  CURTAIN_TRY(optional(node, "scale", s, readScale));
+  CURTAIN_TRY(readOptionalKey(node, "translate", t, readVec3));
+  CURTAIN_TRY(readOptionalKey(node, "rotate", r, readRotation));
+  CURTAIN_TRY(readOptionalKey(node, "scale", s, readScale));
   return glm::translate(glm::mat4(1.0f), t) * r * glm::scale(glm::mat4(1.0f), s);
 }
 

@@ -8,6 +8,7 @@
 
 #include "../error.h"
 #include "../scene.h"
+#include "json_area_lights.h"
 #include "json_fields.h"
 
 namespace curtain {
@@ -23,8 +24,9 @@ Result<RenderSettings> parseJsonSettings(const JsonNode& node, const RenderSetti
 // the flags fresnel, conductor, normalized, thin. Absent weights are 0: classic Whitted.
 Result<Material> parseJsonMaterial(const JsonNode& node);
 
-// One entry of "lights", by its "type": point, spot or directional.
-Result<Light> parseJsonLight(const JsonNode& node);
+// One entry of "lights", by its "type": point, spot, directional, or the area lights rectangle,
+// disk and sphere (json_area_lights.h), which may also ask for their surface to be seen.
+Result<JsonLight> parseJsonLight(const JsonNode& node);
 
 // "transform": {"matrix": [16 numbers, column-major]} or {"translate", "rotate", "scale"},
 // composed as T * R * S (glTF's order). "rotate" is {"axis": [3], "angle": degrees} or

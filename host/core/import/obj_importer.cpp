@@ -3,7 +3,6 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 #include <unordered_map>
 
@@ -110,32 +109,6 @@ Mesh buildMesh(const tinyobj::attrib_t& attrib, const tinyobj::shape_t& shape, i
   return mesh;
 }
 
-// The point light that stands in for an emissive mesh (see obj_importer.h).
-bool emitterLight(const Mesh& mesh, const Material& material, const Bounds3& bounds, Light& light) {
-  double area = 0.0;
-  glm::dvec3 centroid(0.0), normal(0.0);
-  for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-    glm::dvec3 a(mesh.positions[mesh.indices[i]]), b(mesh.positions[mesh.indices[i + 1]]),
-        c(mesh.positions[mesh.indices[i + 2]]);
-    glm::dvec3 n = glm::cross(b - a, c - a);
-    double triArea = 0.5 * glm::length(n);
-    area += triArea;
-    centroid += triArea * (a + b + c) / 3.0;
-    normal += n;
-  }
-  if (area <= 0.0 || glm::length(normal) == 0.0) return false;
-  centroid /= area;
-  normal = glm::normalize(normal);
-  glm::dvec3 towardScene = glm::dvec3(bounds.center()) - centroid;
-  if (glm::dot(normal, towardScene) < 0.0) normal = -normal;
-  // Just off the surface (a thousandth of the scene's size), so the emitter itself shades most
-  // of the surface behind it, as the real emitter would.
-  double offset = 1e-3 * glm::length(glm::dvec3(bounds.extent()));
-  light = makePointLight(glm::vec3(centroid + offset * normal),
-                         material.emission * static_cast<float>(area), true);
-  return true;
-}
-
 void addWarningLines(const std::string& text, const std::string& file, std::vector<std::string>& out) {
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
@@ -196,17 +169,6 @@ Result<Scene> loadObj(const std::filesystem::path& path) {
     }
   }
 
-  const Bounds3 bounds = sceneBounds(scene);
-  for (const Mesh& mesh : scene.meshes) {
-    const Material& material = scene.materials[mesh.material];
-    if (maxComponent(material.emission) <= 0.0f) continue;
-    Light light;
-    if (emitterLight(mesh, material, bounds, light)) {
-      scene.lights.push_back(light);
-      scene.warnings.push_back(file + ": emissive mesh '" + mesh.name +
-                               "' is lit by a point light (no area lights yet)");
-    }
-  }
   frameSceneBounds(scene);
   return scene;
 }
