@@ -1,0 +1,27 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Shader unit test (tests/shaderlib): safeInverse and slabEntry of lib/intersect.glsl, exactly as
+// the traversal calls them (slabEntry(org, safeInverse(dir), ...)).
+// Record in: org, dir, bmin, bmax, tMax, pad (16 words); out: entry (INFINITY on a miss), invDir.
+#include "lib/common.glsl"
+#include "lib/intersect.glsl"
+
+layout(local_size_x = LINEAR_GROUP_SIZE) in;
+layout(push_constant) uniform Params { uint count; uint mode; } params;
+layout(std430, binding = 0) readonly buffer InBuffer { uint inWords[]; };
+layout(std430, binding = 1) writeonly buffer OutBuffer { uint outWords[]; };
+float inF(uint i) { return uintBitsToFloat(inWords[i]); }
+vec3 inV(uint i) { return vec3(inF(i), inF(i + 1u), inF(i + 2u)); }
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= params.count) return;
+  uint b = 16u * i;
+  vec3 inv = safeInverse(inV(b + 3u));
+  float entry = slabEntry(inV(b), inv, inV(b + 6u), inV(b + 9u), inF(b + 12u));
+  uint o = 4u * i;
+  outWords[o] = floatBitsToUint(entry);
+  outWords[o + 1u] = floatBitsToUint(inv.x);
+  outWords[o + 2u] = floatBitsToUint(inv.y);
+  outWords[o + 3u] = floatBitsToUint(inv.z);
+}
