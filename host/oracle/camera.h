@@ -1,7 +1,9 @@
-// Camera rays of docs/whitted.md ("Camera rays"), in double precision. Pinhole only for now.
+// Camera rays of docs/whitted.md and docs/distribution.md ("Camera rays"), in double precision:
+// pinhole, thin lens, equidistant fisheye, dome and equirectangular panorama.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -29,5 +31,27 @@ Result<PinholeCamera> makePinholeCamera(const Camera& camera, uint32_t width, ui
 // The unit-direction ray through pixel (x, y) (y = 0 at the top) at sub-pixel position sub in
 // [0,1)^2: ndc = (2 (x + sx) / width - 1, 1 - 2 (y + sy) / height).
 Ray cameraRay(const PinholeCamera& camera, uint32_t x, uint32_t y, glm::dvec2 sub);
+
+// Any projection: the pinhole basis plus what the other projections need.
+struct CameraModel {
+  PinholeCamera basis;
+  uint32_t projection = gpu::CAMERA_PINHOLE;  // CAMERA_*
+  double lensRadius = 0.0;      // > 0: thin lens (pinhole and thin-lens projections only)
+  double focusDistance = 1.0;
+  double fisheyeFov = 0.0;      // full field of view of the fisheye; pi for the dome
+  double shutterOpen = 0.0;
+  double shutterClose = 0.0;
+  bool usesLens() const { return lensRadius > 0.0 && (projection == gpu::CAMERA_PINHOLE ||
+                                                      projection == gpu::CAMERA_THIN_LENS); }
+};
+
+// An Error for an unknown projection, a zero-size image or an undefined basis.
+Result<CameraModel> makeCameraModel(const Camera& camera, uint32_t width, uint32_t height);
+
+// The camera ray of one sample: sub-pixel position `sub` (already filtered, may leave [0,1)^2
+// with the tent filter) and lens sample `lens` in [0,1)^2 (read only with a thin lens). Nothing
+// when the sample falls outside a fisheye's or dome's image circle (radiance 0, no ray).
+std::optional<Ray> cameraRay(const CameraModel& camera, uint32_t x, uint32_t y, glm::dvec2 sub,
+                             glm::dvec2 lens);
 
 }  // namespace curtain::oracle

@@ -24,13 +24,13 @@ double spotFactor(const Light& light, const glm::dvec3& toLight) {
 
 }  // namespace
 
-bool isSupportedLight(const Light& light) {
+bool isPunctualLight(const Light& light) {
   return light.type == gpu::LIGHT_POINT || light.type == gpu::LIGHT_SPOT ||
          light.type == gpu::LIGHT_DIRECTIONAL;
 }
 
 LightSample sampleLight(const Light& light, const glm::dvec3& p) {
-  CURTAIN_CHECK(isSupportedLight(light));
+  CURTAIN_CHECK(isPunctualLight(light));
   LightSample s;
   glm::dvec3 intensity(light.intensity);
   if (light.type == gpu::LIGHT_DIRECTIONAL) {

@@ -8,15 +8,15 @@
 
 namespace curtain::oracle {
 
-// Point, spot and directional lights; area lights are outside the Whitted contract.
-bool isSupportedLight(const Light& light);
+// Point, spot and directional lights (area lights: area_lights.h).
+bool isPunctualLight(const Light& light);
 
 struct LightSample {
   glm::dvec3 direction{0.0};   // Ldir: unit, from the point toward the light
   double distance = 0.0;       // shadow-ray length (infinite for directional lights)
   glm::dvec3 irradiance{0.0};  // E: intensity, with 1/d^2 and the spot factor where they apply
 };
-// The light as seen from p (CURTAIN_CHECK: a supported light).
+// The light as seen from p (CURTAIN_CHECK: a punctual light).
 LightSample sampleLight(const Light& light, const glm::dvec3& p);
 
 // diffuse * D + specular * S for a light from unit direction l, with N the oriented shading

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <limits>
 
+#include "area_lights.h"
 #include "intersect.h"
 #include "lighting.h"
 #include "optics.h"
 #include "scattering.h"
 #include "surface.h"
+#include "warps.h"
 
 namespace curtain::oracle {
 
@@ -33,10 +35,10 @@ Stats& Stats::operator+=(const Stats& o) {
 
 Status checkOracleSupport(const Scene& scene) {
   for (size_t i = 0; i < scene.lights.size(); ++i) {
-    if (!isSupportedLight(scene.lights[i])) {
+    if (!isPunctualLight(scene.lights[i]) && !isAreaLight(scene.lights[i])) {
       return makeError(scene.source, "light " + std::to_string(i) + ": type " +
                                          std::to_string(scene.lights[i].type) +
-                                         " is not a Whitted point, spot or directional light");
+                                         " is not a point, spot, directional or area light");
     }
   }
   return {};
@@ -51,15 +53,16 @@ Oracle::Oracle(const Scene& scene)
   CURTAIN_CHECK_LE(world_.triangles.size(), size_t(gpu::PRIM_INDEX_MASK));
 }
 
-Hit Oracle::closestHit(const Ray& ray, double tMin, double tMax) const {
-  return closestHitExcluding(ray, Exclusion{gpu::INVALID_INDEX, tMin}, tMax);
+Hit Oracle::closestHit(const Ray& ray, double tMin, double tMax, double time) const {
+  return closestHitExcluding(ray, Exclusion{gpu::INVALID_INDEX, tMin}, tMax, time);
 }
 
-bool Oracle::occluded(const Ray& ray, double tMax) const {
-  return occludedExcluding(ray, Exclusion{gpu::INVALID_INDEX, 0.0}, tMax);
+bool Oracle::occluded(const Ray& ray, double tMax, double time) const {
+  return occludedExcluding(ray, Exclusion{gpu::INVALID_INDEX, 0.0}, tMax, time);
 }
 
-Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax) const {
+Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax,
+                                double time) const {
   // Find the closest primitive first, then build the hit record once.
   double tBest = tMax;
   uint32_t best = gpu::INVALID_INDEX;
@@ -69,7 +72,8 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
     if (ref == ex.primRef) continue;
     const WorldTriangle& tri = world_.triangles[i];
     glm::dvec2 bary;
-    if (auto t = intersectTriangle(ray, tri.v0, tri.v1, tri.v2, ex.tMin, tBest, &bary)) {
+    if (auto t = intersectTriangle(ray, tri.at(0, time), tri.at(1, time), tri.at(2, time), ex.tMin,
+                                   tBest, &bary)) {
       tBest = *t;
       best = ref;
       bestBary = bary;
@@ -77,7 +81,7 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
   }
   for (uint32_t i = 0; i < world_.spheres.size(); ++i) {
     const WorldSphere& s = world_.spheres[i];
-    if (auto t = intersectSphere(ray, s.center, s.radius, ex.tMin, tBest)) {
+    if (auto t = intersectSphere(ray, s.centerAt(time), s.radius, ex.tMin, tBest)) {
       tBest = *t;
       best = makePrimRef(gpu::PRIM_SPHERE, i);
     }
@@ -90,17 +94,20 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
     }
   }
   if (best == gpu::INVALID_INDEX) return Hit{};
-  return makeHit(world_, ray, tBest, best, bestBary);
+  return makeHit(world_, ray, tBest, best, bestBary, time);
 }
 
-bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax) const {
+bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax,
+                               double time) const {
   for (uint32_t i = 0; i < world_.triangles.size(); ++i) {
     if (makePrimRef(gpu::PRIM_TRIANGLE, i) == ex.primRef) continue;
     const WorldTriangle& tri = world_.triangles[i];
-    if (intersectTriangle(ray, tri.v0, tri.v1, tri.v2, ex.tMin, tMax)) return true;
+    if (intersectTriangle(ray, tri.at(0, time), tri.at(1, time), tri.at(2, time), ex.tMin, tMax)) {
+      return true;
+    }
   }
   for (const WorldSphere& s : world_.spheres) {
-    if (intersectSphere(ray, s.center, s.radius, ex.tMin, tMax)) return true;
+    if (intersectSphere(ray, s.centerAt(time), s.radius, ex.tMin, tMax)) return true;
   }
   for (const WorldCone& c : world_.cones) {
     if (intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tMax)) return true;
@@ -109,35 +116,62 @@ bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax)
 }
 
 glm::dvec3 Oracle::radiance(const Ray& ray, const TraceOptions& options, Stats* stats) const {
+  return radiance(ray, options, SampleContext{}, stats);
+}
+
+glm::dvec3 Oracle::radiance(const Ray& ray, const TraceOptions& options,
+                            const SampleContext& sample, Stats* stats) const {
   Stats local;
   local.cameraRays = 1;
-  glm::dvec3 l = trace(ray, 1, glm::dvec3(1.0), glm::dvec3(0.0), Exclusion{}, options, local);
+  glm::dvec3 l =
+      trace(ray, 1, glm::dvec3(1.0), glm::dvec3(0.0), Exclusion{}, options, sample, local);
   if (stats) *stats += local;
   return l;
 }
 
 glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
                                const glm::dvec3& view, const Material& m, const Exclusion& ex,
+                               uint32_t bounce, const SampleContext& sample,
                                Stats& stats) const {
   glm::dvec3 sum(0.0);
-  for (const Light& light : lights_) {
-    LightSample ls = sampleLight(light, p);
-    double cosL = glm::dot(n, ls.direction);
-    if (cosL <= 0.0) continue;
+  for (uint32_t k = 0; k < lights_.size(); ++k) {
+    const Light& light = lights_[k];
+    LightSample ls;
+    if (isAreaLight(light)) {
+      // One point per light and sample, from the light table of this bounce and light index k
+      // (docs/distribution.md, "Area lights").
+      CURTAIN_CHECK(sample.tables != nullptr);
+      const glm::dvec2 u(samplePoint(*sample.tables, lightDimension(bounce), bounce, k, sample.x,
+                                     sample.y, sample.sample));
+      const AreaLightPoint y = sampleAreaLight(light, u);
+      const glm::dvec3 toLight = y.position - p;
+      const double d = glm::length(toLight);
+      if (!(d > 0.0)) continue;
+      ls.direction = toLight / d;
+      const double cosL = glm::dot(y.normal, -ls.direction);
+      if (cosL <= 0.0) continue;  // the sampled point faces away: no shadow ray
+      // Stop short of the emitter so that an emissive triangle does not block its own light.
+      ls.distance = d * (1.0 - 1e-4);
+      ls.irradiance = glm::dvec3(light.intensity) * (y.area * cosL / (d * d));
+    } else {
+      ls = sampleLight(light, p);
+    }
+    double cosN = glm::dot(n, ls.direction);
+    if (cosN <= 0.0) continue;
     ++stats.shadowRays;
     // A light below the facet's own plane (possible with interpolated shading normals) is blocked
     // by the facet itself: the GPU's shadow ray, offset along Nf, crosses that facet at once.
     if (glm::dot(nFace, ls.direction) <= 0.0) continue;
-    if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance)) continue;
-    sum += ls.irradiance * phongTerms(m, n, ls.direction, view, cosL);
+    if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance, sample.time)) continue;
+    sum += ls.irradiance * phongTerms(m, n, ls.direction, view, cosN);
   }
   return sum;
 }
 
 glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
                          const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
-                         Stats& stats) const {
-  Hit hit = closestHitExcluding(ray, ex, kInfinity);
+                         const SampleContext& sample, Stats& stats) const {
+  Hit hit = closestHitExcluding(ray, ex, kInfinity, sample.time);
   if (!hit.hit) return background_;  // a miss is not attenuated
   if (depth == 1) ++stats.cameraHits;
 
@@ -147,7 +181,8 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
   Exclusion spawn{hit.primRef, spawnEpsilon(p)};
 
   glm::dvec3 l = glm::dvec3(m.emission) + ambient_ * glm::dvec3(m.diffuse);
-  l += directLight(p, frame.n, frame.nFace, -ray.direction, m, spawn, stats);
+  const uint32_t bounce = depth - 1;  // 0 at the camera ray's hit
+  l += directLight(p, frame.n, frame.nFace, -ray.direction, m, spawn, bounce, sample, stats);
 
   if (depth < options.maxDepth) {
     SecondaryWeights w = secondaryWeights(m, ray.direction, frame);
@@ -160,11 +195,20 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
     // A secondary direction on the wrong side of the geometric surface (possible with shading
     // normals) is not traced: it would only re-enter the facet it leaves (docs/whitted.md).
     glm::dvec3 reflected = glm::normalize(reflect(ray.direction, frame.n));
+    if (m.roughness > 0.0f && worthTracing(w.reflection)) {
+      // Glossy: one direction from the Phong lobe around the mirror direction, with the gloss
+      // table of this bounce; the lobe is sampled exactly, so the weight stays the mirror's
+      // (docs/distribution.md, "Glossy reflection").
+      CURTAIN_CHECK(sample.tables != nullptr);
+      const glm::dvec2 u(samplePoint(*sample.tables, glossDimension(bounce), bounce, 0, sample.x,
+                                     sample.y, sample.sample));
+      reflected = samplePhongLobe(reflected, phongLobeExponent(m.roughness), u);
+    }
     if (glm::dot(reflected, frame.nFace) > 0.0 && worthTracing(w.reflection)) {
       ++stats.reflectedRays;
       Ray r{p, reflected};
-      l += w.reflection *
-           trace(r, depth + 1, throughput * w.reflection, sigma, spawn, options, stats);
+      l += w.reflection * trace(r, depth + 1, throughput * w.reflection, sigma, spawn, options,
+                                sample, stats);
     }
     if (w.refractedDirection && glm::dot(*w.refractedDirection, frame.nFace) < 0.0 &&
         worthTracing(w.transmission)) {
@@ -173,8 +217,8 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
       glm::dvec3 inside = w.thinWalled ? sigma
                           : frame.entering ? glm::dvec3(m.absorption)
                                            : glm::dvec3(0.0);
-      l += w.transmission *
-           trace(r, depth + 1, throughput * w.transmission, inside, spawn, options, stats);
+      l += w.transmission * trace(r, depth + 1, throughput * w.transmission, inside, spawn,
+                                  options, sample, stats);
     }
   }
   // Beer-Lambert over the segment just travelled (unit directions: t is a distance).

@@ -1,5 +1,6 @@
 // The CPU reference renderer: recursive Whitted ray tracing exactly as docs/whitted.md states it,
-// in double precision, brute force (every ray tests every primitive: no BVH to get wrong). It
+// with the distribution effects of docs/distribution.md (area lights, glossy lobes, motion), in
+// double precision, brute force (every ray tests every primitive: no BVH to get wrong). It
 // shares the Scene model and the GPU struct layouts with the renderer but never its shader code,
 // so that agreement between the two means something (design.md §3, "shared data, not functions").
 #pragma once
@@ -9,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "../core/error.h"
+#include "../core/sample_points.h"
 #include "../core/scene.h"
 #include "ray.h"
 #include "world.h"
@@ -33,8 +35,17 @@ struct Stats {
   uint64_t totalRays() const { return cameraRays + reflectedRays + refractedRays + shadowRays; }
 };
 
-// Whether the oracle can render this scene: the contract covers point, spot and directional
-// lights only. An Error names the first light it cannot handle.
+// Where the sample values of one camera sample come from (docs/distribution.md, "Sample tables and
+// sample values"), and the scene time every ray of its tree uses.
+struct SampleContext {
+  const SampleTables* tables = nullptr;  // null: no area light or glossy lobe may be sampled
+  uint32_t x = 0, y = 0;                 // the pixel
+  uint32_t sample = 0;                   // the sample index s
+  double time = 0.0;                     // scene time: moving primitives at p + time * velocity
+};
+
+// Whether the oracle can render this scene: every light type of gpu_types.h (point, spot,
+// directional, rectangle, disk, sphere, triangle). An Error names the first light it cannot handle.
 Status checkOracleSupport(const Scene& scene);
 
 class Oracle {
@@ -43,14 +54,19 @@ class Oracle {
   // need not outlive it. Unsupported light types abort in radiance(): use checkOracleSupport first.
   explicit Oracle(const Scene& scene);
 
-  // The closest hit with tMin < t < tMax over every primitive (hit.hit false on a miss).
-  Hit closestHit(const Ray& ray, double tMin, double tMax) const;
+  // The closest hit with tMin < t < tMax over every primitive placed at scene time `time` (hit.hit
+  // false on a miss).
+  Hit closestHit(const Ray& ray, double tMin, double tMax, double time = 0.0) const;
   // Whether anything at all is hit with 0 < t < tMax.
-  bool occluded(const Ray& ray, double tMax) const;
+  bool occluded(const Ray& ray, double tMax, double time = 0.0) const;
 
-  // Radiance arriving along a camera-like ray (depth 1, throughput 1, outside every volume).
+  // Radiance arriving along a camera-like ray (depth 1, throughput 1, outside every volume) at
+  // scene time 0 with no sample tables: a Whitted scene (area lights and glossy reflections abort).
   // Thread-safe; counts rays into *stats when given.
   glm::dvec3 radiance(const Ray& ray, const TraceOptions& options, Stats* stats = nullptr) const;
+  // The same for camera sample `sample`: its tables, pixel, sample index and time.
+  glm::dvec3 radiance(const Ray& ray, const TraceOptions& options, const SampleContext& sample,
+                      Stats* stats = nullptr) const;
 
   const World& world() const { return world_; }
 
@@ -62,14 +78,15 @@ class Oracle {
     uint32_t primRef = gpu::INVALID_INDEX;
     double tMin = 0.0;
   };
-  Hit closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax) const;
-  bool occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax) const;
+  Hit closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax, double time) const;
+  bool occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax, double time) const;
   glm::dvec3 trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
                    const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
-                   Stats& stats) const;
+                   const SampleContext& sample, Stats& stats) const;
+  // Step 4 of whitted.md for every light; area lights with one sample each at `bounce`.
   glm::dvec3 directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
                          const glm::dvec3& view, const Material& m, const Exclusion& ex,
-                         Stats& stats) const;
+                         uint32_t bounce, const SampleContext& sample, Stats& stats) const;
 
   World world_;
   std::vector<Material> materials_;

@@ -24,8 +24,8 @@ void fillTriangle(const WorldTriangle& tri, glm::dvec2 bary, Hit& hit) {
   hit.material = tri.material;
 }
 
-void fillSphere(const WorldSphere& s, const glm::dvec3& p, Hit& hit) {
-  glm::dvec3 n = glm::normalize(p - s.center);
+void fillSphere(const WorldSphere& s, const glm::dvec3& p, double time, Hit& hit) {
+  glm::dvec3 n = glm::normalize(p - s.centerAt(time));
   hit.geometricNormal = n;
   hit.shadingNormal = n;
   double phi = std::atan2(n.z, n.x);
@@ -46,7 +46,8 @@ void fillCone(const WorldCone& c, const glm::dvec3& p, Hit& hit) {
 
 }  // namespace
 
-Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm::dvec2 bary) {
+Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm::dvec2 bary,
+            double time) {
   Hit hit;
   hit.hit = true;
   hit.t = t;
@@ -55,7 +56,7 @@ Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm:
   uint32_t index = primIndex(primRef);
   switch (primKind(primRef)) {
     case gpu::PRIM_TRIANGLE: fillTriangle(world.triangles[index], bary, hit); break;
-    case gpu::PRIM_SPHERE: fillSphere(world.spheres[index], p, hit); break;
+    case gpu::PRIM_SPHERE: fillSphere(world.spheres[index], p, time, hit); break;
     case gpu::PRIM_CONE: fillCone(world.cones[index], p, hit); break;
     default: CURTAIN_CHECK(!"unknown primitive kind");
   }

@@ -8,8 +8,10 @@
 
 namespace curtain::oracle {
 
-// The full hit record for primitive primRef hit at t (bary: the triangle barycentrics).
-Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm::dvec2 bary);
+// The full hit record for primitive primRef hit at t (bary: the triangle barycentrics), with the
+// primitives placed at scene time `time` (motion blur).
+Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm::dvec2 bary,
+            double time = 0.0);
 
 // The normals oriented toward the side the ray came from.
 struct SurfaceFrame {

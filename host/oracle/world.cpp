@@ -43,6 +43,7 @@ void appendInstance(const Scene& scene, const MeshInstance& instance, World& wor
       tri.n2 = transformNormal(normalMatrix, mesh.normals[idx[2]]);
     }
     tri.material = mesh.material;
+    tri.velocity = glm::dvec3(instance.velocity);
     world.triangles.push_back(tri);
   }
 }
@@ -55,7 +56,8 @@ World flattenScene(const Scene& scene) {
   for (const MeshInstance& instance : scene.instances) appendInstance(scene, instance, world);
   for (const SphereDesc& s : scene.spheres) {
     CURTAIN_CHECK_LT(s.material, scene.materials.size());
-    world.spheres.push_back({glm::dvec3(s.center), double(s.radius), s.material});
+    world.spheres.push_back(
+        {glm::dvec3(s.center), double(s.radius), s.material, glm::dvec3(s.velocity)});
   }
   for (const ConeDesc& c : scene.cones) {
     CURTAIN_CHECK_LT(c.material, scene.materials.size());

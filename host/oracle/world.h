@@ -1,6 +1,7 @@
 // The Scene flattened to world space in double precision: every instance's triangles transformed
 // and numbered exactly as the GPU numbers them (docs/whitted.md, "Primitive references"), the
-// analytic primitives widened to double. Plain data; the Oracle loops over all of it (no BVH).
+// analytic primitives widened to double, moving ones with their velocities. Plain data; the
+// Oracle loops over all of it (no BVH).
 #pragma once
 
 #include <cstdint>
@@ -18,12 +19,20 @@ struct WorldTriangle {
   glm::dvec3 geometricNormal;     // normalize(cross(v1 - v0, v2 - v0)); zero when degenerate
   bool hasNormals = false;
   uint32_t material = 0;
+  glm::dvec3 velocity{0.0};       // its instance's world-space velocity (motion blur)
+  // The vertices at scene time t: v_i + t * velocity (docs/distribution.md, "Motion"). A
+  // translation keeps the normals.
+  glm::dvec3 at(int vertex, double t) const {
+    return (vertex == 0 ? v0 : vertex == 1 ? v1 : v2) + t * velocity;
+  }
 };
 
 struct WorldSphere {
   glm::dvec3 center;
   double radius = 1.0;
   uint32_t material = 0;
+  glm::dvec3 velocity{0.0};
+  glm::dvec3 centerAt(double t) const { return center + t * velocity; }
 };
 
 struct WorldCone {

@@ -134,20 +134,20 @@ TEST(RenderImage, ThreadCountDoesNotChangeTheResult) {
 TEST(RenderImage, ReportsUnsupportedInput) {
   Scene scene = diffusePlaneScene(glm::vec3(0.5f), true);
   auto table = makeStratified02Table(4, 1);
-  scene.camera.projection = gpu::CAMERA_EQUIRECTANGULAR;
+  scene.camera.projection = gpu::CAMERA_DOME + 1;  // every CAMERA_* is supported
   auto projection = renderImage(scene, 4, 4, 1, table, 1, TraceOptions{});
   ASSERT_FALSE(projection);
   EXPECT_NE(projection.error().message.find("not supported"), std::string::npos);
   scene.camera.projection = gpu::CAMERA_PINHOLE;
-  Light area{};
-  area.type = gpu::LIGHT_RECTANGLE;
-  scene.lights.push_back(area);
+  Light unknown{};
+  unknown.type = gpu::LIGHT_TRIANGLE + 1;  // every LIGHT_* is supported
+  scene.lights.push_back(unknown);
   auto light = renderImage(scene, 4, 4, 1, table, 1, TraceOptions{});
   ASSERT_FALSE(light);
   EXPECT_NE(light.error().message.find("light 0"), std::string::npos);
   scene.lights.clear();
   EXPECT_FALSE(renderImage(scene, 4, 4, 0, table, 1, TraceOptions{}));
-  EXPECT_FALSE(renderImage(scene, 4, 4, 1, {}, 1, TraceOptions{}));
+  EXPECT_FALSE(renderImage(scene, 4, 4, 1, std::vector<glm::vec2>{}, 1, TraceOptions{}));
   EXPECT_FALSE(renderImage(scene, 0, 4, 1, table, 1, TraceOptions{}));
 }
 

@@ -1,0 +1,168 @@
+#include "effect_scenes.h"
+
+#include <cmath>
+
+#include "oracle/analytic_scenes.h"
+
+namespace curtain::test {
+
+using oracle::addMaterial;
+using oracle::addQuad;
+
+namespace {
+
+Scene baseScene(const char* name) {
+  Scene scene;
+  scene.source = std::string("<test: ") + name + ">";
+  scene.hasCamera = true;
+  scene.background = glm::vec3(0.05f, 0.07f, 0.1f);
+  return scene;
+}
+
+uint32_t addFloor(Scene& scene, const Material& m, float halfWidth = 10.0f) {
+  uint32_t id = addMaterial(scene, m, "floor");
+  // cross(+Z, +X) = +Y: the floor faces up.
+  addQuad(scene, glm::vec3(-halfWidth, 0.0f, -halfWidth), glm::vec3(0.0f, 0.0f, 2.0f * halfWidth),
+          glm::vec3(2.0f * halfWidth, 0.0f, 0.0f), id);
+  return id;
+}
+
+uint32_t diffuse(Scene& scene, glm::vec3 colour, const char* name) {
+  return addMaterial(scene, makeDiffuseMaterial(colour, true), name);
+}
+
+// A unit cube mesh (12 triangles, outward winding) placed by one instance.
+void addBox(Scene& scene, glm::vec3 lo, glm::vec3 hi, uint32_t material, glm::vec3 velocity) {
+  Mesh mesh;
+  mesh.name = "box";
+  for (int i = 0; i < 8; ++i) {
+    mesh.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  }
+  // Each face as two triangles, counter-clockwise seen from outside.
+  const uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& f : faces) {
+    for (uint32_t k : {f[0], f[1], f[2], f[0], f[2], f[3]}) mesh.indices.push_back(k);
+  }
+  mesh.material = material;
+  scene.meshes.push_back(mesh);
+  MeshInstance inst;
+  inst.mesh = uint32_t(scene.meshes.size() - 1);
+  inst.velocity = velocity;
+  scene.instances.push_back(inst);
+}
+
+}  // namespace
+
+Light makeAreaLight(uint32_t type, glm::vec3 centre, float size, glm::vec3 radiance) {
+  Light l{};
+  l.type = type;
+  l.position = centre;
+  l.intensity = radiance;
+  l.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+  l.radius = size;
+  // cross(+X, +Z) = -Y: the rectangle emits downward.
+  l.edgeU = glm::vec3(2.0f * size, 0.0f, 0.0f);
+  l.edgeV = glm::vec3(0.0f, 0.0f, 2.0f * size);
+  return l;
+}
+
+Scene softShadowScene(uint32_t lightType) {
+  Scene scene = baseScene("soft shadow");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.8f), true));
+  scene.spheres.push_back({{0.0f, 0.8f, 0.0f}, 0.5f, diffuse(scene, {0.7f, 0.3f, 0.2f}, "ball")});
+  // Irradiance on the floor below the light: pi L r^2 / (r^2 + h^2) ~ 0.3 L for these sizes.
+  scene.lights.push_back(makeAreaLight(lightType, {0.3f, 2.6f, 0.2f}, 0.6f, glm::vec3(4.0f)));
+  scene.camera.position = {0.0f, 3.5f, 4.5f};
+  scene.camera.target = {0.0f, 0.4f, 0.0f};
+  scene.camera.verticalFovRadians = 0.7f;
+  return scene;
+}
+
+Scene glossyScene() {
+  Scene scene = baseScene("glossy");
+  Material metal = makeDiffuseMaterial(glm::vec3(0.1f), true);
+  metal.reflection = glm::vec3(0.7f, 0.7f, 0.6f);
+  metal.roughness = 0.35f;
+  addFloor(scene, metal);
+  Material ball = makeDiffuseMaterial(glm::vec3(0.05f), true);
+  ball.reflection = glm::vec3(0.8f);
+  ball.roughness = 0.6f;
+  scene.spheres.push_back({{0.0f, 0.7f, 0.0f}, 0.7f, addMaterial(scene, ball, "rough mirror")});
+  scene.spheres.push_back({{-1.6f, 0.5f, -0.5f}, 0.5f, diffuse(scene, {0.9f, 0.2f, 0.1f}, "red")});
+  scene.spheres.push_back({{1.5f, 0.4f, 0.6f}, 0.4f, diffuse(scene, {0.1f, 0.4f, 0.9f}, "blue")});
+  scene.lights.push_back(makePointLight({2.0f, 4.0f, 3.0f}, glm::vec3(30.0f), true));
+  scene.lights.push_back(makeAreaLight(gpu::LIGHT_RECTANGLE, {-1.0f, 3.0f, 0.5f}, 0.5f, glm::vec3(3.0f)));
+  scene.camera.position = {0.0f, 1.6f, 5.0f};
+  scene.camera.target = {0.0f, 0.5f, 0.0f};
+  scene.camera.verticalFovRadians = 0.7f;
+  return scene;
+}
+
+Scene depthOfFieldScene() {
+  Scene scene = baseScene("depth of field");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.6f), true));
+  // A back wall facing +Z: cross(+Y, +X) = -Z would face away, so edges (+X, +Y).
+  uint32_t wall = diffuse(scene, {0.5f, 0.5f, 0.6f}, "wall");
+  addQuad(scene, glm::vec3(-10.0f, 0.0f, -6.0f), glm::vec3(20.0f, 0.0f, 0.0f), glm::vec3(0.0f, 10.0f, 0.0f), wall);
+  scene.spheres.push_back({{-0.9f, 0.5f, 2.0f}, 0.5f, diffuse(scene, {0.9f, 0.3f, 0.2f}, "near")});
+  scene.spheres.push_back({{0.2f, 0.5f, 0.0f}, 0.5f, diffuse(scene, {0.3f, 0.9f, 0.3f}, "focused")});
+  scene.spheres.push_back({{1.4f, 0.5f, -4.0f}, 0.5f, diffuse(scene, {0.2f, 0.4f, 0.9f}, "far")});
+  scene.lights.push_back(makePointLight({1.0f, 5.0f, 4.0f}, glm::vec3(40.0f), true));
+  scene.camera.position = {0.0f, 0.8f, 5.0f};
+  scene.camera.target = {0.0f, 0.6f, 0.0f};
+  scene.camera.verticalFovRadians = 0.6f;
+  scene.camera.projection = gpu::CAMERA_THIN_LENS;
+  scene.camera.lensRadius = 0.15f;
+  scene.camera.focusDistance = 5.0f;
+  return scene;
+}
+
+Scene motionBlurScene() {
+  Scene scene = baseScene("motion blur");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.7f), true));
+  scene.spheres.push_back({{-1.5f, 0.5f, 0.0f}, 0.5f, diffuse(scene, {0.9f, 0.3f, 0.2f}, "fast"), {1.2f, 0.0f, 0.0f}});
+  scene.spheres.push_back({{1.0f, 1.2f, -1.0f}, 0.4f, diffuse(scene, {0.2f, 0.8f, 0.3f}, "rising"), {0.0f, 0.6f, 0.3f}});
+  addBox(scene, {0.3f, 0.05f, 0.8f}, {0.9f, 0.6f, 1.4f}, diffuse(scene, {0.3f, 0.4f, 0.9f}, "box"), {-0.8f, 0.0f, 0.0f});
+  scene.lights.push_back(makePointLight({1.0f, 5.0f, 3.0f}, glm::vec3(40.0f), true));
+  scene.camera.position = {0.0f, 2.0f, 5.0f};
+  scene.camera.target = {0.0f, 0.5f, 0.0f};
+  scene.camera.verticalFovRadians = 0.75f;
+  scene.camera.shutterOpen = 0.25f;
+  scene.camera.shutterClose = 1.25f;
+  return scene;
+}
+
+Scene allAroundScene(uint32_t projection) {
+  Scene scene = baseScene("all around");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.6f), true));
+  const glm::vec3 colours[6] = {{0.9f, 0.2f, 0.2f}, {0.9f, 0.7f, 0.2f}, {0.3f, 0.9f, 0.3f},
+                                {0.2f, 0.8f, 0.9f}, {0.3f, 0.3f, 0.9f}, {0.8f, 0.3f, 0.8f}};
+  for (int i = 0; i < 6; ++i) {
+    const float a = float(i) * 1.0471976f + 0.3f;
+    scene.spheres.push_back({{2.5f * std::sin(a), 0.6f + 0.3f * float(i % 2), 2.5f * std::cos(a)},
+                             0.6f, diffuse(scene, colours[i], "ring")});
+  }
+  scene.lights.push_back(makePointLight({0.5f, 4.0f, 0.5f}, glm::vec3(40.0f), true));
+  scene.background = glm::vec3(0.3f, 0.4f, 0.6f);
+  scene.camera.position = {0.0f, 1.0f, 0.0f};
+  scene.camera.target = {0.0f, 0.8f, -1.0f};
+  scene.camera.projection = projection;
+  scene.camera.fisheyeFovRadians = 220.0f * 3.14159265f / 180.0f;
+  return scene;
+}
+
+Scene everyEffectScene() {
+  Scene scene = softShadowScene(gpu::LIGHT_DISK);
+  Material& floor = scene.materials[0];
+  floor.reflection = glm::vec3(0.4f);
+  floor.roughness = 0.4f;
+  scene.spheres[0].velocity = glm::vec3(0.5f, 0.0f, 0.0f);
+  scene.camera.shutterOpen = 0.0f;
+  scene.camera.shutterClose = 1.0f;
+  scene.camera.lensRadius = 0.08f;
+  scene.camera.focusDistance = 5.0f;
+  return scene;
+}
+
+}  // namespace curtain::test

@@ -1,0 +1,39 @@
+// Small scenes built in code, one per distribution effect of docs/distribution.md, for the GPU
+// against oracle image tests and the convergence measurement. Few primitives each: the oracle is
+// brute force.
+#pragma once
+
+#include <cstdint>
+
+#include "core/scene.h"
+
+namespace curtain::test {
+
+// An area light of the given LIGHT_* shape (rectangle, disk or sphere) of radiance `radiance`,
+// centred at `centre`; rectangle and disk face -Y.
+Light makeAreaLight(uint32_t type, glm::vec3 centre, float size, glm::vec3 radiance);
+
+// A 20-unit Lambertian floor (y = 0), a diffuse sphere floating above it and one area light of
+// the given shape above both: a soft shadow under the sphere. Oblique pinhole camera.
+Scene softShadowScene(uint32_t lightType);
+
+// A rough metal floor (roughness 0.35) and a rough mirror sphere (0.6) reflecting two coloured
+// diffuse spheres, lit by a point light and a rectangle light: glossy reflections at bounces 0
+// and 1.
+Scene glossyScene();
+
+// Spheres at depths 3, 5 and 9 in front of a back wall, with the thin lens focused at 5.
+Scene depthOfFieldScene();
+
+// Two spheres and a box-shaped instance moving over the shutter [0.25, 1.25] above a floor, lit by
+// a point light: their shadows move too (every ray of a sample uses its time).
+Scene motionBlurScene();
+
+// A ring of coloured spheres around the camera over a floor, for projections that see all around
+// (fisheye 220 degrees, dome, equirectangular).
+Scene allAroundScene(uint32_t projection);
+
+// Every effect at once: area light, glossy floor, thin lens and motion (all sample dimensions).
+Scene everyEffectScene();
+
+}  // namespace curtain::test

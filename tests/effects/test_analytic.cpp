@@ -1,0 +1,279 @@
+// Distribution effects against closed forms (design.md §4, analytic scenes), rendered by the trace
+// kernel: the irradiance of a disk light, the thin lens's circle of confusion and a motion streak.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "../gpu/gpu_fixture.h"
+#include "effect_scenes.h"
+#include "oracle/analytic_scenes.h"
+#include "oracle/camera.h"
+#include "render_support.h"
+
+namespace curtain::test {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Irradiance at a point on a plane parallel to a uniform disk of radiance L and radius r, at
+// height h below the disk's plane and distance rho from its axis: L times the configuration factor
+// of a differential element to a parallel disk (Howell, "A Catalog of Radiation Heat Transfer
+// Configuration Factors", element to parallel disk, off axis), pi L F with
+// F = (1 - (h^2 + rho^2 - r^2) / sqrt((h^2 + rho^2 + r^2)^2 - 4 r^2 rho^2)) / 2.
+// On the axis it is the issue's E = pi L r^2 / (r^2 + h^2).
+double diskIrradiance(double L, double r, double h, double rho) {
+  const double a = h * h + rho * rho;
+  return kPi * L * 0.5 * (1.0 - (a - r * r) / std::sqrt((a + r * r) * (a + r * r) - 4.0 * r * r * rho * rho));
+}
+
+// A grey normalised Lambertian plane (y = 0, 10 units wide) under a disk light facing down,
+// seen straight down from height 5 with a field of view of half-width tanHalf.
+Scene diskLitPlane(double albedo, double L, double r, double h, double tanHalf) {
+  Scene scene;
+  scene.source = "<test: disk-lit plane>";
+  scene.hasCamera = true;
+  uint32_t m = oracle::addMaterial(scene, makeDiffuseMaterial(glm::vec3(float(albedo)), true), "plane");
+  oracle::addQuad(scene, {-5.0f, 0.0f, -5.0f}, {0.0f, 0.0f, 10.0f}, {10.0f, 0.0f, 0.0f}, m);
+  scene.lights.push_back(makeAreaLight(gpu::LIGHT_DISK, {0.0f, float(h), 0.0f}, float(r), glm::vec3(float(L))));
+  scene.camera.position = {0.0f, 5.0f, 0.0f};
+  scene.camera.target = {0.0f, 0.0f, 0.0f};
+  scene.camera.up = {0.0f, 0.0f, -1.0f};
+  scene.camera.verticalFovRadians = float(2.0 * std::atan(tanHalf));
+  return scene;
+}
+
+// Per-pixel batch means of a progressive render: `batches` dispatches of `perBatch` samples,
+// each batch's mean recovered from the running means (random sampler: the batches are independent,
+// so their spread estimates each pixel's standard error).
+struct BatchStats {
+  std::vector<double> mean, standardError;  // grey (channel 0), per pixel
+  SampleTables tables;
+};
+BatchStats renderBatches(vk::Context& ctx, const Scene& scene, const RenderOptions& ro,
+                         uint32_t batches, uint32_t perBatch) {
+  BatchStats out;
+  auto r = Renderer::create(ctx, scene, ro);
+  EXPECT_TRUE(r.ok()) << r.error().message;
+  if (!r.ok()) return out;
+  const size_t n = size_t(ro.width) * ro.height;
+  std::vector<double> sum(n, 0.0), sumSq(n, 0.0), previous(n, 0.0);
+  for (uint32_t k = 1; k <= batches; ++k) {
+    r.value()->addSamples(perBatch);
+    LinearImage img = r.value()->linearImage();
+    for (size_t i = 0; i < n; ++i) {
+      const double running = double(img.pixels[i].x) * k;  // sum of the batch means so far
+      const double batch = running - previous[i];
+      previous[i] = running;
+      sum[i] += batch;
+      sumSq[i] += batch * batch;
+    }
+  }
+  out.mean.resize(n);
+  out.standardError.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    out.mean[i] = sum[i] / batches;
+    const double var = std::max(0.0, (sumSq[i] - batches * out.mean[i] * out.mean[i]) / (batches - 1));
+    out.standardError[i] = std::sqrt(var / batches);
+  }
+  out.tables = r.value()->sampleTables();
+  return out;
+}
+
+class Analytic : public GpuTest {};
+
+TEST_F(Analytic, DiskLightIrradiance) {
+  const double albedo = 0.6, L = 2.0, r = 0.5, h = 1.0;
+  const uint32_t batches = 64, perBatch = 16;
+  RenderOptions ro;
+  ro.sampler = sampling::SamplerKind::Random;
+  ro.seed = 5;
+
+  // (1) On the axis: a 16x16 view of the disk rho < 0.006 around the axis, where E departs from
+  // its axis value by a relative (rho/h)^2-order ~3e-5, far below the standard error. The pooled
+  // mean of every pixel's batches estimates albedo / pi * E(0) = albedo L r^2 / (r^2 + h^2).
+  {
+    ro.width = ro.height = 16;
+    BatchStats b = renderBatches(ctx(), diskLitPlane(albedo, L, r, h, 0.0012), ro, batches, perBatch);
+    ASSERT_FALSE(b.mean.empty());
+    double mean = 0.0, se2 = 0.0;
+    for (size_t i = 0; i < b.mean.size(); ++i) {
+      mean += b.mean[i];
+      se2 += b.standardError[i] * b.standardError[i];
+    }
+    mean /= double(b.mean.size());
+    const double se = std::sqrt(se2) / double(b.mean.size());
+    const double expected = albedo / kPi * kPi * L * r * r / (r * r + h * h);
+    std::printf("[analytic] disk light on the axis: E = pi L r^2/(r^2+h^2) = %.6f; pixel radiance "
+                "%.6f measured vs %.6f expected (relative %+.2e, standard error %.1e, z = %+.2f)\n",
+                kPi * L * r * r / (r * r + h * h), mean, expected, mean / expected - 1.0,
+                se / expected, (mean - expected) / se);
+    EXPECT_LT(std::abs(mean - expected), 4.0 * se);
+    EXPECT_LT(se / expected, 2e-3);  // the test has the power to see a 1% error
+  }
+
+  // (2) Off the axis, every pixel of a 32x32 view of |x|, |z| < 0.6: the expected pixel is the
+  // exact off-axis formula averaged over the pixel's own sample positions (so only the light
+  // samples are random), and each pixel's t = (mean - expected) / se over 64 batches must stay
+  // within the Bonferroni-style bound: |t| > 4.5 has probability ~3e-5 per pixel under
+  // Student's t with 63 degrees of freedom, so at most 2 of 1024 pixels (P(>= 3) ~ 5e-6); and the
+  // mean t, ~N(0, 1/1024) when unbiased, must stay within 4 / sqrt(1024).
+  {
+    const double tanHalf = 0.12;
+    ro.width = ro.height = 32;
+    Scene scene = diskLitPlane(albedo, L, r, h, tanHalf);
+    BatchStats b = renderBatches(ctx(), scene, ro, batches, perBatch);
+    ASSERT_FALSE(b.mean.empty());
+    auto cam = oracle::makeCameraModel(scene.camera, ro.width, ro.height);
+    ASSERT_TRUE(cam.ok());
+    const uint32_t spp = batches * perBatch;
+    uint32_t outliers = 0;
+    double sumT = 0.0, worstT = 0.0, worstRel = 0.0;
+    for (uint32_t y = 0; y < ro.height; ++y) {
+      for (uint32_t x = 0; x < ro.width; ++x) {
+        double expected = 0.0;
+        for (uint32_t s = 0; s < spp; ++s) {
+          glm::dvec2 sub(samplePoint(b.tables, gpu::SAMPLE_DIM_PIXEL, 0, 0, x, y, s));
+          oracle::Ray ray = *oracle::cameraRay(cam.value(), x, y, sub, glm::dvec2(0.5));
+          glm::dvec3 p = ray.origin - (ray.origin.y / ray.direction.y) * ray.direction;
+          expected += diskIrradiance(L, r, h, std::hypot(p.x, p.z));
+        }
+        expected *= albedo / kPi / spp;
+        const size_t i = size_t(y) * ro.width + x;
+        const double t = (b.mean[i] - expected) / b.standardError[i];
+        sumT += t;
+        worstT = std::max(worstT, std::abs(t));
+        worstRel = std::max(worstRel, std::abs(b.mean[i] / expected - 1.0));
+        outliers += std::abs(t) > 4.5;
+      }
+    }
+    const double meanT = sumT / (ro.width * ro.height);
+    std::printf("[analytic] disk light off the axis (rho < 0.85): mean t %+.3f, worst |t| %.2f, "
+                "%u pixels with |t| > 4.5, worst relative pixel error %.2e at %u spp\n",
+                meanT, worstT, outliers, worstRel, spp);
+    EXPECT_LE(outliers, 2u);
+    EXPECT_LT(std::abs(meanT), 4.0 / 32.0);
+  }
+}
+
+// Intensity moments of an image about its centroid, in pixel units (pixel centres at i + 0.5).
+struct Moments {
+  double total = 0.0, cx = 0.0, cy = 0.0, xx = 0.0, yy = 0.0;
+};
+Moments moments(const LinearImage& img) {
+  Moments m;
+  for (uint32_t y = 0; y < img.height; ++y) {
+    for (uint32_t x = 0; x < img.width; ++x) {
+      const double v = img.pixels[size_t(y) * img.width + x].x;
+      m.total += v;
+      m.cx += v * (x + 0.5);
+      m.cy += v * (y + 0.5);
+    }
+  }
+  m.cx /= m.total;
+  m.cy /= m.total;
+  for (uint32_t y = 0; y < img.height; ++y) {
+    for (uint32_t x = 0; x < img.width; ++x) {
+      const double v = img.pixels[size_t(y) * img.width + x].x;
+      m.xx += v * (x + 0.5 - m.cx) * (x + 0.5 - m.cx);
+      m.yy += v * (y + 0.5 - m.cy) * (y + 0.5 - m.cy);
+    }
+  }
+  m.xx /= m.total;
+  m.yy /= m.total;
+  // Sheppard's correction: box-filtered pixels see a smooth density's variance less 1/12 per axis.
+  m.xx += 1.0 / 12.0;
+  m.yy += 1.0 / 12.0;
+  return m;
+}
+
+// A small emissive sphere (radiance 1, nothing else in the scene) for the lens and motion tests.
+Scene emitterScene(glm::vec3 centre, float radius, glm::vec3 velocity, double tanHalf) {
+  Scene scene;
+  scene.source = "<test: emitter>";
+  scene.hasCamera = true;
+  Material glow = makeDiffuseMaterial(glm::vec3(0.0f), true);
+  glow.emission = glm::vec3(1.0f);
+  scene.spheres.push_back({centre, radius, oracle::addMaterial(scene, glow, "glow"), velocity});
+  scene.camera.position = {0.0f, 0.0f, 0.0f};
+  scene.camera.target = {0.0f, 0.0f, -1.0f};
+  scene.camera.verticalFovRadians = float(2.0 * std::atan(tanHalf));
+  return scene;
+}
+
+// Thin lens (docs/distribution.md): the ray from lens point l (|l| <= R) toward the point F where
+// the pinhole ray of image point q meets the focus plane z = f. A point P on the axis at depth d is
+// seen where the line from l through P meets that plane: F = l (1 - f/d), i.e. at image-plane
+// (tan) coordinate q = F / f = l (1/f - 1/d). As l covers the lens, q covers a uniform disk of
+// radius a = R |1/f - 1/d| = R |d - f| / (f d): the circle of confusion. In pixels (H rows spanning
+// 2 tan(fov/2)) its diameter is 2 R |d - f| / (f d) * H / (2 tan(fov/2)) -- equivalently the blur
+// disk 2 R |d - f| / d wide on the focus plane, which spans 2 f tan(fov/2) over H pixels. A sphere
+// of radius rho adds its own disk of radius b = tan(asin(rho / d)); second moments of a
+// convolution add, and a uniform disk of radius a has <r^2> = a^2 / 2, so the image has
+// <r^2> = (a^2 + b^2) / 2 and the measured radius is sqrt(2 <r^2> - b^2).
+TEST_F(Analytic, ThinLensCircleOfConfusion) {
+  const double R = 0.1, f = 2.0, d = 4.0, rho = 0.0125, tanHalf = 0.05;
+  const uint32_t size = 64, spp = 1024;
+  const double pixelsPerTan = size / (2.0 * tanHalf);
+  Scene scene = emitterScene({0.0f, 0.0f, float(-d)}, float(rho), glm::vec3(0.0f), tanHalf);
+  scene.camera.projection = gpu::CAMERA_THIN_LENS;
+  scene.camera.lensRadius = float(R);
+  scene.camera.focusDistance = float(f);
+  RenderOptions ro;
+  ro.width = ro.height = size;
+  GpuRender g = renderGpu(ctx(), scene, ro, spp, 64);
+  ASSERT_FALSE(g.image.pixels.empty());
+  saveImage("analytic", "circle_of_confusion", g.image);
+  Moments m = moments(g.image);
+  const double b = std::tan(std::asin(rho / d)) * pixelsPerTan;
+  const double measured = 2.0 * std::sqrt(2.0 * (m.xx + m.yy) - b * b);
+  const double expected = 2.0 * R * std::abs(d - f) / (f * d) * pixelsPerTan;
+  std::printf("[analytic] thin lens R %.2f, focus %.1f, point at %.1f: circle of confusion %.3f px "
+              "measured vs %.3f px = 2 R |d - f| / (f d) * H / (2 tan(fov/2)) (relative %+.2e); "
+              "centroid (%.2f, %.2f)\n",
+              R, f, d, measured, expected, measured / expected - 1.0, m.cx, m.cy);
+  EXPECT_NEAR(measured / expected, 1.0, 0.02);
+  EXPECT_NEAR(m.cx, size / 2.0, 0.25);
+  EXPECT_NEAR(m.cy, size / 2.0, 0.25);
+  // The disk is round: equal spread along both axes.
+  EXPECT_NEAR(m.xx / m.yy, 1.0, 0.03);
+}
+
+// A sphere moving at velocity v parallel to the image plane at depth z, over the shutter
+// [open, close]: its centre's image moves uniformly (x/z is linear in x) along a segment of
+// l = |v| (close - open) / z tan units. The image is that segment convolved with the sphere's disk
+// of radius b: along the motion <x^2> = l^2 / 12 + b^2 / 4 (a uniform segment's and a uniform
+// disk's marginal variance), across it <y^2> = b^2 / 4. So the streak length is
+// sqrt(12 (<x^2> - b^2 / 4)), and the centroid sits where the centre is at mid-shutter.
+TEST_F(Analytic, MotionStreakLength) {
+  const double z = 4.0, rho = 0.05, tanHalf = 0.1, open = 0.5, close = 1.5, speed = 0.3;
+  const uint32_t width = 96, height = 64, spp = 512;
+  const double pixelsPerTan = height / (2.0 * tanHalf);
+  // Centred at mid-shutter: x(t) = -0.3 + 0.3 t is 0 at t = 1.
+  Scene scene = emitterScene({float(-speed), 0.0f, float(-z)}, float(rho), {float(speed), 0.0f, 0.0f},
+                             tanHalf);
+  scene.camera.shutterOpen = float(open);
+  scene.camera.shutterClose = float(close);
+  RenderOptions ro;
+  ro.width = width;
+  ro.height = height;
+  GpuRender g = renderGpu(ctx(), scene, ro, spp, 64);
+  ASSERT_FALSE(g.image.pixels.empty());
+  saveImage("analytic", "motion_streak", g.image);
+  Moments m = moments(g.image);
+  const double b = std::tan(std::asin(rho / z)) * pixelsPerTan;
+  const double measured = std::sqrt(12.0 * (m.xx - b * b / 4.0));
+  const double expected = speed * (close - open) / z * pixelsPerTan;
+  std::printf("[analytic] motion streak: %.3f px measured vs %.3f px = |v| (close - open) / z * "
+              "H / (2 tan(fov/2)) (relative %+.2e); across it sigma %.3f px vs %.3f px; centroid "
+              "(%.2f, %.2f)\n",
+              measured, expected, measured / expected - 1.0, std::sqrt(m.yy), b / 2.0, m.cx, m.cy);
+  EXPECT_NEAR(measured / expected, 1.0, 0.02);
+  EXPECT_NEAR(std::sqrt(m.yy), b / 2.0, 0.05 * b / 2.0);
+  EXPECT_NEAR(m.cx, width / 2.0, 0.25);
+  EXPECT_NEAR(m.cy, height / 2.0, 0.25);
+}
+
+}  // namespace
+}  // namespace curtain::test
