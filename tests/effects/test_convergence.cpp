@@ -8,7 +8,11 @@
 // dimension cut the variance of the smooth, dominant part (the light-position integral of the
 // penumbra), e.g. O(N^-1.5) for jittered strata of a piecewise-continuous 2D integrand (Mitchell
 // 1996, "Consequences of Stratified Sampling in Graphics"). The reference's own error is kept
-// apart: another seed (independent shifts), 4096 spp.
+// apart: another seed (independent tables and shifts), 4096 spp, blue noise. Not the stratified
+// sampler: its tables share their index-to-stratum structure across dimensions (the pixel's and
+// the light's x of sample s fall in related strata), so the 4D points are correlated and its error
+// stops falling near 8e-4 on this scene (measured 9.5e-4, 8.6e-4, 8.3e-4 at 256, 1024, 4096 spp,
+// from pairs of seeds), while blue noise reaches 1.8e-4 at 4096.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,15 +43,14 @@ TEST_F(Convergence, StratifiedAndBlueNoiseBeatRandom) {
   RenderOptions ro;
   ro.width = 64;
   ro.height = 48;
-  ro.sampler = sampling::SamplerKind::Stratified;
+  ro.sampler = sampling::SamplerKind::BlueNoise;
   ro.seed = 1001;
   const uint32_t referenceSpp = 4096;
   GpuRender reference = renderGpu(ctx(), scene, ro, referenceSpp, 256);
   ASSERT_FALSE(reference.image.pixels.empty());
   saveImage("convergence", "reference", reference.image);
-  // The reference's own error: a second one with independent shifts differs from it by sqrt(2)
-  // times that (the renderer's even/odd estimate does not apply to a (0,2)-sequence, whose even
-  // and odd points each cover half of the pixel).
+  // The reference's own error: a second one with independent tables and shifts differs from it by
+  // sqrt(2) times that.
   ro.seed = 2002;
   GpuRender second = renderGpu(ctx(), scene, ro, referenceSpp, 256);
   const double referenceError = rmse(reference.image, second.image) / std::sqrt(2.0);
@@ -75,7 +78,7 @@ TEST_F(Convergence, StratifiedAndBlueNoiseBeatRandom) {
     saveImage("convergence", std::string(sampling::samplerKindName(row.kind)) + "_256", img);
   }
   std::printf("[convergence] soft shadow (rectangle light), %ux%u, RMSE against a %u-spp "
-              "stratified reference (seed 1001; its own RMSE ~%.1e, from a second one)\n",
+              "blue-noise reference (seed 1001; its own RMSE ~%.1e, from a second one)\n",
               ro.width, ro.height, referenceSpp, referenceError);
   std::printf("[convergence] %-11s %12s %12s %10s\n", "sampler", "16 spp", "256 spp", "ratio");
   for (const Row& row : rows) {
@@ -84,6 +87,8 @@ TEST_F(Convergence, StratifiedAndBlueNoiseBeatRandom) {
                 row.rmse16 / row.rmse256);
   }
   const Row& random = rows[0];
+  // The reference must be well below the errors it measures.
+  EXPECT_LT(referenceError, 0.5 * rows[1].rmse256);
   for (size_t i = 1; i < rows.size(); ++i) {
     EXPECT_LT(rows[i].rmse16, random.rmse16) << sampling::samplerKindName(rows[i].kind);
     EXPECT_LT(rows[i].rmse256, random.rmse256) << sampling::samplerKindName(rows[i].kind);
