@@ -11,12 +11,20 @@ namespace curtain {
 
 namespace {
 
-uint32_t primitiveFeatureMask(const GpuGeometry& g) {
-  uint32_t mask = gpu::FEATURE_ALL & ~(gpu::FEATURE_TRIANGLES | gpu::FEATURE_SPHERES |
-                                       gpu::FEATURE_CONES | gpu::FEATURE_MOTION_BLUR);
-  if (!g.triangles.empty()) mask |= gpu::FEATURE_TRIANGLES;
-  if (!g.spheres.empty()) mask |= gpu::FEATURE_SPHERES;
-  if (!g.cones.empty()) mask |= gpu::FEATURE_CONES;
+// The feature mask for the kinds the BVH's leaves actually reference, so the kernel compiles
+// only their intersection code (lib/features.glsl), as the renderer's specialised variant does.
+uint32_t primitiveFeatureMask(const Bvh& bvh) {
+  uint32_t mask = gpu::FEATURE_ALL & ~(gpu::FEATURE_TRIANGLES | gpu::FEATURE_SPHERES | gpu::FEATURE_CONES |
+                                       gpu::FEATURE_HEIGHTFIELDS | gpu::FEATURE_MOTION_BLUR);
+  for (uint32_t ref : bvh.primRefs) {
+    switch (ref >> gpu::PRIM_KIND_SHIFT) {
+      case gpu::PRIM_TRIANGLE: mask |= gpu::FEATURE_TRIANGLES; break;
+      case gpu::PRIM_SPHERE: mask |= gpu::FEATURE_SPHERES; break;
+      case gpu::PRIM_CONE: mask |= gpu::FEATURE_CONES; break;
+      case gpu::PRIM_HEIGHTFIELD: mask |= gpu::FEATURE_HEIGHTFIELDS; break;
+      default: break;
+    }
+  }
   return mask;
 }
 
@@ -43,7 +51,7 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
                                      {gpu::BINDING_TEST_RAYS, S}, {gpu::BINDING_TEST_HITS, S}},
       // Specialisation constant 1, the feature mask: only the primitive kinds the scene has, and
       // no motion (test rays carry no time), so the traversal is the renderer's specialised one.
-      std::vector<uint32_t>{0u, primitiveFeatureMask(t->geometry_)}, uint32_t(2 * sizeof(uint32_t)));
+      std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_)}, uint32_t(2 * sizeof(uint32_t)));
   const GpuScene& g = t->gpu_;
   t->kernel_->bind(gpu::BINDING_NODES, g.bound(g.nodes));
   t->kernel_->bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
