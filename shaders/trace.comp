@@ -172,7 +172,11 @@ void main() {
       l = traceRayTree(origin, dir, pixel, sampleIndex);
     }
     sumAll += l;
-    if ((sampleIndex & 1u) != 0u) { sumOdd += l; ++oddCount; }
+    // The "odd" half-buffer takes one sample of each pair (2k, 2k+1), which one chosen by a hash
+    // of k. Not plain parity: in a (0,2)-sequence (PMJ02) each pair splits across the halves of
+    // both axes in a pattern the index fixes, so the even and the odd samples converge to
+    // different limits and their difference never shrinks (renderer.h, Renderer::estimateError).
+    if (((sampleIndex ^ pcgHash(sampleIndex >> 1u)) & 1u) != 0u) { sumOdd += l; ++oddCount; }
   }
   uint idx = pixel.y * frame.imageSize.x + pixel.x;
   accum[idx] += vec4(sumAll, float(frame.samplesPerDispatch));

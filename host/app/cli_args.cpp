@@ -1,6 +1,8 @@
 #include "cli_args.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 #include "app/sampling_report.h"
@@ -12,7 +14,10 @@ std::string usageText() {
          "  curtain render [SCENE] [-o out.png] [--exr out.exr] [--size WxH] [--spp N]\n"
          "                 [--max-depth D] [--seed S] [--device NAME|INDEX] [--stats stats.json]\n"
          "                 [--sampler random|stratified|bluenoise] [--filter box|tent]\n"
-         "                 [--validation] [--quiet]\n"
+         "                 [--target-error E] [--validation] [--quiet]\n"
+         "  curtain converge [SCENE] --out DIR [--samplers random,stratified,bluenoise]\n"
+         "                 [--max-spp N] [--reference ref.exr] [--size WxH] [--max-depth D]\n"
+         "                 [--seed S] [--device NAME|INDEX] [--validation]\n"
          "  curtain view [SCENE] [--size WxH] [--max-depth D] [--spp MAX] [--device NAME|INDEX]\n"
          "               [--spp-per-frame N] [--frames N] [--screenshot out.png] [--script events.txt]\n"
          "               [--validation]   (a window; F1 in it lists the keys)\n"
@@ -35,6 +40,17 @@ Result<uint32_t> parseUnsigned(const std::string& option, const std::string& tex
   return uint32_t(v);
 }
 
+Result<double> parsePositiveNumber(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !(v > 0.0) ||
+      !std::isfinite(v)) {
+    return Error{option + ": expected a positive number, got '" + text + "'"};
+  }
+  return v;
+}
+
 Result<std::pair<uint32_t, uint32_t>> parseSize(const std::string& option, const std::string& text) {
   size_t x = text.find('x');
   if (x == std::string::npos) return Error{option + ": expected WIDTHxHEIGHT, got '" + text + "'"};
@@ -52,8 +68,8 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   o.command = args[0];
   if (o.command == "-h" || o.command == "--help") o.command = "help";
   if (o.command == "--version") o.command = "version";
-  if (o.command != "render" && o.command != "view" && o.command != "info" && o.command != "help" &&
-      o.command != "version") {
+  if (o.command != "render" && o.command != "view" && o.command != "converge" && o.command != "info" &&
+      o.command != "help" && o.command != "version") {
     return Error{"unknown command '" + o.command + "'\n" + usageText()};
   }
   for (size_t i = 1; i < args.size(); ++i) {
@@ -109,6 +125,32 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       auto n = parseUnsigned(a, v.value(), 1, a == "--frames" ? 1000000 : 4096);
       if (!n.ok()) return n.error();
       (a == "--frames" ? o.frames : o.sppPerFrame) = n.value();
+    } else if (a == "--target-error") {
+      CURTAIN_VALUE(v)
+      auto e = parsePositiveNumber("--target-error", v.value());
+      if (!e.ok()) return e.error();
+      o.targetError = e.value();
+    } else if (a == "--out") {
+      CURTAIN_VALUE(v) o.outDir = v.value();
+    } else if (a == "--reference") {
+      CURTAIN_VALUE(v) o.reference = v.value();
+    } else if (a == "--max-spp") {
+      CURTAIN_VALUE(v)
+      auto n = parseUnsigned("--max-spp", v.value(), 1, 1u << 16);
+      if (!n.ok()) return n.error();
+      // Measurements are taken at powers of two; another value would silently be rounded.
+      if ((n.value() & (n.value() - 1)) != 0) return Error{"--max-spp: " + v.value() + " is not a power of two"};
+      o.maxSpp = n.value();
+    } else if (a == "--samplers") {
+      CURTAIN_VALUE(v)
+      o.samplers.clear();
+      for (size_t start = 0; start <= v->size();) {
+        size_t comma = std::min(v->find(',', start), v->size());
+        auto kind = sampling::parseSamplerKind(v->substr(start, comma - start));
+        if (!kind.ok()) return Error{"--samplers: " + kind.error().message};
+        o.samplers.push_back(kind.value());
+        start = comma + 1;
+      }
     } else if (a == "--screenshot") {
       CURTAIN_VALUE(v) o.screenshot = v.value();
     } else if (a == "--script") {
@@ -129,6 +171,11 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   if (o.command != "view" && (o.frames || o.sppPerFrame || o.screenshot || o.script)) {
     return Error{"--frames, --spp-per-frame, --screenshot and --script are options of `curtain view`"};
   }
+  if (o.command != "render" && o.targetError) return Error{"--target-error is an option of `curtain render`"};
+  if (o.command != "converge" && (o.outDir || o.reference || o.maxSpp || !o.samplers.empty())) {
+    return Error{"--out, --reference, --max-spp and --samplers are options of `curtain converge`"};
+  }
+  if (o.command == "converge" && !o.outDir) return Error{"converge: --out DIR is required"};
   if (o.command != "render" && (o.sampler || o.pixelFilter)) {
     return Error{"--sampler and --filter are options of `curtain render`"};
   }

@@ -11,7 +11,7 @@
 namespace curtain {
 
 struct CliOptions {
-  std::string command;               // render | view | info | help | version
+  std::string command;               // render | view | converge | info | help | version
   std::optional<std::string> scene;  // none: the built-in default scene
   std::string output = "curtain.png";
   std::optional<std::string> exr;
@@ -27,6 +27,13 @@ struct CliOptions {
   // fixed number of samples per frame instead of sizing each frame to stay interactive.
   std::optional<uint32_t> frames, sppPerFrame;
   std::optional<std::string> screenshot, script;
+  // render only: stop once the half-buffer estimate of relMSE falls below this (--spp the cap).
+  std::optional<double> targetError;
+  // converge only: output folder, samplers to compare, largest spp, a reference EXR to measure
+  // against (none: the command renders one).
+  std::optional<std::string> outDir, reference;
+  std::vector<sampling::SamplerKind> samplers;
+  std::optional<uint32_t> maxSpp;
 };
 
 Result<CliOptions> parseCommandLine(const std::vector<std::string>& args);
@@ -36,5 +43,7 @@ std::string usageText();
 Result<std::pair<uint32_t, uint32_t>> parseSize(const std::string& option, const std::string& text);
 Result<uint32_t> parseUnsigned(const std::string& option, const std::string& text, uint32_t min,
                                uint32_t max);
+// A finite number > 0 ("0.001", "1e-3").
+Result<double> parsePositiveNumber(const std::string& option, const std::string& text);
 
 }  // namespace curtain

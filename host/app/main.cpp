@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli_args.h"
+#include "app/converge_command.h"
 #include "app/sampling_report.h"
 #include "app/view_command.h"
 #include "core/default_scene.h"
@@ -129,6 +130,10 @@ int runRender(const CliOptions& o) {
   HeadlessOptions ho;
   ho.samplesPerPixel = o.spp.value_or(scene.settings.samplesPerPixel);
   ho.progress = !o.quiet;
+  // With a target error, --spp is only the cap; without one the scene's spp would stop the
+  // render long before most targets, so the cap is large.
+  ho.targetError = o.targetError.value_or(0.0);
+  if (o.targetError && !o.spp) ho.samplesPerPixel = 1u << 16;
   RenderSummary summary = renderProgressive(*renderer.value(), ho);
 
   std::vector<uint8_t> srgb = renderer.value()->srgbImage();
@@ -185,5 +190,6 @@ int main(int argc, char** argv) {
   }
   if (o->command == "info") return runInfo(o.value());
   if (o->command == "view") return runView(o.value());
+  if (o->command == "converge") return runConverge(o.value());
   return runRender(o.value());
 }

@@ -273,7 +273,8 @@ ErrorEstimate Renderer::estimateError() {
       double meanOdd = odd[i][c] / nOdd;
       double meanEven = (all[i][c] - odd[i][c]) / nEven;
       double mean = all[i][c] / all[i].w;
-      double e2 = 0.25 * (meanEven - meanOdd) * (meanEven - meanOdd);
+      // The full mean's MSE from the halves' difference (renderer.h): 1/4 when they are equal.
+      double e2 = nEven * nOdd / (double(all[i].w) * all[i].w) * (meanEven - meanOdd) * (meanEven - meanOdd);
       se += e2;
       rel += e2 / (mean * mean + 0.01);
       ++n;

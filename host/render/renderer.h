@@ -39,11 +39,21 @@ struct RayCounts {
   uint64_t total() const { return camera + reflected + refracted + shadow; }
 };
 
-// Error estimated from the two interleaved half-buffers (even and odd samples): their difference
-// is an unbiased estimate of the full mean's error, with no reference image.
+// Error estimated from the two interleaved half-buffers, with no reference image. "Odd" is one
+// sample of each pair (2k, 2k+1), picked by a hash of k (trace.comp), "even" the other: with plain
+// index parity the halves of a PMJ02 table converge to different limits and the estimate stops
+// falling (measured: relMSE 0.019 at 16 and at 1024 spp on soft_shadows). For independent
+// samples of variance s^2, nE even and nO odd of N: the half-means have variances s^2/nE and
+// s^2/nO, so E[(even - odd)^2] = s^2 (1/nE + 1/nO) = s^2 N / (nE nO), while
+// the full mean's MSE is s^2 / N; hence MSE = (nE nO / N^2) E[(even - odd)^2], which is
+// E[((even - odd) / 2)^2] when nE = nO. Unbiased for the random sampler. For stratified and blue
+// noise samples the full set is better distributed than either half (the halves' errors are
+// negatively correlated), so it overestimates: by 2^a - 1 if each half were as good as a set of its
+// size (MSE ~ N^-a), but a hashed half is about as good as N/2 random points, so the estimate is
+// near the random sampler's error and the factor grows with N (tests/convergence measures it).
 struct ErrorEstimate {
-  double rmse = 0.0;    // sqrt(mean over pixels and channels of ((even - odd) / 2)^2)
-  double relMse = 0.0;  // mean of ((even - odd) / 2)^2 / (mean^2 + 0.01)
+  double rmse = 0.0;    // sqrt(mean over pixels and channels of (nE nO / N^2) (even - odd)^2)
+  double relMse = 0.0;  // mean of (nE nO / N^2) (even - odd)^2 / (mean^2 + 0.01)
 };
 
 class Renderer {
