@@ -54,5 +54,21 @@ if(TARGET curtain)
   curtain_test_group(stability LIBS curtain_render curtain_oracle curtain_test_shaders)
   curtain_test_group(effects LIBS curtain_render curtain_oracle)
   curtain_test_group(convergence LIBS curtain_render curtain_oracle)
+  # Cross-check against Mitsuba 3 (tools/crosscheck, label crosscheck): crosscheck_setup makes or
+  # reuses the venv under the build folder (PyPI, and apt-get for libllvm19 the first time); each
+  # scene test renders with curtain and with a Whitted integrator on Mitsuba's API and compares
+  # per pixel. A set-up that fails is a failure in CI (CI=true) and a skip elsewhere (design.md).
+  set(CROSSCHECK_DIR ${CMAKE_SOURCE_DIR}/tools/crosscheck)
+  set(CROSSCHECK_VENV ${CMAKE_BINARY_DIR}/crosscheck-venv)
+  add_test(NAME crosscheck_setup COMMAND ${CROSSCHECK_DIR}/ctest_crosscheck.sh setup ${CROSSCHECK_VENV})
+  set_tests_properties(crosscheck_setup PROPERTIES LABELS crosscheck FIXTURES_SETUP crosscheck_venv
+                       SKIP_RETURN_CODE 77 TIMEOUT 900)
+  foreach(scene diffuse_point mirror dielectric area_light)
+    add_test(NAME crosscheck_${scene}
+             COMMAND ${CROSSCHECK_DIR}/ctest_crosscheck.sh scene ${CROSSCHECK_VENV} $<TARGET_FILE:curtain>
+                     ${CMAKE_BINARY_DIR}/Testing/crosscheck ${scene})
+    set_tests_properties(crosscheck_${scene} PROPERTIES LABELS crosscheck FIXTURES_REQUIRED crosscheck_venv
+                         SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endforeach()
 endif()
 
