@@ -368,8 +368,8 @@ std::string convergenceSvg(const std::vector<ConvergencePoint>& points, const st
       o << "<line x1='" << x.map(p0.spp) << "' y1='" << y.map(p0.error.relMse) << "' x2='"
         << x.map(x1) << "' y2='" << std::min(top + height, y.map(y1))
         << "' stroke='#888888' stroke-dasharray='2 3'/>\n";
-      // The label sits 70% along the guide, away from the lines' common start.
-      const double lx = std::pow(10.0, x.lo + 0.7 * (x.hi - x.lo));
+      // The label sits 45% along the guide, away from the lines' common start.
+      const double lx = std::pow(10.0, x.lo + 0.45 * (x.hi - x.lo));
       const double lyv = p0.error.relMse * double(p0.spp) / lx;
       o << "<text x='" << x.map(lx) + 4 << "' y='" << y.map(lyv) - 6
         << "' fill='#666666'>slope -1 (1/N)</text>\n";
