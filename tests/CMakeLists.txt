@@ -53,6 +53,7 @@ if(TARGET curtain)
   curtain_test_group(shaderlib LIBS curtain_render curtain_oracle curtain_test_shaders)
   curtain_test_group(stability LIBS curtain_render curtain_oracle curtain_test_shaders)
   curtain_test_group(effects LIBS curtain_render curtain_oracle)
+  curtain_test_group(heightfield LIBS curtain_render curtain_oracle)
   curtain_test_group(convergence LIBS curtain_render curtain_oracle)
   # Cross-check against Mitsuba 3 (tools/crosscheck, label crosscheck): crosscheck_setup makes or
   # reuses the venv under the build folder (PyPI, and apt-get for libllvm19 the first time); each

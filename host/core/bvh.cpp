@@ -211,6 +211,11 @@ Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
     glm::vec3 a = len > 0.0f ? axis / len : glm::vec3(0.0f, 1.0f, 0.0f);
     extendDisk(b, c.base, a, c.baseRadius * (1.0f + 1e-6f));
     extendDisk(b, c.apex, a, c.apexRadius * (1.0f + 1e-6f));
+  } else if (kind == gpu::PRIM_HEIGHTFIELD) {
+    // One leaf primitive per field: its walk is its own acceleration structure.
+    const gpu::Heightfield& h = g.heightfields[index];
+    b.extend(h.boundsMin);
+    b.extend(h.boundsMax);
   }
   return b;
 }
@@ -229,6 +234,7 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
   }
   for (uint32_t i = 0; i < g.spheres.size(); ++i) add(gpu::PRIM_SPHERE, i);
   for (uint32_t i = 0; i < g.cones.size(); ++i) add(gpu::PRIM_CONE, i);
+  for (uint32_t i = 0; i < g.heightfields.size(); ++i) add(gpu::PRIM_HEIGHTFIELD, i);
   if (prims.size() > gpu::PRIM_INDEX_MASK) {
     return Error{"BVH: " + std::to_string(prims.size()) + " primitives exceed the limit of " +
                  std::to_string(gpu::PRIM_INDEX_MASK)};

@@ -69,6 +69,7 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   }
   if (!scene.spheres.empty()) m |= gpu::FEATURE_SPHERES;
   if (!scene.cones.empty()) m |= gpu::FEATURE_CONES;
+  if (!scene.heightfields.empty()) m |= gpu::FEATURE_HEIGHTFIELDS;
   for (const Material& mat : scene.materials) {
     const bool transmits = maxOf(mat.transmission) > 0.0f;
     const bool dielectric = (mat.flags & gpu::MATERIAL_FRESNEL_DIELECTRIC) != 0;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "heightfield/heightfield_grid.h"
+
 namespace curtain {
 
 GpuGeometry flattenGeometry(const Scene& scene) {
@@ -43,6 +45,9 @@ GpuGeometry flattenGeometry(const Scene& scene) {
   }
   for (const ConeDesc& c : scene.cones) {
     g.cones.push_back(gpu::Cone{c.base, c.baseRadius, c.apex, c.apexRadius, c.material, 0u});
+  }
+  for (const HeightfieldDesc& h : scene.heightfields) {
+    appendGpuHeightfield(h, g.heightfields, g.heightfieldHeights, g.heightfieldMinMax);
   }
   return g;
 }

@@ -18,6 +18,11 @@ struct GpuGeometry {
   std::vector<gpu::SphereMotion> sphereMotion;
   float shutterOpen = 0.0f;  // primitives are bounded over [shutterOpen, shutterClose]
   float shutterClose = 0.0f;
+  // Height fields (host/core/heightfield/heightfield_grid.h): headers, world heights of every
+  // field, and their min-max quadtrees; empty unless the scene has height fields.
+  std::vector<gpu::Heightfield> heightfields;
+  std::vector<float> heightfieldHeights;
+  std::vector<glm::vec2> heightfieldMinMax;
 };
 
 GpuGeometry flattenGeometry(const Scene& scene);

@@ -61,6 +61,16 @@ static_assert(offsetof(FrameParams, lightCount) == 128);
 static_assert(sizeof(TestRay) == 32);
 static_assert(sizeof(TestHit) == 16);
 
+static_assert(sizeof(Heightfield) == 136);
+static_assert(offsetof(Heightfield, width) == 12);
+static_assert(offsetof(Heightfield, height) == 28);
+static_assert(offsetof(Heightfield, heightOffset) == 44);
+static_assert(offsetof(Heightfield, cellSize) == 48);
+static_assert(offsetof(Heightfield, levels) == 56);
+static_assert(offsetof(Heightfield, material) == 60);
+static_assert(offsetof(Heightfield, flags) == 64);
+static_assert(offsetof(Heightfield, levelOffset) == 72);
+
 static_assert(BVH_MAX_DEPTH < BVH_STACK_SIZE, "a tree of depth D needs D stack entries");
 
 }  // namespace curtain::gpu

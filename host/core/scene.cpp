@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "heightfield/heightfield_grid.h"
+
 namespace curtain {
 
 Material makeDiffuseMaterial(glm::vec3 diffuse, bool normalized) {
@@ -59,6 +61,7 @@ Bounds3 sceneBounds(const Scene& scene) {
     b.extend(glm::min(c.base, c.apex) - glm::vec3(r));
     b.extend(glm::max(c.base, c.apex) + glm::vec3(r));
   }
+  for (const HeightfieldDesc& h : scene.heightfields) b.extend(heightfieldBounds(h));
   if (b.empty()) {
     b.extend(glm::vec3(-1.0f));
     b.extend(glm::vec3(1.0f));

@@ -54,6 +54,21 @@ struct ConeDesc {
   uint32_t material = 0;
 };
 
+// A height field (scenes/FORMAT.md "heightfields"): sample (x, z) lies at world
+// origin + (extent.x * x / (width - 1), heightScale * heights[z * width + x], extent.y * z / (height - 1)),
+// and each of the (width - 1) x (height - 1) cells is the bilinear patch through its four samples.
+// Traced directly (shaders/lib/heightfield.glsl, host/core/heightfield/), never as triangles.
+struct HeightfieldDesc {
+  uint32_t width = 0;           // samples along x (>= 2)
+  uint32_t height = 0;          // samples along z (>= 2)
+  std::vector<float> heights;   // row-major, width * height, multiplied by heightScale
+  glm::vec3 origin{0.0f};       // world position of sample (0, 0) at height 0
+  glm::vec2 extent{1.0f};       // world size along x and z
+  float heightScale = 1.0f;     // world units per unit of heights[]
+  uint32_t material = 0;        // index into Scene::materials
+  bool minMaxQuadtree = true;   // false: the walk visits every cell (benchmarks, tests)
+};
+
 struct Camera {
   glm::vec3 position{0.0f, 0.0f, 5.0f};  // eye point, world units
   glm::vec3 target{0.0f};                // a point the camera looks at
@@ -92,6 +107,7 @@ struct Scene {
   glm::vec3 ambient{0.0f};             // Whitted's ambient light, times the diffuse colour
   RenderSettings settings;
   std::vector<std::string> warnings;   // reported once by the front end (e.g. ignored extensions)
+  std::vector<HeightfieldDesc> heightfields;  // after cones in primitive numbering
 };
 
 // A material with every weight zero and the given diffuse colour, normalised or classic.

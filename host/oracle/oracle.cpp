@@ -93,6 +93,14 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
       best = makePrimRef(gpu::PRIM_CONE, i);
     }
   }
+  // Not excluded by primRef when a ray leaves one: a curved field can meet itself again.
+  for (uint32_t i = 0; i < world_.heightfields.size(); ++i) {
+    if (auto h = intersectHeightfield(ray, world_.heightfields[i], ex.tMin, tBest)) {
+      tBest = h->t;
+      best = makePrimRef(gpu::PRIM_HEIGHTFIELD, i);
+      bestBary = glm::dvec2(h->cell);
+    }
+  }
   if (best == gpu::INVALID_INDEX) return Hit{};
   return makeHit(world_, ray, tBest, best, bestBary, time);
 }
@@ -111,6 +119,9 @@ bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax,
   }
   for (const WorldCone& c : world_.cones) {
     if (intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tMax)) return true;
+  }
+  for (const WorldHeightfield& f : world_.heightfields) {
+    if (intersectHeightfield(ray, f, ex.tMin, tMax)) return true;
   }
   return false;
 }

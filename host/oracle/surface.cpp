@@ -44,6 +44,17 @@ void fillCone(const WorldCone& c, const glm::dvec3& p, Hit& hit) {
   hit.material = c.material;
 }
 
+// bary carries the cell; u, v become the hit's continuous grid coordinates.
+void fillHeightfield(const WorldHeightfield& f, glm::dvec2 cell, const glm::dvec3& p, Hit& hit) {
+  glm::dvec2 grid;
+  glm::dvec3 n = heightfieldNormal(f, glm::ivec2(cell), p, &grid);
+  hit.geometricNormal = n;
+  hit.shadingNormal = n;
+  hit.u = grid.x;
+  hit.v = grid.y;
+  hit.material = f.material;
+}
+
 }  // namespace
 
 Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm::dvec2 bary,
@@ -58,6 +69,7 @@ Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm:
     case gpu::PRIM_TRIANGLE: fillTriangle(world.triangles[index], bary, hit); break;
     case gpu::PRIM_SPHERE: fillSphere(world.spheres[index], p, time, hit); break;
     case gpu::PRIM_CONE: fillCone(world.cones[index], p, hit); break;
+    case gpu::PRIM_HEIGHTFIELD: fillHeightfield(world.heightfields[index], bary, p, hit); break;
     default: CURTAIN_CHECK(!"unknown primitive kind");
   }
   return hit;

@@ -64,6 +64,10 @@ World flattenScene(const Scene& scene) {
     world.cones.push_back({glm::dvec3(c.base), double(c.baseRadius), glm::dvec3(c.apex),
                            double(c.apexRadius), c.material});
   }
+  for (const HeightfieldDesc& h : scene.heightfields) {
+    CURTAIN_CHECK_LT(h.material, scene.materials.size());
+    world.heightfields.push_back(makeWorldHeightfield(h));
+  }
   return world;
 }
 

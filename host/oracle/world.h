@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "../core/scene.h"
+#include "heightfield.h"
 
 namespace curtain::oracle {
 
@@ -47,6 +48,7 @@ struct World {
   std::vector<WorldTriangle> triangles;  // index i has primRef (PRIM_TRIANGLE << 29) | i
   std::vector<WorldSphere> spheres;      // (PRIM_SPHERE << 29) | i
   std::vector<WorldCone> cones;          // (PRIM_CONE << 29) | i
+  std::vector<WorldHeightfield> heightfields;  // (PRIM_HEIGHTFIELD << 29) | i
 };
 
 // Positions go through objectToWorld, normals through its inverse transpose (both in double);

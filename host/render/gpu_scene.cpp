@@ -28,6 +28,9 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
       {"lights", scene.lights.size() * sizeof(gpu::Light)},
       {"sphere motion", g.sphereMotion.size() * sizeof(gpu::SphereMotion)},
       {"triangle motion", g.triangleMotion.size() * sizeof(gpu::TriangleMotion)},
+      {"height fields", g.heightfields.size() * sizeof(gpu::Heightfield)},
+      {"height field heights", g.heightfieldHeights.size() * sizeof(float)},
+      {"height field quadtrees", g.heightfieldMinMax.size() * sizeof(glm::vec2)},
   };
 }
 
@@ -50,6 +53,9 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(lights, scene.lights, "lights")
   CURTAIN_UPLOAD(sphereMotion, g.sphereMotion, "sphere motion")
   CURTAIN_UPLOAD(triangleMotion, g.triangleMotion, "triangle motion")
+  CURTAIN_UPLOAD(heightfields, g.heightfields, "height fields")
+  CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
+  CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
 #undef CURTAIN_UPLOAD
   Result<vk::Buffer> placeholder = vk::Buffer::create(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                       vk::MemoryKind::DeviceLocal, "placeholder");

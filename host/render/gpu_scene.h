@@ -21,6 +21,7 @@ struct GpuBufferInfo {
 struct GpuScene {
   vk::Buffer nodes, primRefs, triangles, triangleNormals, spheres, cones, materials, lights;
   vk::Buffer sphereMotion, triangleMotion;  // motion blur only
+  vk::Buffer heightfields, heightfieldHeights, heightfieldMinMax;  // height fields only
   vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
   const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`

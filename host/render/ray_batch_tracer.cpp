@@ -48,6 +48,8 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
                                      {gpu::BINDING_TRIANGLES, S}, {gpu::BINDING_TRIANGLE_NORMALS, S},
                                      {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
                                      {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
+                                     {gpu::BINDING_HEIGHTFIELDS, S}, {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S},
+                                     {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
                                      {gpu::BINDING_TEST_RAYS, S}, {gpu::BINDING_TEST_HITS, S}},
       // Specialisation constant 1, the feature mask: only the primitive kinds the scene has, and
       // no motion (test rays carry no time), so the traversal is the renderer's specialised one.
@@ -62,6 +64,9 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   // Static rays only: the kernel's g_hasMotion stays false, these are never read.
   t->kernel_->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
   t->kernel_->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));
+  t->kernel_->bind(gpu::BINDING_HEIGHTFIELDS, g.bound(g.heightfields));
+  t->kernel_->bind(gpu::BINDING_HEIGHTFIELD_HEIGHTS, g.bound(g.heightfieldHeights));
+  t->kernel_->bind(gpu::BINDING_HEIGHTFIELD_MINMAX, g.bound(g.heightfieldMinMax));
 
   if (ctx.timestampPeriodNs() > 0.0) {
     VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};

@@ -98,6 +98,10 @@ Status Renderer::init() {
       {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLE_TABLES, S},
       {gpu::BINDING_BLUE_NOISE_MASK, S}, {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
       {gpu::BINDING_ACCUM, S}, {gpu::BINDING_ACCUM_ODD, S}, {gpu::BINDING_COUNTERS, S}};
+  for (uint32_t b : {gpu::BINDING_HEIGHTFIELDS, gpu::BINDING_HEIGHTFIELD_HEIGHTS,
+                     gpu::BINDING_HEIGHTFIELD_MINMAX}) {
+    traceBindings.push_back({b, S});
+  }
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
   // mask that selects the variant.
   trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"), traceBindings,
@@ -118,6 +122,9 @@ Status Renderer::init() {
   trace_->bind(gpu::BINDING_SAMPLE_TABLES, sampleTableBuffer_);
   trace_->bind(gpu::BINDING_BLUE_NOISE_MASK, gpu_.bound(blueNoiseMask_));
   trace_->bind(gpu::BINDING_SPHERE_MOTION, gpu_.bound(gpu_.sphereMotion));
+  trace_->bind(gpu::BINDING_HEIGHTFIELDS, gpu_.bound(gpu_.heightfields));
+  trace_->bind(gpu::BINDING_HEIGHTFIELD_HEIGHTS, gpu_.bound(gpu_.heightfieldHeights));
+  trace_->bind(gpu::BINDING_HEIGHTFIELD_MINMAX, gpu_.bound(gpu_.heightfieldMinMax));
   trace_->bind(gpu::BINDING_TRIANGLE_MOTION, gpu_.bound(gpu_.triangleMotion));
   trace_->bind(gpu::BINDING_ACCUM, accum_);
   trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);

@@ -5,6 +5,7 @@
 #include "lib/scene_buffers.glsl"
 #include "lib/intersect.glsl"
 #include "lib/features.glsl"
+#include "lib/heightfield.glsl"
 
 // The scene time of the ray being traced (motion blur): set per camera sample by the kernel, read
 // here so that the traversal's interface (lib/bvh.glsl) does not change.
@@ -51,6 +52,11 @@ bool intersectPrimitive(vec3 org, vec3 dir, uint ref, float tMax, inout Hit hit)
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
   } else if (HAS_CONES && kind == PRIM_CONE) {
     found = intersectCone(org, dir, cones[index], tMax, t);
+  } else if (HAS_HEIGHTFIELDS && kind == PRIM_HEIGHTFIELD) {
+    ivec2 cell;  // carried in the barycentric slots (exact as floats below 2^24)
+    found = intersectHeightfield(org, dir, index, tMax, t, cell);
+    b1 = float(cell.x);
+    b2 = float(cell.y);
   }
   if (found) hit = Hit(t, ref, b1, b2);
   return found;

@@ -10,4 +10,7 @@ layout(scalar, binding = BINDING_SPHERES) readonly buffer SphereBuffer { Sphere 
 layout(scalar, binding = BINDING_CONES) readonly buffer ConeBuffer { Cone cones[]; };
 layout(scalar, binding = BINDING_SPHERE_MOTION) readonly buffer SphereMotionBuffer { SphereMotion sphereMotion[]; };
 layout(scalar, binding = BINDING_TRIANGLE_MOTION) readonly buffer TriangleMotionBuffer { TriangleMotion triangleMotion[]; };
+layout(scalar, binding = BINDING_HEIGHTFIELDS) readonly buffer HeightfieldBuffer { Heightfield heightfields[]; };
+layout(scalar, binding = BINDING_HEIGHTFIELD_HEIGHTS) readonly buffer HeightfieldHeightBuffer { float heightfieldHeights[]; };
+layout(scalar, binding = BINDING_HEIGHTFIELD_MINMAX) readonly buffer HeightfieldMinMaxBuffer { vec2 heightfieldMinMax[]; };
 #endif

@@ -39,6 +39,10 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
     s.geometricNormal = n;
     s.shadingNormal = n;
     s.material = sp.material;
+  } else if (HAS_HEIGHTFIELDS && kind == PRIM_HEIGHTFIELD) {
+    heightfieldSurface(index, org, dir, hit.t, ivec2(hit.b1, hit.b2), s.position,
+                       s.geometricNormal, s.material);
+    s.shadingNormal = s.geometricNormal;
   } else if (HAS_CONES) {
     Cone c = cones[index];
     s.position = org + hit.t * dir;

@@ -22,5 +22,8 @@ CURTAIN_CONST(uint, BINDING_TEST_HITS, 15u);     // TestHit[]
 CURTAIN_CONST(uint, BINDING_SPHERE_MOTION, 16u);    // SphereMotion[]
 CURTAIN_CONST(uint, BINDING_TRIANGLE_MOTION, 17u);  // TriangleMotion[]
 CURTAIN_CONST(uint, BINDING_BLUE_NOISE_MASK, 18u);  // float[BLUE_NOISE_MASK_SIZE^2]
+CURTAIN_CONST(uint, BINDING_HEIGHTFIELDS, 19u);       // Heightfield[]
+CURTAIN_CONST(uint, BINDING_HEIGHTFIELD_HEIGHTS, 20u);  // float[]: world heights of every field
+CURTAIN_CONST(uint, BINDING_HEIGHTFIELD_MINMAX, 21u);   // vec2[]: min-max quadtrees
 CURTAIN_END_SHARED
 #endif

@@ -63,6 +63,29 @@ struct Cone {
   uint flags;
 };
 
+// A height field traced directly (shaders/lib/heightfield.glsl): samples on a regular grid over
+// the xz plane, (width - 1) x (height - 1) cells, each the bilinear patch through its 4 corners.
+// Its world heights are heightfieldHeights[heightOffset + z * width + x]; its min-max quadtree
+// (one (min, max) per 2^k x 2^k block of cells, level 0 = single cells) is
+// heightfieldMinMax[levelOffset[k] + bz * levelWidth(k) + bx], levelWidth(k) = ceil(cells / 2^k).
+// 136 bytes.
+CURTAIN_CONST(uint, HEIGHTFIELD_MAX_LEVELS, 16u);  // 2^15 cells per side at most
+CURTAIN_CONST(uint, HEIGHTFIELD_NO_QUADTREE, 1u);  // flags: plain DDA over every cell (benchmarks)
+struct Heightfield {
+  vec3 origin;      // world position of sample (0, 0) at height 0
+  uint width;       // samples along x (>= 2)
+  vec3 boundsMin;   // world bounds of the whole field
+  uint height;      // samples along z (>= 2)
+  vec3 boundsMax;
+  uint heightOffset;
+  vec2 cellSize;    // world size of one cell along x and z
+  uint levels;      // quadtree levels; the last one is a single block
+  uint material;
+  uint flags;       // HEIGHTFIELD_*
+  uint pad0;
+  uint levelOffset[HEIGHTFIELD_MAX_LEVELS];
+};
+
 // ---- Materials ------------------------------------------------------------------------------
 // One material model covers classic Whitted (NFF, Curtain JSON) and glTF metallic-roughness:
 //   L = emission + ambient*diffuse + sum_lights V * (diffuse term + specular term)

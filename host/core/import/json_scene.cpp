@@ -6,6 +6,7 @@
 
 #include "gltf_importer.h"
 #include "json_fields.h"
+#include "json_heightfield.h"
 #include "json_scene_parts.h"
 #include "scene_validation.h"
 
@@ -21,7 +22,7 @@ class JsonSceneParser {
   Status parse(const Json& document) {
     JsonNode root{document, "", file_};
     CURTAIN_TRY(checkKeys(root, {"camera", "settings", "background", "ambient", "materials",
-                                 "lights", "spheres", "cones", "meshes", "gltf"}));
+                                 "lights", "spheres", "cones", "meshes", "gltf", "heightfields"}));
     if (root.has("settings")) {
       Result<RenderSettings> s = parseJsonSettings(root.child("settings"), scene_.settings);
       if (!s) return s.error();
@@ -42,6 +43,7 @@ class JsonSceneParser {
     CURTAIN_TRY(forEach(root, "cones", [&](const JsonNode& n) { return parseCone(n); }));
     CURTAIN_TRY(forEach(root, "meshes", [&](const JsonNode& n) { return parseMesh(n); }));
     CURTAIN_TRY(forEach(root, "gltf", [&](const JsonNode& n) { return parseGltf(n); }));
+    CURTAIN_TRY(forEach(root, "heightfields", [&](const JsonNode& n) { return appendJsonHeightfield(scene_, n, baseDir_, [&](const JsonNode& o) { return readMaterial(o); }); }));
     if (root.has("camera")) {
       Result<Camera> camera = parseJsonCamera(root.child("camera"));
       if (!camera) return camera.error();
