@@ -14,23 +14,6 @@
 namespace curtain::test {
 namespace {
 
-struct RunResult {
-  int exitCode = -1;  // -1: did not exit normally (signal)
-  std::string output;
-};
-
-RunResult runCurtain(const std::string& args) {
-  std::string cmd = curtainBinary().string() + " " + args + " 2>&1";
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  int status = pclose(p);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  return r;
-}
 
 // Importers name the file by its file name (the folder is the user's own command line).
 std::string fileName(const std::string& path) { return std::filesystem::path(path).filename().string(); }

@@ -1,5 +1,10 @@
 #include "support/test_support.h"
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+
 namespace curtain::test {
 
 std::filesystem::path sharedScene(const std::string& relative) {
@@ -16,6 +21,22 @@ bool haveSharedScene(const std::filesystem::path& path) {
 
 std::filesystem::path sourceDir() { return CURTAIN_SOURCE_DIR; }
 std::filesystem::path curtainBinary() { return CURTAIN_BINARY; }
+
+RunResult runShellCommand(const std::string& command) {
+  RunResult r;
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  int status = pclose(p);
+  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
+  return r;
+}
+
+RunResult runCurtain(const std::string& args) {
+  return runShellCommand(curtainBinary().string() + " " + args + " 2>&1");
+}
 
 std::filesystem::path outputDir(const std::string& testName) {
   std::filesystem::path dir = std::filesystem::current_path() / "test-output" / testName;

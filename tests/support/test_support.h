@@ -20,6 +20,16 @@ bool haveSharedScene(const std::filesystem::path& path);
 std::filesystem::path sourceDir();
 std::filesystem::path curtainBinary();
 
+// Runs a shell command, capturing stdout and stderr together; exitCode is -1 when it did not
+// exit normally (a signal: a crash counts as a failure, never as an orderly error).
+struct RunResult {
+  int exitCode = -1;
+  std::string output;
+};
+RunResult runShellCommand(const std::string& command);
+// Runs the built `curtain` binary with these arguments.
+RunResult runCurtain(const std::string& args);
+
 // A fresh folder for a test's output files (under the build tree's Testing/ folder).
 std::filesystem::path outputDir(const std::string& testName);
 

@@ -87,15 +87,7 @@ RunResult runCurtainIn(const std::filesystem::path& dir, const std::string& args
   if (!xdg || !*xdg) env += " XDG_RUNTIME_DIR=" + quote(runtimeDir().string());
   std::string cmd = "cd " + quote(dir.string()) + " && " + env + " " + quote(curtainBinary().string()) + " " +
                     args + " 2>&1";
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  int status = pclose(p);
-  if (WIFEXITED(status)) r.exitCode = WEXITSTATUS(status);
-  return r;
+  return runShellCommand(cmd);
 }
 
 Rgba8 readPng8(const std::filesystem::path& path) {

@@ -3,6 +3,7 @@
 // CTest runs never collide; it dies with the test process (PR_SET_PDEATHSIG) even after a crash.
 #pragma once
 
+#include "support/test_support.h"
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -10,10 +11,6 @@
 
 namespace curtain::test {
 
-struct RunResult {
-  int exitCode = -1;  // -1: did not exit normally (signal)
-  std::string output;  // stdout and stderr
-};
 
 // ":N" of this process's Xvfb, started on first use; "" (and a test failure) if it cannot start.
 std::string xvfbDisplay();
