@@ -1,5 +1,6 @@
 #include "sample_points.h"
 
+#include <bit>
 #include <chrono>
 
 #include "error.h"
@@ -52,6 +53,8 @@ SampleTables makeSampleTables(sampling::SamplerKind sampler, uint32_t seed,
   t.seed = seed;
   // Best candidate costs O(q N^2): 1024 points build in well under a second.
   t.tableSize = sampler == sampling::SamplerKind::BlueNoise ? 1024u : gpu::SAMPLE_TABLE_SIZE;
+  // A power of two: the stratified sampler shuffles indices within the table's base-2 blocks.
+  CURTAIN_CHECK(std::has_single_bit(t.tableSize));
   t.offsets.fill(gpu::INVALID_INDEX);
   for (uint32_t dim : dimensions) {
     if (t.has(dim)) continue;
@@ -77,23 +80,37 @@ SampleTables makeSampleTables(sampling::SamplerKind sampler, uint32_t seed,
   return t;
 }
 
-glm::vec2 samplePoint(const SampleTables& t, uint32_t dim, uint32_t bounce, uint32_t lightIndex,
-                      uint32_t x, uint32_t y, uint32_t s) {
+SampleLookup sampleLookup(const SampleTables& t, uint32_t dim, uint32_t bounce,
+                          uint32_t lightIndex, uint32_t x, uint32_t y, uint32_t s) {
   CURTAIN_CHECK(t.has(dim));
   const uint32_t cycle = s / t.tableSize;
-  const glm::vec2 base = t.values[t.offsets[dim] + s % t.tableSize];
   const uint32_t key = dim + 16u * bounce + 1024u * lightIndex + 65536u * cycle;
-  glm::vec2 shift;
+  SampleLookup l;
+  l.entry = s % t.tableSize;
   if (t.sampler == sampling::SamplerKind::BlueNoise) {
+    // Not shuffled: only a best-candidate table's prefixes are well spaced, not its other aligned
+    // blocks; its dimensions are independent best-candidate runs, not one index-to-stratum map.
     const uint32_t o = pcgHash(t.seed ^ pcgHash(key));
     const uint32_t n = gpu::BLUE_NOISE_MASK_SIZE, m = n - 1;
-    shift.x = t.blueNoiseMask[((y + ((o >> 6) & 63u)) & m) * n + ((x + (o & 63u)) & m)];
-    shift.y = t.blueNoiseMask[((y + ((o >> 18) & 63u)) & m) * n + ((x + ((o >> 12) & 63u)) & m)];
-  } else {
-    const uint32_t h = pcgHash(x + pcgHash(y + pcgHash(t.seed + 0x9E3779B9u * key)));
-    shift = glm::vec2(hashToUnitFloat(h), hashToUnitFloat(pcgHash(h)));
+    l.shift.x = t.blueNoiseMask[((y + ((o >> 6) & 63u)) & m) * n + ((x + (o & 63u)) & m)];
+    l.shift.y = t.blueNoiseMask[((y + ((o >> 18) & 63u)) & m) * n + ((x + ((o >> 12) & 63u)) & m)];
+    return l;
   }
-  glm::vec2 p = base + shift;
+  const uint32_t h = pcgHash(x + pcgHash(y + pcgHash(t.seed + 0x9E3779B9u * key)));
+  l.shift = glm::vec2(hashToUnitFloat(h), hashToUnitFloat(pcgHash(h)));
+  // The pixel dimension keeps the table order (it stays the foundation's pixelSamplePosition);
+  // shuffling every other one with its own seed decorrelates all pairs. PCG32 points need none.
+  if (t.sampler == sampling::SamplerKind::Stratified && dim != gpu::SAMPLE_DIM_PIXEL) {
+    const uint32_t sizeLog2 = uint32_t(std::countr_zero(t.tableSize));
+    l.entry = shuffledTableIndex(l.entry, sizeLog2, pcgHash(pcgHash(h)));
+  }
+  return l;
+}
+
+glm::vec2 samplePoint(const SampleTables& t, uint32_t dim, uint32_t bounce, uint32_t lightIndex,
+                      uint32_t x, uint32_t y, uint32_t s) {
+  const SampleLookup l = sampleLookup(t, dim, bounce, lightIndex, x, y, s);
+  glm::vec2 p = t.values[t.offsets[dim] + l.entry] + l.shift;
   return p - glm::floor(p);
 }
 

@@ -44,8 +44,19 @@ SampleTables makeSampleTables(sampling::SamplerKind sampler, uint32_t seed,
 uint32_t lightDimension(uint32_t bounce);
 uint32_t glossDimension(uint32_t bounce);
 
+// Where a sample value comes from: entry `entry` (0 <= entry < tableSize) of the dimension's
+// table, toroidally shifted by `shift`. For the stratified sampler every dimension but the pixel
+// reads its table in a per-dimension, per-pixel shuffled order (shuffledTableIndex), so that
+// stratum k of one dimension no longer always pairs with stratum k of another.
+struct SampleLookup {
+  uint32_t entry = 0;
+  glm::vec2 shift{0.0f};
+};
+SampleLookup sampleLookup(const SampleTables& tables, uint32_t dim, uint32_t bounce,
+                          uint32_t lightIndex, uint32_t x, uint32_t y, uint32_t s);
+
 // The sample value of `dim` at `bounce`, for light `lightIndex` (0 otherwise), pixel (x, y) and
-// sample index `s`. The dimension must have been made.
+// sample index `s`: fract(table entry + shift) of sampleLookup. The dimension must have been made.
 glm::vec2 samplePoint(const SampleTables& tables, uint32_t dim, uint32_t bounce, uint32_t lightIndex,
                       uint32_t x, uint32_t y, uint32_t s);
 

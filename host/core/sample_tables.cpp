@@ -35,7 +35,26 @@ uint32_t sobolSecondDimension(uint32_t index) {
 
 float bitsToUnitFloat(uint32_t bits) { return float(bits >> 8) * (1.0f / 16777216.0f); }
 
+// Owen scramble of a bit-reversed word (Vegdahl 2021): output bit k depends on the seed and input
+// bits 0..k only (additions and multiplications carry upwards), so on the reversed index each bit
+// is flipped by a function of the more significant index bits: a nested uniform scramble.
+uint32_t reversedBitOwen(uint32_t v, uint32_t seed) {
+  v ^= v * 0x3d20adeau;
+  v += seed;
+  v *= (seed >> 16) | 1u;
+  v ^= v * 0x05526c56u;
+  v ^= v * 0x53a22864u;
+  return v;
+}
+
 }  // namespace
+
+uint32_t shuffledTableIndex(uint32_t index, uint32_t sizeLog2, uint32_t seed) {
+  // The index as the top sizeLog2 bits of a 32-bit word: scrambled there, the bits below it
+  // cannot reach it (they sit below in the unreversed word), so the result stays in range.
+  const uint32_t shift = 32u - sizeLog2;
+  return reverseBits(reversedBitOwen(reverseBits(index << shift), seed)) >> shift;
+}
 
 std::vector<glm::vec2> makeStratified02Table(uint32_t count, uint32_t seed) {
   CURTAIN_CHECK(count > 0);

@@ -12,6 +12,20 @@ uint pcgHash(uint v) {
 
 float hashToUnitFloat(uint h) { return float(h >> 8) * (1.0 / 16777216.0); }
 
+// Nested uniform (Owen) scramble of a sizeLog2-bit table index (Burley 2020 with Vegdahl's 2021
+// permutation): every prefix [0, 2^m) goes onto one aligned block of 2^m entries. Host twin:
+// shuffledTableIndex in host/core/sample_tables.cpp.
+uint shuffledTableIndex(uint index, uint sizeLog2, uint seed) {
+  uint shift = 32u - sizeLog2;
+  uint v = bitfieldReverse(index << shift);
+  v ^= v * 0x3d20adeau;
+  v += seed;
+  v *= (seed >> 16) | 1u;
+  v ^= v * 0x05526c56u;
+  v ^= v * 0x53a22864u;
+  return bitfieldReverse(v) >> shift;
+}
+
 // The foundation's pixel position: the table entry, toroidally shifted per pixel
 // (Cranley-Patterson rotation). Equal to samplePoint(SAMPLE_DIM_PIXEL, ...) below for the random
 // and stratified samplers.
@@ -27,7 +41,7 @@ uint glossDimension(uint bounce) { return SAMPLE_DIM_GLOSS + min(bounce, SAMPLE_
 
 vec2 samplePoint(uint dim, uint bounce, uint lightIndex, uvec2 pixel, uint s) {
   uint cycle = s / frame.tableSize;
-  vec2 base = sampleTables[frame.tableOffsets[dim] + s % frame.tableSize];
+  uint entry = s % frame.tableSize;
   uint key = dim + 16u * bounce + 1024u * lightIndex + 65536u * cycle;
   vec2 shift;
   if (frame.samplerKind == SAMPLER_BLUE_NOISE) {
@@ -38,8 +52,12 @@ vec2 samplePoint(uint dim, uint bounce, uint lightIndex, uvec2 pixel, uint s) {
   } else {
     uint h = pcgHash(pixel.x + pcgHash(pixel.y + pcgHash(frame.seed + 0x9E3779B9u * key)));
     shift = vec2(hashToUnitFloat(h), hashToUnitFloat(pcgHash(h)));
+    // Every stratified dimension but the pixel reads a per-dimension, per-pixel shuffled order.
+    if (frame.samplerKind == SAMPLER_STRATIFIED && dim != SAMPLE_DIM_PIXEL) {
+      entry = shuffledTableIndex(entry, uint(findLSB(frame.tableSize)), pcgHash(pcgHash(h)));
+    }
   }
-  vec2 p = base + shift;
+  vec2 p = sampleTables[frame.tableOffsets[dim] + entry] + shift;
   return p - floor(p);
 }
 #endif
