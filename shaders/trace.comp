@@ -147,6 +147,7 @@ void main() {
   if (pixel.x >= frame.imageSize.x || pixel.y >= frame.imageSize.y) return;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
   g_hasMotion = frame.hasMotion != 0u;
+  g_shutter = vec2(frame.camera.shutterOpen, frame.camera.shutterClose);
   vec3 sumAll = vec3(0.0), sumOdd = vec3(0.0);
   uint oddCount = 0u;
   for (uint s = 0u; s < frame.samplesPerDispatch; ++s) {

@@ -5,9 +5,11 @@ The scenes are plain Curtain JSON (scenes/FORMAT.md); this script only exists be
 checkerboard grounds are hundreds of numbers that nobody should type. Edit the scene descriptions
 here and re-run `tools/make_effect_scenes.py` from the repository root.
 """
+import base64
 import json
 import math
 import os
+import struct
 
 SCENES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenes")
 
@@ -202,6 +204,93 @@ opaque where it stays covered all the time, fading toward both ends.
     })
 
 
+def spinning_cube_gltf():
+    """A unit cube (flat-shaded: 24 vertices) turning half a turn about +Y in one second with a
+    LINEAR rotation sampler (keys 90 degrees apart, so each slerp takes the intended way round) and
+    bobbing up and down with a CUBICSPLINE translation sampler: glTF node animation for motion blur."""
+    faces = [((1, 0, 0), (0, 1, 0)), ((-1, 0, 0), (0, 1, 0)), ((0, 1, 0), (0, 0, 1)),
+             ((0, -1, 0), (0, 0, 1)), ((0, 0, 1), (1, 0, 0)), ((0, 0, -1), (1, 0, 0))]
+    positions, indices = [], []
+    for n, u in faces:
+        v = (n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0])
+        base = len(positions)
+        for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            positions.append([0.5 * (n[i] + a * u[i] + b * v[i]) for i in range(3)])
+        indices += [base, base + 1, base + 2, base, base + 2, base + 3]
+    times = [0.0, 0.5, 1.0]
+    half = math.sqrt(0.5)
+    rotations = [0, 0, 0, 1, 0, half, 0, half, 0, 1, 0, 0]  # 0, 90, 180 degrees about +Y (x, y, z, w)
+    bob_times = [0.0, 1.0]
+    # CUBICSPLINE: (in-tangent, value, out-tangent) per key: up 0.3 and back, leaving and arriving flat.
+    bob = [0, 0, 0, 0, 0, 0, 0, 1.2, 0, 0, -1.2, 0, 0, 0, 0, 0, 0, 0]
+    chunks = [struct.pack(f"<{len(positions) * 3}f", *[c for p in positions for c in p]),
+              struct.pack(f"<{len(indices)}H", *indices),
+              struct.pack("<3f", *times), struct.pack("<12f", *rotations),
+              struct.pack("<2f", *bob_times), struct.pack("<18f", *bob)]
+    data, views = b"", []
+    for c in chunks:
+        views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(c)})
+        data += c + b"\0" * (-len(c) % 4)
+    accessors = [
+        {"bufferView": 0, "componentType": 5126, "count": len(positions), "type": "VEC3",
+         "min": [-0.5, -0.5, -0.5], "max": [0.5, 0.5, 0.5]},
+        {"bufferView": 1, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
+        {"bufferView": 2, "componentType": 5126, "count": 3, "type": "SCALAR", "min": [0.0], "max": [1.0]},
+        {"bufferView": 3, "componentType": 5126, "count": 3, "type": "VEC4"},
+        {"bufferView": 4, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0], "max": [1.0]},
+        {"bufferView": 5, "componentType": 5126, "count": 6, "type": "VEC3"},
+    ]
+    gltf = {
+        "asset": {"version": "2.0", "generator": "Curtain tools/make_effect_scenes.py"},
+        "scene": 0, "scenes": [{"nodes": [0]}],
+        "nodes": [{"name": "spinning cube", "mesh": 0}],
+        "meshes": [{"name": "cube", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "material": 0}]}],
+        "materials": [{"name": "orange", "pbrMetallicRoughness": {
+            "baseColorFactor": [0.9, 0.45, 0.1, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.6}}],
+        "animations": [{"name": "spin and bob",
+                        "samplers": [{"input": 2, "output": 3, "interpolation": "LINEAR"},
+                                     {"input": 4, "output": 5, "interpolation": "CUBICSPLINE"}],
+                        "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}},
+                                     {"sampler": 1, "target": {"node": 0, "path": "translation"}}]}],
+        "buffers": [{"byteLength": len(data),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+        "bufferViews": views, "accessors": accessors,
+    }
+    with open(os.path.join(SCENES, "spinning_cube.gltf"), "w") as f:
+        json.dump(gltf, f, indent=1)
+        f.write("\n")
+
+
+def rotation_blur():
+    spinning_cube_gltf()
+    bar = box([0, 0, 0], [0.9, 0.12, 0.06], "blue", "propeller")
+    bar["motion"] = {"open": {"translate": [-1.6, 1.2, 0]},
+                     "close": {"translate": [-1.6, 1.2, 0], "rotate": {"axis": [0, 0, 1], "angle": 120}}}
+    write("rotation_blur.json", """
+Rotational motion blur (docs/distribution.md, "Motion"): the shutter is open from t = 0 to 1. On the
+left a propeller turns 120 degrees about the view axis ("motion", 24 keyframe segments chosen by the
+chord rule): its blade fans out into a sector, dense at the hub and thin at the tips. In the middle
+the animated glTF cube of spinning_cube.gltf turns half a turn about +Y (LINEAR rotation keys) while
+it bobs up (CUBICSPLINE translation). On the right a sphere circles 150 degrees about a point,
+in the image plane (30 segments): its streak is an arc, not a line.
+""", {
+        "camera": {"position": [0, 1.6, 6], "lookAt": [0, 0.8, 0], "fov": 40, "shutter": [0, 1]},
+        "settings": {"width": 320, "height": 240, "spp": 64, "maxDepth": 1},
+        "background": [0.12, 0.15, 0.22],
+        "ambient": 0.15,
+        "materials": {**GROUND,
+                      "blue": {"kd": [0.15, 0.3, 0.8], "ks": 0.3, "shininess": 60, "normalized": True},
+                      "green": {"kd": [0.2, 0.7, 0.2], "ks": 0.3, "shininess": 60, "normalized": True}},
+        "lights": [{"type": "directional", "direction": [-0.3, -1, -0.4], "irradiance": 2.5}],
+        "spheres": [{"center": [0.6, 0, 0], "radius": 0.25, "material": "green",
+                     "motion": {"open": {"translate": [1.7, 1.1, 0.5]},
+                                "close": {"translate": [1.7, 1.1, 0.5],
+                                          "rotate": {"axis": [0, 0, 1], "angle": 150}}}}],
+        "meshes": checker(16, 0.6) + [bar],
+        "gltf": [{"file": "spinning_cube.gltf", "transform": {"translate": [0.2, 0.6, 0]}}],
+    })
+
+
 def camera_room():
     """Spheres all around the camera, so that every direction of a wide projection shows one."""
     colours = {"red": [0.8, 0.15, 0.1], "green": [0.2, 0.7, 0.2], "blue": [0.15, 0.3, 0.8],
@@ -287,5 +376,6 @@ if __name__ == "__main__":
     glossy()
     depth_of_field()
     motion_blur()
+    rotation_blur()
     cameras()
     anti_aliasing()

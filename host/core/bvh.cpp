@@ -174,33 +174,38 @@ Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
   const uint32_t kind = primRef >> gpu::PRIM_KIND_SHIFT;
   const uint32_t index = primRef & gpu::PRIM_INDEX_MASK;
   Bounds3 b;
-  // Moving primitives are bounded at both ends of the shutter: for linear motion the union
-  // contains every intermediate position.
+  // A moving primitive is bounded by the union of its bounds at every key: between two keys each
+  // vertex (a sphere's centre and radius) moves linearly, so it stays inside their union.
   if (kind == gpu::PRIM_TRIANGLE) {
     const gpu::Triangle& t = g.triangles[index];
     b.extend(t.v0);
     b.extend(t.v1);
     b.extend(t.v2);
-    if (!g.triangleMotion.empty()) {
-      const gpu::TriangleMotion& m = g.triangleMotion[index];
-      for (float time : {g.shutterOpen, g.shutterClose}) {
-        b.extend(t.v0 + time * m.d0);
-        b.extend(t.v1 + time * m.d1);
-        b.extend(t.v2 + time * m.d2);
+    const uint32_t segments = t.flags >> gpu::TRIANGLE_MOTION_SHIFT;
+    if (segments > 0) {
+      for (uint32_t k = 0; k < segments; ++k) {
+        const gpu::TriangleMotion& m = g.triangleMotion[t.motionFirstKey + k];
+        b.extend(t.v0 + m.d0);
+        b.extend(t.v1 + m.d1);
+        b.extend(t.v2 + m.d2);
       }
-      // The shader computes v + t d in float: pad by its rounding.
+      // The shader computes v + mix(d_s, d_s+1, f) in float, |d| <= twice the bounds' magnitude:
+      // pad by a few of its ulps.
       glm::vec3 pad = 1e-6f * glm::max(glm::abs(b.min), glm::abs(b.max));
       b.min -= pad;
       b.max += pad;
     }
   } else if (kind == gpu::PRIM_SPHERE) {
     const gpu::Sphere& s = g.spheres[index];
-    // Pad by a relative 1e-6 so that float rounding of centre +- radius never clips the surface.
-    glm::vec3 r(s.radius * (1.0f + 1e-6f) + 1e-6f * glm::length(s.center));
-    glm::vec3 v = g.sphereMotion.empty() ? glm::vec3(0.0f) : g.sphereMotion[index].velocity;
-    for (float time : {g.shutterOpen, g.shutterClose}) {
-      glm::vec3 c = s.center + time * v;
-      glm::vec3 rr = r + 1e-6f * glm::abs(c);
+    const uint32_t segments = s.motion >> gpu::SPHERE_MOTION_SHIFT;
+    const uint32_t first = s.motion & gpu::SPHERE_MOTION_FIRST_MASK;
+    for (uint32_t k = 0; k <= segments; ++k) {
+      const gpu::SphereMotion key =
+          k == 0 ? gpu::SphereMotion{glm::vec3(0.0f), s.radius} : g.sphereMotion[first + k - 1];
+      const glm::vec3 c = s.center + key.offset;
+      // Pad by a relative 1e-6 so that float rounding of centre +- radius never clips the surface.
+      glm::vec3 rr(key.radius * (1.0f + 1e-6f) + 1e-6f * glm::length(c));
+      rr += 1e-6f * (glm::abs(c) + glm::abs(key.offset));
       b.extend(c - rr);
       b.extend(c + rr);
     }

@@ -2,9 +2,77 @@
 
 #include <cmath>
 
+#include "error.h"
 #include "heightfield/heightfield_grid.h"
+#include "motion.h"
 
 namespace curtain {
+
+namespace {
+
+glm::vec3 transformPoint(const glm::dmat4& m, const glm::vec3& p) {
+  return glm::vec3(m * glm::dvec4(glm::dvec3(p), 1.0));
+}
+
+// One instance's triangles at key 0, and for a moving instance its keys 1..K as displacements
+// from key 0 (gpu_types.h, "Keyframed motion blur").
+void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormals, GpuGeometry& g) {
+  const Mesh& mesh = scene.meshes[inst.mesh];
+  const std::vector<glm::dmat4> keys = instanceMotionKeys(scene.camera, inst);
+  const uint32_t segments = static_cast<uint32_t>(keys.size() - 1);
+  CURTAIN_CHECK_LE(segments, gpu::MOTION_MAX_SEGMENTS);
+  // The normal buffer is static: an instance that turns or scales over the shutter is shaded
+  // with its geometric normal, which the shader recomputes from the moved vertices (the oracle
+  // does the same, host/oracle/world.cpp).
+  const bool keepNormals = !mesh.normals.empty() && keysKeepLinearPart(keys);
+  const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(glm::mat4(keys[0]))));
+  for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    gpu::Triangle t{};
+    const uint32_t idx[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};
+    t.v0 = transformPoint(keys[0], mesh.positions[idx[0]]);
+    t.v1 = transformPoint(keys[0], mesh.positions[idx[1]]);
+    t.v2 = transformPoint(keys[0], mesh.positions[idx[2]]);
+    t.material = mesh.material;
+    if (anyNormals) {
+      gpu::TriangleNormals n{};
+      if (keepNormals) {
+        n.n0 = glm::normalize(normalMatrix * mesh.normals[idx[0]]);
+        n.n1 = glm::normalize(normalMatrix * mesh.normals[idx[1]]);
+        n.n2 = glm::normalize(normalMatrix * mesh.normals[idx[2]]);
+        t.flags |= gpu::TRIANGLE_HAS_NORMALS;
+      }
+      g.triangleNormals.push_back(n);
+    }
+    if (segments > 0) {
+      t.motionFirstKey = static_cast<uint32_t>(g.triangleMotion.size());
+      t.flags |= segments << gpu::TRIANGLE_MOTION_SHIFT;
+      for (uint32_t k = 1; k <= segments; ++k) {
+        g.triangleMotion.push_back({transformPoint(keys[k], mesh.positions[idx[0]]) - t.v0,
+                                    transformPoint(keys[k], mesh.positions[idx[1]]) - t.v1,
+                                    transformPoint(keys[k], mesh.positions[idx[2]]) - t.v2});
+      }
+    }
+    g.triangles.push_back(t);
+  }
+}
+
+void appendSphere(const Scene& scene, const SphereDesc& s, GpuGeometry& g) {
+  const std::vector<SphereKey> keys = sphereMotionKeys(scene.camera, s);
+  const uint32_t segments = static_cast<uint32_t>(keys.size() - 1);
+  CURTAIN_CHECK_LE(segments, gpu::MOTION_MAX_SEGMENTS);
+  gpu::Sphere sphere{keys[0].center, keys[0].radius, s.material, 0u};
+  if (segments > 0) {
+    // The first key shares the word with K: a documented limit of 2^24 sphere keys per scene.
+    CURTAIN_CHECK_LE(g.sphereMotion.size() + segments, size_t(gpu::SPHERE_MOTION_FIRST_MASK));
+    sphere.motion = (segments << gpu::SPHERE_MOTION_SHIFT) | uint32_t(g.sphereMotion.size());
+    for (uint32_t k = 1; k <= segments; ++k) {
+      g.sphereMotion.push_back({keys[k].center - keys[0].center, keys[k].radius});
+    }
+  }
+  g.spheres.push_back(sphere);
+}
+
+}  // namespace
 
 GpuGeometry flattenGeometry(const Scene& scene) {
   GpuGeometry g;
@@ -14,35 +82,8 @@ GpuGeometry flattenGeometry(const Scene& scene) {
   bool anyNormals = false;
   for (const MeshInstance& inst : scene.instances) anyNormals |= !scene.meshes[inst.mesh].normals.empty();
   g.triangles.reserve(triangleCount(scene));
-  for (const MeshInstance& inst : scene.instances) {
-    const Mesh& mesh = scene.meshes[inst.mesh];
-    const glm::mat4& m = inst.objectToWorld;
-    glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(m)));
-    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-      gpu::Triangle t{};
-      const uint32_t i0 = mesh.indices[i], i1 = mesh.indices[i + 1], i2 = mesh.indices[i + 2];
-      t.v0 = glm::vec3(m * glm::vec4(mesh.positions[i0], 1.0f));
-      t.v1 = glm::vec3(m * glm::vec4(mesh.positions[i1], 1.0f));
-      t.v2 = glm::vec3(m * glm::vec4(mesh.positions[i2], 1.0f));
-      t.material = mesh.material;
-      if (anyNormals) {
-        gpu::TriangleNormals n{};
-        if (!mesh.normals.empty()) {
-          n.n0 = glm::normalize(normalMatrix * mesh.normals[i0]);
-          n.n1 = glm::normalize(normalMatrix * mesh.normals[i1]);
-          n.n2 = glm::normalize(normalMatrix * mesh.normals[i2]);
-          t.flags |= gpu::TRIANGLE_HAS_NORMALS;
-        }
-        g.triangleNormals.push_back(n);
-      }
-      g.triangles.push_back(t);
-      if (motion) g.triangleMotion.push_back({inst.velocity, inst.velocity, inst.velocity});
-    }
-  }
-  for (const SphereDesc& s : scene.spheres) {
-    g.spheres.push_back(gpu::Sphere{s.center, s.radius, s.material, 0u});
-    if (motion) g.sphereMotion.push_back({s.velocity});
-  }
+  for (const MeshInstance& inst : scene.instances) appendInstance(scene, inst, anyNormals, g);
+  for (const SphereDesc& s : scene.spheres) appendSphere(scene, s, g);
   for (const ConeDesc& c : scene.cones) {
     g.cones.push_back(gpu::Cone{c.base, c.baseRadius, c.apex, c.apexRadius, c.material, 0u});
   }

@@ -13,7 +13,8 @@ struct GpuGeometry {
   std::vector<gpu::TriangleNormals> triangleNormals;  // empty unless some mesh has normals
   std::vector<gpu::Sphere> spheres;
   std::vector<gpu::Cone> cones;
-  // Velocities, parallel to triangles and spheres; empty unless the scene has motion blur.
+  // Motion keys 1..K of the moving triangles and spheres (gpu_types.h, "Keyframed motion blur"),
+  // reached through Triangle::motionFirstKey and Sphere::motion; empty when nothing moves.
   std::vector<gpu::TriangleMotion> triangleMotion;
   std::vector<gpu::SphereMotion> sphereMotion;
   float shutterOpen = 0.0f;  // primitives are bounded over [shutterOpen, shutterClose]

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "heightfield/heightfield_grid.h"
+#include "motion.h"
 
 namespace curtain {
 
@@ -45,15 +46,18 @@ Light makeSpotLight(glm::vec3 position, glm::vec3 direction, glm::vec3 intensity
 
 Bounds3 sceneBounds(const Scene& scene) {
   Bounds3 b;
+  // Every motion key: between keys points move linearly, so the keys' union bounds the sweep.
   for (const MeshInstance& inst : scene.instances) {
-    for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
-      b.extend(glm::vec3(inst.objectToWorld * glm::vec4(p, 1.0f)));
+    for (const glm::dmat4& key : instanceMotionKeys(scene.camera, inst)) {
+      for (const glm::vec3& p : scene.meshes[inst.mesh].positions) {
+        b.extend(glm::vec3(key * glm::dvec4(p, 1.0)));
+      }
     }
   }
   for (const SphereDesc& s : scene.spheres) {
-    for (float t : {scene.camera.shutterOpen, scene.camera.shutterClose}) {
-      b.extend(s.center + t * s.velocity - glm::vec3(s.radius));
-      b.extend(s.center + t * s.velocity + glm::vec3(s.radius));
+    for (const SphereKey& k : sphereMotionKeys(scene.camera, s)) {
+      b.extend(k.center - glm::vec3(k.radius));
+      b.extend(k.center + glm::vec3(k.radius));
     }
   }
   for (const ConeDesc& c : scene.cones) {
@@ -86,8 +90,12 @@ void frameSceneBounds(Scene& scene) {
 
 bool hasMotion(const Scene& scene) {
   if (!(scene.camera.shutterClose > scene.camera.shutterOpen)) return false;
-  for (const SphereDesc& s : scene.spheres) if (s.velocity != glm::vec3(0.0f)) return true;
-  for (const MeshInstance& i : scene.instances) if (i.velocity != glm::vec3(0.0f)) return true;
+  for (const SphereDesc& s : scene.spheres) {
+    if (s.velocity != glm::vec3(0.0f) || !s.motionKeys.empty()) return true;
+  }
+  for (const MeshInstance& i : scene.instances) {
+    if (i.velocity != glm::vec3(0.0f) || !i.motionKeys.empty()) return true;
+  }
   return false;
 }
 

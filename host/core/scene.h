@@ -31,11 +31,23 @@ struct Mesh {
   bool lightSurface = false;
 };
 
-// A mesh placed in the world.
+// A mesh placed in the world. Motion blur (docs/distribution.md, "Motion") is keyframed as in
+// Embree's multi-segment motion blur: motionKeys, when not empty, holds K + 1 >= 2 object-to-world
+// transforms at the times open + k (close - open) / K of the camera's shutter (k = 0..K, K <=
+// gpu::MOTION_MAX_SEGMENTS), and between two keys every vertex moves linearly from one key's
+// position to the next. They replace objectToWorld while the shutter is open. A velocity adds
+// the translation t * velocity at scene time t on top (with no keys it is the K = 1 case).
 struct MeshInstance {
   uint32_t mesh = 0;                 // index into Scene::meshes
   glm::mat4 objectToWorld{1.0f};
   glm::vec3 velocity{0.0f};          // world-space translation per unit of scene time (motion blur)
+  std::vector<glm::mat4> motionKeys{};  // empty, or K + 1 keys over the shutter (see above)
+};
+
+// A sphere's centre and radius at one motion key.
+struct SphereKey {
+  glm::vec3 center{0.0f};
+  float radius = 1.0f;
 };
 
 struct SphereDesc {
@@ -43,6 +55,9 @@ struct SphereDesc {
   float radius = 1.0f;
   uint32_t material = 0;
   glm::vec3 velocity{0.0f};  // centre moves by velocity * t (motion blur)
+  // Empty, or K + 1 keys over the shutter as for MeshInstance::motionKeys (centre and radius
+  // move linearly between keys); they replace center and radius while the shutter is open.
+  std::vector<SphereKey> motionKeys{};
 };
 
 // An open truncated cone between two disks (a cylinder when the radii are equal).
@@ -134,7 +149,7 @@ Bounds3 sceneBounds(const Scene& scene);
 // Places the camera so that the scene's bounds fill the view (used when a file has no camera).
 void frameSceneBounds(Scene& scene);
 
-// True when something moves and the shutter is open for a while (motion blur).
+// True when something moves (a velocity or motion keys) and the shutter is open for a while.
 bool hasMotion(const Scene& scene);
 
 // Total triangle count over all instances.

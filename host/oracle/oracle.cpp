@@ -81,7 +81,7 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
   }
   for (uint32_t i = 0; i < world_.spheres.size(); ++i) {
     const WorldSphere& s = world_.spheres[i];
-    if (auto t = intersectSphere(ray, s.centerAt(time), s.radius, ex.tMin, tBest)) {
+    if (auto t = intersectSphere(ray, s.centerAt(time), s.radiusAt(time), ex.tMin, tBest)) {
       tBest = *t;
       best = makePrimRef(gpu::PRIM_SPHERE, i);
     }
@@ -115,7 +115,7 @@ bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax,
     }
   }
   for (const WorldSphere& s : world_.spheres) {
-    if (intersectSphere(ray, s.centerAt(time), s.radius, ex.tMin, tMax)) return true;
+    if (intersectSphere(ray, s.centerAt(time), s.radiusAt(time), ex.tMin, tMax)) return true;
   }
   for (const WorldCone& c : world_.cones) {
     if (intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tMax)) return true;

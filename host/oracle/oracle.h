@@ -41,7 +41,7 @@ struct SampleContext {
   const SampleTables* tables = nullptr;  // null: no area light or glossy lobe may be sampled
   uint32_t x = 0, y = 0;                 // the pixel
   uint32_t sample = 0;                   // the sample index s
-  double time = 0.0;                     // scene time: moving primitives at p + time * velocity
+  double time = 0.0;                     // scene time: moving primitives at their keyed pose then
 };
 
 // Whether the oracle can render this scene: every light type of gpu_types.h (point, spot,

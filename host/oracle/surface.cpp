@@ -11,11 +11,11 @@ namespace curtain::oracle {
 
 namespace {
 
-void fillTriangle(const WorldTriangle& tri, glm::dvec2 bary, Hit& hit) {
+void fillTriangle(const WorldTriangle& tri, glm::dvec2 bary, double time, Hit& hit) {
   hit.u = bary.x;
   hit.v = bary.y;
-  hit.geometricNormal = tri.geometricNormal;
-  hit.shadingNormal = tri.geometricNormal;
+  hit.geometricNormal = tri.geometricNormalAt(time);  // a turning triangle turns its normal
+  hit.shadingNormal = hit.geometricNormal;
   if (tri.hasNormals) {
     glm::dvec3 n = (1.0 - bary.x - bary.y) * tri.n0 + bary.x * tri.n1 + bary.y * tri.n2;
     double len = glm::length(n);
@@ -66,7 +66,7 @@ Hit makeHit(const World& world, const Ray& ray, double t, uint32_t primRef, glm:
   glm::dvec3 p = ray.origin + t * ray.direction;
   uint32_t index = primIndex(primRef);
   switch (primKind(primRef)) {
-    case gpu::PRIM_TRIANGLE: fillTriangle(world.triangles[index], bary, hit); break;
+    case gpu::PRIM_TRIANGLE: fillTriangle(world.triangles[index], bary, time, hit); break;
     case gpu::PRIM_SPHERE: fillSphere(world.spheres[index], p, time, hit); break;
     case gpu::PRIM_CONE: fillCone(world.cones[index], p, hit); break;
     case gpu::PRIM_HEIGHTFIELD: fillHeightfield(world.heightfields[index], bary, p, hit); break;

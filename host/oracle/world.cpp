@@ -1,6 +1,10 @@
 #include "world.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "../core/error.h"
+#include "../core/motion.h"
 
 namespace curtain::oracle {
 
@@ -18,6 +22,16 @@ glm::dvec3 transformNormal(const glm::dmat3& normalMatrix, const glm::vec3& n) {
   return len > 0.0 ? r / len : r;
 }
 
+MotionSpan spanOf(const Scene& scene, size_t keyCount) {
+  return {double(scene.camera.shutterOpen), double(scene.camera.shutterClose),
+          static_cast<uint32_t>(keyCount - 1)};
+}
+
+glm::dvec3 triangleNormal(const glm::dvec3& v0, const glm::dvec3& v1, const glm::dvec3& v2) {
+  glm::dvec3 area = glm::cross(v1 - v0, v2 - v0);
+  return area == glm::dvec3(0.0) ? area : glm::normalize(area);
+}
+
 void appendInstance(const Scene& scene, const MeshInstance& instance, World& world) {
   CURTAIN_CHECK_LT(instance.mesh, scene.meshes.size());
   const Mesh& mesh = scene.meshes[instance.mesh];
@@ -25,7 +39,12 @@ void appendInstance(const Scene& scene, const MeshInstance& instance, World& wor
   CURTAIN_CHECK_EQ(mesh.indices.size() % 3, size_t(0));
   bool hasNormals = !mesh.normals.empty();
   if (hasNormals) CURTAIN_CHECK_EQ(mesh.normals.size(), mesh.positions.size());
-  glm::dmat4 toWorld(instance.objectToWorld);
+  // The Scene model's keys (host/core/motion.h); the motion between them is evaluated here.
+  const std::vector<glm::dmat4> keys = instanceMotionKeys(scene.camera, instance);
+  const glm::dmat4& toWorld = keys[0];
+  // The shader's normal buffer is static, so the model shades an instance whose linear part
+  // changes over the shutter with geometric normals (host/core/gpu_geometry.cpp).
+  hasNormals = hasNormals && keysKeepLinearPart(keys);
   glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(toWorld)));
   for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     uint32_t idx[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};
@@ -34,21 +53,60 @@ void appendInstance(const Scene& scene, const MeshInstance& instance, World& wor
     tri.v0 = transformPoint(toWorld, mesh.positions[idx[0]]);
     tri.v1 = transformPoint(toWorld, mesh.positions[idx[1]]);
     tri.v2 = transformPoint(toWorld, mesh.positions[idx[2]]);
-    glm::dvec3 area = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
-    tri.geometricNormal = area == glm::dvec3(0.0) ? area : glm::normalize(area);
+    tri.geometricNormal = triangleNormal(tri.v0, tri.v1, tri.v2);
     tri.hasNormals = hasNormals;
     if (hasNormals) {
       tri.n0 = transformNormal(normalMatrix, mesh.normals[idx[0]]);
       tri.n1 = transformNormal(normalMatrix, mesh.normals[idx[1]]);
       tri.n2 = transformNormal(normalMatrix, mesh.normals[idx[2]]);
     }
+    if (keys.size() > 1) {
+      tri.motion = spanOf(scene, keys.size());
+      for (const glm::dmat4& key : keys) {
+        for (uint32_t k : idx) tri.keys.push_back(transformPoint(key, mesh.positions[k]));
+      }
+    }
     tri.material = mesh.material;
-    tri.velocity = glm::dvec3(instance.velocity);
     world.triangles.push_back(tri);
   }
 }
 
 }  // namespace
+
+void MotionSpan::locate(double t, size_t& s, double& f) const {
+  const double u = close > open ? std::clamp((t - open) / (close - open), 0.0, 1.0) : 0.0;
+  const double x = u * double(segments);
+  s = std::min(static_cast<size_t>(x), size_t(segments) - 1);
+  f = x - double(s);
+}
+
+glm::dvec3 WorldTriangle::at(int vertex, double t) const {
+  if (motion.segments == 0) return vertex == 0 ? v0 : vertex == 1 ? v1 : v2;
+  size_t s;
+  double f;
+  motion.locate(t, s, f);
+  return (1.0 - f) * keys[3 * s + size_t(vertex)] + f * keys[3 * (s + 1) + size_t(vertex)];
+}
+
+glm::dvec3 WorldTriangle::geometricNormalAt(double t) const {
+  return motion.segments == 0 ? geometricNormal : triangleNormal(at(0, t), at(1, t), at(2, t));
+}
+
+glm::dvec3 WorldSphere::centerAt(double t) const {
+  if (motion.segments == 0) return center;
+  size_t s;
+  double f;
+  motion.locate(t, s, f);
+  return glm::dvec3((1.0 - f) * keys[s] + f * keys[s + 1]);
+}
+
+double WorldSphere::radiusAt(double t) const {
+  if (motion.segments == 0) return radius;
+  size_t s;
+  double f;
+  motion.locate(t, s, f);
+  return (1.0 - f) * keys[s].w + f * keys[s + 1].w;
+}
 
 World flattenScene(const Scene& scene) {
   World world;
@@ -56,8 +114,13 @@ World flattenScene(const Scene& scene) {
   for (const MeshInstance& instance : scene.instances) appendInstance(scene, instance, world);
   for (const SphereDesc& s : scene.spheres) {
     CURTAIN_CHECK_LT(s.material, scene.materials.size());
-    world.spheres.push_back(
-        {glm::dvec3(s.center), double(s.radius), s.material, glm::dvec3(s.velocity)});
+    const std::vector<SphereKey> keys = sphereMotionKeys(scene.camera, s);
+    WorldSphere sphere{glm::dvec3(keys[0].center), double(keys[0].radius), s.material, {}, {}};
+    if (keys.size() > 1) {
+      sphere.motion = spanOf(scene, keys.size());
+      for (const SphereKey& k : keys) sphere.keys.emplace_back(glm::dvec3(k.center), double(k.radius));
+    }
+    world.spheres.push_back(sphere);
   }
   for (const ConeDesc& c : scene.cones) {
     CURTAIN_CHECK_LT(c.material, scene.materials.size());

@@ -1,6 +1,6 @@
 // The Scene flattened to world space in double precision: every instance's triangles transformed
 // and numbered exactly as the GPU numbers them (docs/whitted.md, "Primitive references"), the
-// analytic primitives widened to double, moving ones with their velocities. Plain data; the
+// analytic primitives widened to double, moving ones with their motion keys. Plain data; the
 // Oracle loops over all of it (no BVH).
 #pragma once
 
@@ -14,26 +14,39 @@
 
 namespace curtain::oracle {
 
+// Keyframed motion (docs/distribution.md, "Motion"), evaluated in double: K + 1 keys at equally
+// spaced times over [open, close]; between keys every point moves linearly. Times outside the
+// shutter take the nearer end.
+struct MotionSpan {
+  double open = 0.0;
+  double close = 0.0;
+  uint32_t segments = 0;  // K; 0: it stands still
+  // The key segment s and the fraction f in it at scene time t.
+  void locate(double t, size_t& s, double& f) const;
+};
+
 struct WorldTriangle {
-  glm::dvec3 v0, v1, v2;          // world space
+  glm::dvec3 v0, v1, v2;          // world space (key 0 when it moves)
   glm::dvec3 n0, n1, n2;          // world-space unit vertex normals (when hasNormals)
   glm::dvec3 geometricNormal;     // normalize(cross(v1 - v0, v2 - v0)); zero when degenerate
-  bool hasNormals = false;
+  bool hasNormals = false;        // false for an instance that turns or scales over the shutter
   uint32_t material = 0;
-  glm::dvec3 velocity{0.0};       // its instance's world-space velocity (motion blur)
-  // The vertices at scene time t: v_i + t * velocity (docs/distribution.md, "Motion"). A
-  // translation keeps the normals.
-  glm::dvec3 at(int vertex, double t) const {
-    return (vertex == 0 ? v0 : vertex == 1 ? v1 : v2) + t * velocity;
-  }
+  MotionSpan motion;
+  std::vector<glm::dvec3> keys;   // 3 (K + 1) vertices: key k's v0, v1, v2 at 3k .. 3k + 2
+  // The vertex at scene time t.
+  glm::dvec3 at(int vertex, double t) const;
+  // normalize(cross(v1 - v0, v2 - v0)) at scene time t (zero when degenerate then).
+  glm::dvec3 geometricNormalAt(double t) const;
 };
 
 struct WorldSphere {
   glm::dvec3 center;
   double radius = 1.0;
   uint32_t material = 0;
-  glm::dvec3 velocity{0.0};
-  glm::dvec3 centerAt(double t) const { return center + t * velocity; }
+  MotionSpan motion;
+  std::vector<glm::dvec4> keys;   // K + 1 of (centre, radius)
+  glm::dvec3 centerAt(double t) const;
+  double radiusAt(double t) const;
 };
 
 struct WorldCone {

@@ -34,9 +34,11 @@ struct Triangle {
   vec3 v1;
   uint flags;  // TRIANGLE_* below
   vec3 v2;
-  uint pad0;
+  uint motionFirstKey;  // moving triangles: its first TriangleMotion entry (see below)
 };
 CURTAIN_CONST(uint, TRIANGLE_HAS_NORMALS, 1u);  // shading normals in triangleNormals[same index]
+// flags >> TRIANGLE_MOTION_SHIFT: its number of motion segments K (0: it does not move).
+CURTAIN_CONST(uint, TRIANGLE_MOTION_SHIFT, 8u);
 
 // Per-vertex shading normals, parallel to the triangle buffer; only made when a mesh has normals.
 struct TriangleNormals {
@@ -50,8 +52,10 @@ struct Sphere {
   vec3 center;
   float radius;
   uint material;
-  uint flags;
+  uint motion;  // (K << SPHERE_MOTION_SHIFT) | first SphereMotion entry; 0: it does not move
 };
+CURTAIN_CONST(uint, SPHERE_MOTION_SHIFT, 24u);
+CURTAIN_CONST(uint, SPHERE_MOTION_FIRST_MASK, 0xFFFFFFu);
 
 // An open truncated cone (NFF "c"): a cylinder when both radii are equal. 40 bytes.
 struct Cone {
@@ -198,13 +202,20 @@ struct FrameParams {
   uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
 };
 
-// World-space velocities of moving primitives (per unit of scene time), parallel to their
-// primitive buffers; only made for scenes with motion blur.
+// Keyframed motion blur (docs/distribution.md, "Motion"; Embree's multi-segment time steps): a
+// moving primitive has K segments over the shutter and keys 0..K at equally spaced times. Its
+// primitive buffer entry holds key 0; its keys 1..K are K consecutive entries of the motion buffer
+// from its first one, each the vertices' displacement from key 0 (displacements, not positions,
+// so that moving the whole scene leaves them unchanged). At shutter fraction u the shader takes
+// segment s = min(floor(u K), K - 1) and lerps keys s and s + 1. Both buffers exist only when
+// something moves.
+CURTAIN_CONST(uint, MOTION_MAX_SEGMENTS, 64u);
 struct SphereMotion {
-  vec3 velocity;
+  vec3 offset;   // centre at this key minus the centre at key 0
+  float radius;  // radius at this key
 };
 struct TriangleMotion {
-  vec3 d0;
+  vec3 d0;  // v0 at this key minus v0 at key 0
   vec3 d1;
   vec3 d2;
 };

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/motion.h"
 #include "oracle/analytic_scenes.h"
 
 namespace curtain::test {
@@ -130,6 +131,38 @@ Scene motionBlurScene() {
   scene.camera.verticalFovRadians = 0.75f;
   scene.camera.shutterOpen = 0.25f;
   scene.camera.shutterClose = 1.25f;
+  return scene;
+}
+
+Scene rotationBlurScene() {
+  Scene scene = baseScene("rotation blur");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.7f), true));
+  // A bar about the origin, turned a quarter turn about +Y over the shutter and carried to
+  // (0, 0.45, 0): 18 keys (segmentsForRotation), the chord error under 1e-3 of its length.
+  addBox(scene, {-0.8f, -0.08f, -0.08f}, {0.8f, 0.08f, 0.08f}, diffuse(scene, {0.9f, 0.6f, 0.2f}, "bar"),
+         glm::vec3(0.0f));
+  TrsTransform open, close;
+  open.translation = close.translation = {0.0, 0.45, 0.0};
+  close.rotation = glm::angleAxis(0.5 * 3.14159265358979, glm::dvec3(0, 1, 0));
+  const uint32_t segments = segmentsForRotation(rotationAngle(open.rotation, close.rotation));
+  for (uint32_t k = 0; k <= segments; ++k) {
+    scene.instances.back().motionKeys.emplace_back(
+        interpolateTrs(open, close, double(k) / segments).matrix());
+  }
+  // A sphere on a circular path about the bar's axis that doubles its radius: keyed centres and
+  // radii.
+  scene.spheres.push_back({{1.4f, 0.35f, 0.0f}, 0.2f, diffuse(scene, {0.2f, 0.5f, 0.9f}, "orbit")});
+  for (uint32_t k = 0; k <= 8; ++k) {
+    const float a = 1.2f * float(k) / 8.0f;
+    scene.spheres.back().motionKeys.push_back(
+        {{1.4f * std::cos(a), 0.35f, -1.4f * std::sin(a)}, 0.2f * (1.0f + float(k) / 8.0f)});
+  }
+  scene.lights.push_back(makePointLight({1.0f, 5.0f, 3.0f}, glm::vec3(40.0f), true));
+  scene.camera.position = {0.0f, 2.5f, 4.0f};
+  scene.camera.target = {0.0f, 0.4f, 0.0f};
+  scene.camera.verticalFovRadians = 0.8f;
+  scene.camera.shutterOpen = 0.5f;
+  scene.camera.shutterClose = 1.5f;
   return scene;
 }
 

@@ -29,6 +29,10 @@ Scene depthOfFieldScene();
 // a point light: their shadows move too (every ray of a sample uses its time).
 Scene motionBlurScene();
 
+// A bar turning a quarter turn about +Y (18 motion keys) and a sphere moving on an arc while it
+// grows (9 keys of centre and radius), over the shutter [0.5, 1.5] above a lit floor.
+Scene rotationBlurScene();
+
 // A ring of coloured spheres around the camera over a floor, for projections that see all around
 // (fisheye 220 degrees, dome, equirectangular).
 Scene allAroundScene(uint32_t projection);

@@ -104,6 +104,10 @@ TEST_F(EffectsVsOracle, DepthOfField) { check(depthOfFieldScene(), "thin lens", 
 
 TEST_F(EffectsVsOracle, MotionBlur) { check(motionBlurScene(), "motion blur", 64, 48, 8); }
 
+TEST_F(EffectsVsOracle, RotationalMotionBlur) {
+  check(rotationBlurScene(), "rotation blur", 64, 48, 8);
+}
+
 TEST_F(EffectsVsOracle, FisheyeCamera) {
   check(allAroundScene(gpu::CAMERA_FISHEYE), "fisheye 220", 64, 48, 4);
 }

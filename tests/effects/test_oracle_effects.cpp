@@ -111,8 +111,9 @@ TEST(OracleMotion, PrimitivesMoveWithTime) {
   Scene scene = motionBlurScene();
   oracle::Oracle o(scene);
   // The fast sphere (centre (-1.5, 0.5, 0), radius 0.5) moves at 1.2 per unit time along x: a ray
-  // 0.4 above its centre meets it at z = 0.3 with normal (0, 0.8, 0.6), whenever it is.
-  for (double t : {0.0, 0.25, 1.0}) {
+  // 0.4 above its centre meets it at z = 0.3 with normal (0, 0.8, 0.6), whenever it is in the
+  // shutter [0.25, 1.25] (its motion keys span the shutter; a time outside takes the nearer end).
+  for (double t : {0.25, 0.6, 1.25}) {
     const double cx = -1.5 + double(1.2f) * t;
     oracle::Hit hit = o.closestHit(oracle::Ray{{cx, 0.9, 5.0}, {0, 0, -1}}, 0.0, 1e30, t);
     ASSERT_TRUE(hit.hit);
@@ -122,7 +123,8 @@ TEST(OracleMotion, PrimitivesMoveWithTime) {
   // The box instance (x in [0.3, 0.9] at t = 0) moves at -0.8 along x.
   oracle::Ray down{{0.6 - 0.8 * 1.0, 2.0, 1.1}, {0, -1, 0}};
   EXPECT_NEAR(o.closestHit(down, 0.0, 1e30, 1.0).t, 2.0 - 0.6, 1e-6);  // its top at y = 0.6
-  EXPECT_NEAR(o.closestHit(down, 0.0, 1e30, 0.0).t, 2.0, 1e-6);  // the floor: the box has left
+  EXPECT_NEAR(o.closestHit(down, 0.0, 1e30, 0.25).t, 2.0, 1e-6);  // the floor: the box is not there yet
+  EXPECT_NEAR(o.closestHit(down, 0.0, 1e30, 0.0).t, 2.0, 1e-6);   // before the shutter: as at open
 }
 
 TEST(OracleCamera, FisheyeOutsideItsCircleSendsNoRay) {

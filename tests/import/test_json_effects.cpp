@@ -1,10 +1,13 @@
 // The Curtain JSON format's distribution-effect fields (scenes/FORMAT.md): rectangle, disk and
-// sphere area lights with their optional visible surface, and "velocity" on spheres, meshes and
-// glTF includes. Every field's value and every malformed input's exact message.
+// sphere area lights with their optional visible surface, and "velocity" and "motion" on spheres,
+// meshes and glTF includes. Every field's value and every malformed input's exact message.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/import/json_area_lights.h"
 #include "core/import/json_scene.h"
+#include "core/motion.h"
 #include "core/scene_loader.h"
 #include "import/import_test_files.h"
 #include "support/test_support.h"
@@ -251,11 +254,103 @@ TEST(JsonMotion, VelocityWithoutShutterWarns) {
       "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "m", "velocity": [1, 0, 0]}]})");
   EXPECT_FALSE(hasMotion(s));
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_EQ(s.warnings[0], "scene.json: objects have a \"velocity\" but the camera's shutter "
-                           "interval is empty, so nothing is blurred (give \"shutter\": [open, close])");
+  EXPECT_EQ(s.warnings[0], "scene.json: objects have a \"velocity\" or \"motion\" but the camera's "
+                           "shutter interval is empty, so nothing is blurred (give \"shutter\": "
+                           "[open, close])");
   // A zero velocity is no motion and no warning.
   EXPECT_TRUE(parseOk(R"({"materials": {"m": {"kd": 1}}, "spheres": [{"center": [0, 0, 0],
       "radius": 1, "material": "m", "velocity": [0, 0, 0]}]})").warnings.empty());
+}
+
+constexpr double kPi = 3.14159265358979;
+
+std::string meshWithMotion(const std::string& motion, const std::string& extra = "") {
+  return std::string("{") + kShutter + R"(, "materials": {"m": {"kd": 1}},
+      "meshes": [{"material": "m", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+                  "indices": [0, 1, 2], "motion": )" + motion + extra + "}]}";
+}
+
+TEST(JsonMotion, MeshTurnsWithSlerpedRotationSampledIntoKeys) {
+  // A quarter turn about +Y while moving up by 2 and growing to twice the size, on top of the
+  // mesh's own transform (a shift of 1 along x).
+  Scene s = parseOk(meshWithMotion(R"({"open": {"translate": [0, 0, 0]},
+      "close": {"translate": [0, 2, 0], "rotate": {"axis": [0, 1, 0], "angle": 90}, "scale": 2}})",
+                                   R"(, "transform": {"translate": [1, 0, 0]})"));
+  ASSERT_EQ(s.instances.size(), 1u);
+  const std::vector<glm::mat4>& keys = s.instances[0].motionKeys;
+  ASSERT_EQ(keys.size(), 19u);  // 18 segments: the chord rule for a quarter turn
+  EXPECT_TRUE(hasMotion(s));
+  for (size_t k = 0; k < keys.size(); ++k) {
+    // pbrt's AnimatedTransform at u = k / 18: T(0, 2u, 0) R_y(u pi/2) S(1 + u), applied to the
+    // transformed vertex (1, 0, 0) + (1, 0, 0) = (2, 0, 0).
+    const double u = double(k) / 18.0, a = u * kPi / 2.0, r = 2.0 * (1.0 + u);
+    expectVec3(glm::vec3(keys[k] * glm::vec4(1, 0, 0, 1)),
+               glm::vec3(float(r * std::cos(a)), float(2.0 * u), float(-r * std::sin(a))));
+  }
+  // "segments" overrides the rule; a translation alone needs one.
+  EXPECT_EQ(parseOk(meshWithMotion(R"({"close": {"rotate": {"axis": [0, 1, 0], "angle": 90}},
+      "segments": 4})")).instances[0].motionKeys.size(), 5u);
+  EXPECT_EQ(parseOk(meshWithMotion(R"({"close": {"translate": [3, 0, 0]}})")).instances[0].motionKeys.size(),
+            2u);
+}
+
+TEST(JsonMotion, SphereMotionMovesItsCentreAndScalesItsRadius) {
+  Scene s = parseOk(std::string("{") + kShutter + R"(, "materials": {"m": {"kd": 1}},
+      "spheres": [{"center": [1, 0, 0], "radius": 0.5, "material": "m",
+                   "motion": {"close": {"rotate": {"axis": [0, 0, 1], "angle": 90}, "scale": 3},
+                              "segments": 2}}]})");
+  ASSERT_EQ(s.spheres.size(), 1u);
+  const std::vector<SphereKey>& keys = s.spheres[0].motionKeys;
+  ASSERT_EQ(keys.size(), 3u);
+  expectVec3(keys[0].center, glm::vec3(1, 0, 0));
+  EXPECT_NEAR(keys[0].radius, 0.5f, kTol);
+  // Halfway: 45 degrees about +Z and a scale of 2.
+  expectVec3(keys[1].center, glm::vec3(float(2 * std::cos(kPi / 4)), float(2 * std::sin(kPi / 4)), 0));
+  EXPECT_NEAR(keys[1].radius, 1.0f, kTol);
+  expectVec3(keys[2].center, glm::vec3(0, 3, 0));
+  EXPECT_NEAR(keys[2].radius, 1.5f, kTol);
+}
+
+TEST(JsonMotion, GltfIncludeMotionComposesWithItsFile) {
+  test::writeGltf("tri.gltf", test::triangleGltf());
+  Result<Scene> r = loadJsonScene(test::writeTextFile("scene.json", std::string("{") + kShutter +
+      R"(, "gltf": [{"file": "tri.gltf", "transform": {"translate": [1, 0, 0]},
+                     "motion": {"close": {"translate": [0, 0, 4]}, "segments": 2}}]})"));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r.value().instances.size(), 1u);
+  const std::vector<glm::mat4>& keys = r.value().instances[0].motionKeys;
+  ASSERT_EQ(keys.size(), 3u);
+  expectVec3(glm::vec3(keys[1] * glm::vec4(0, 1, 0, 1)), glm::vec3(1, 1, 2));
+}
+
+TEST(JsonMotion, MotionWithoutShutterTakesTheOpenPose) {
+  Scene s = parseOk(R"({"materials": {"m": {"kd": 1}}, "meshes": [{"material": "m",
+      "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 2],
+      "motion": {"open": {"translate": [0, 5, 0]}, "close": {"translate": [9, 9, 9]}}}]})");
+  EXPECT_FALSE(hasMotion(s));
+  ASSERT_EQ(s.warnings.size(), 1u);
+  const std::vector<glm::dmat4> keys = instanceMotionKeys(s.camera, s.instances[0]);
+  ASSERT_EQ(keys.size(), 1u);
+  expectVec3(glm::vec3(keys[0] * glm::dvec4(1, 0, 0, 1)), glm::vec3(1, 5, 0));
+}
+
+TEST(JsonMotionErrors, MotionMessages) {
+  EXPECT_EQ(parseError(meshWithMotion(R"({"open": {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}})")),
+            "scene.json: /meshes/0/motion/open/matrix: a motion key takes translate, rotate and "
+            "scale, not a matrix");
+  EXPECT_EQ(parseError(meshWithMotion(R"({"start": {}})")),
+            "scene.json: /meshes/0/motion/start: unknown key (allowed: open, close, segments)");
+  EXPECT_EQ(parseError(meshWithMotion(R"({"close": {"rotate": {"axis": [0, 0, 0], "angle": 9}}})")),
+            "scene.json: /meshes/0/motion/close/rotate/axis: direction must not be zero");
+  EXPECT_EQ(parseError(meshWithMotion(R"({"segments": 65})")),
+            "scene.json: /meshes/0/motion/segments: expected an integer from 1 to 64, got 65");
+  EXPECT_EQ(parseError(meshWithMotion("[1, 2]")),
+            "scene.json: /meshes/0/motion: expected an object, got [1,2]");
+  EXPECT_EQ(parseError(std::string("{") + kShutter + R"(, "materials": {"m": {"kd": 1}},
+      "spheres": [{"center": [0, 0, 0], "radius": 1, "material": "m",
+                   "motion": {"close": {"scale": [1, 2, 1]}}}]})"),
+            "scene.json: /spheres/0/motion/close/scale: a sphere's motion must scale uniformly, "
+            "got [1,2,1]");
 }
 
 TEST(JsonMotionErrors, Messages) {

@@ -357,7 +357,7 @@ TEST(JsonSceneErrors, SphereMessages) {
             "scene.json: /spheres/0: missing required key \"material\"");
   EXPECT_EQ(parseError(withMaterial(R"("spheres": [{"centre": [0, 0, 0], "radius": 1, "material": "m"}])")),
             "scene.json: /spheres/0/centre: unknown key (allowed: center, radius, material, "
-            "velocity)");
+            "velocity, motion)");
 }
 
 TEST(JsonScene, Cones) {
@@ -520,7 +520,7 @@ TEST(JsonSceneErrors, GltfIncludeMessages) {
             "scene.json: /gltf/0/file: bad.gltf: mesh 'Tri' (0) primitive 0: index 9 at position 2 "
             "is out of range (3 vertices)");
   EXPECT_EQ(parseError(R"({"gltf": [{"path": "bad.gltf"}]})", dir),
-            "scene.json: /gltf/0/path: unknown key (allowed: file, transform, velocity)");
+            "scene.json: /gltf/0/path: unknown key (allowed: file, transform, velocity, motion)");
   EXPECT_EQ(parseError(R"({"gltf": [{"file": 3}]})", dir),
             "scene.json: /gltf/0/file: expected a string, got 3");
 }

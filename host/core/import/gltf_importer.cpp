@@ -12,6 +12,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_accessor.h"
+#include "gltf_animation.h"
 #include "gltf_material.h"
 #include "gltf_primitive.h"
 #include "scene_validation.h"
@@ -99,7 +100,7 @@ glm::vec3 colorOf(const std::vector<double>& c) {
 class GltfImport {
  public:
   GltfImport(const tinygltf::Model& model, Scene& scene, std::string file, glm::dmat4 transform)
-      : model_(model), scene_(scene), file_(std::move(file)), transform_(transform),
+      : model_(model), scene_(scene), file_(std::move(file)), transform_{transform},
         meshCache_(model.meshes.size()), meshConverted_(model.meshes.size(), false),
         onPath_(model.nodes.size(), false) {}
 
@@ -115,6 +116,7 @@ class GltfImport {
       scene_.warnings.push_back(file_ + ": ignoring " + std::to_string(model_.textures.size()) +
                                 " texture(s): materials use their constant factors only");
     }
+    CURTAIN_TRY(prepareAnimation());
     Result<std::vector<int>> roots = rootNodes();
     if (!roots) return roots.error();
     for (int node : roots.value()) CURTAIN_TRY(visitNode(node, transform_, "scene"));
@@ -140,6 +142,26 @@ class GltfImport {
     return {};
   }
 
+  // Animations are sampled at the key times of the scene camera's shutter (gltf_animation.h):
+  // K + 1 of them when something animated changes over it, else the one time shutter open.
+  Status prepareAnimation() {
+    Result<GltfAnimation> animation = GltfAnimation::read(model_, file_, scene_.warnings);
+    if (!animation) return animation.error();
+    animation_ = std::move(animation.value());
+    const Camera& camera = scene_.camera;
+    const uint32_t segments = animation_.segmentsFor(camera.shutterOpen, camera.shutterClose);
+    for (uint32_t k = 0; k <= segments; ++k) keyTimes_.push_back(motionKeyTime(camera, k, segments));
+    return {};
+  }
+
+  // The node's local transform at every key time (one when it is not animated).
+  std::vector<glm::dmat4> localKeys(const tinygltf::Node& node, int index) const {
+    if (!animation_.animates(index)) return {localTransform(node)};
+    std::vector<glm::dmat4> keys;
+    for (double t : keyTimes_) keys.push_back(animation_.localAt(node, index, t).matrix());
+    return keys;
+  }
+
   // The default scene, else scene 0, else (a file with nodes but no scenes) every root node.
   Result<std::vector<int>> rootNodes() const {
     if (!model_.scenes.empty()) {
@@ -163,7 +185,8 @@ class GltfImport {
     return roots;
   }
 
-  Status visitNode(int index, const glm::dmat4& parent, const std::string& referrer) {
+  // `parent`: the parent's world transform, one or (under an animated ancestor) one per key time.
+  Status visitNode(int index, const std::vector<glm::dmat4>& parent, const std::string& referrer) {
     if (index < 0 || static_cast<size_t>(index) >= model_.nodes.size()) {
       return makeError(file_, referrer + ": node " + std::to_string(index) + " is out of range (" +
                                   std::to_string(model_.nodes.size()) + " nodes)");
@@ -173,10 +196,15 @@ class GltfImport {
     if (onPath_[i]) return makeError(file_, "node " + std::to_string(index) + " is its own ancestor");
     onPath_[i] = true;
     const tinygltf::Node& node = model_.nodes[i];
-    const glm::dmat4 world = parent * localTransform(node);
+    const std::vector<glm::dmat4> local = localKeys(node, index);
+    std::vector<glm::dmat4> world(std::max(parent.size(), local.size()));
+    for (size_t k = 0; k < world.size(); ++k) {
+      world[k] = parent[std::min(k, parent.size() - 1)] * local[std::min(k, local.size() - 1)];
+    }
     if (node.mesh >= 0) CURTAIN_TRY(addInstances(node, world));
-    CURTAIN_TRY(addLight(node, world));
-    CURTAIN_TRY(considerCamera(node, world));
+    // Lights and the camera take the pose at shutter open: only geometry is blurred.
+    CURTAIN_TRY(addLight(node, world[0]));
+    CURTAIN_TRY(considerCamera(node, world[0]));
     for (int child : node.children) {
       CURTAIN_TRY(visitNode(child, world, "node " + std::to_string(index)));
     }
@@ -272,7 +300,7 @@ class GltfImport {
     return out;
   }
 
-  Status addInstances(const tinygltf::Node& node, const glm::dmat4& world) {
+  Status addInstances(const tinygltf::Node& node, const std::vector<glm::dmat4>& world) {
     const int nodeIndex = static_cast<int>(&node - model_.nodes.data());
     if (static_cast<size_t>(node.mesh) >= model_.meshes.size()) {
       return makeError(file_, "node " + std::to_string(nodeIndex) + ": mesh " +
@@ -286,7 +314,11 @@ class GltfImport {
     if (instances.value().empty()) instances.value().push_back(glm::dmat4(1.0));
     for (const glm::dmat4& local : instances.value()) {
       for (uint32_t mesh : meshes.value()) {
-        scene_.instances.push_back(MeshInstance{mesh, glm::mat4(world * local)});
+        MeshInstance instance{mesh, glm::mat4(world[0] * local)};
+        if (world.size() > 1) {
+          for (const glm::dmat4& key : world) instance.motionKeys.emplace_back(key * local);
+        }
+        scene_.instances.push_back(std::move(instance));
       }
     }
     return {};
@@ -346,7 +378,9 @@ class GltfImport {
   const tinygltf::Model& model_;
   Scene& scene_;
   std::string file_;
-  glm::dmat4 transform_;
+  std::vector<glm::dmat4> transform_;  // one: the including scene's transform
+  GltfAnimation animation_;
+  std::vector<double> keyTimes_;
   uint32_t materialOffset_ = 0;
   std::optional<uint32_t> defaultMaterial_;
   std::vector<std::vector<uint32_t>> meshCache_;

@@ -5,7 +5,9 @@
 // are skipped with a warning), indexed or not, sparse accessors applied; POSITION, NORMAL,
 // TEXCOORD_0; metallic-roughness materials and KHR_materials_transmission, _ior, _volume,
 // _specular, _emissive_strength (gltf_material.h); KHR_lights_punctual; EXT_mesh_gpu_instancing;
-// the first perspective camera. Textures are ignored (one warning).
+// the first perspective camera; node animations (gltf_animation.h), sampled over the shutter of
+// the scene's camera into motion keys (docs/distribution.md, "Motion"; with no shutter, the pose
+// at its open time). Textures are ignored (one warning).
 //
 // Geometry stays in object space: one Mesh per glTF primitive, shared by every node that uses its
 // mesh, and one MeshInstance per use carrying the node's world transform (so normals are in object
@@ -33,7 +35,8 @@ namespace curtain {
 Result<Scene> loadGltf(const std::filesystem::path& path);
 
 // Adds the file's meshes, instances (under `transform` * node transform), materials and lights to
-// `scene`; its cameras are ignored (the including scene has its own). Warnings go to
+// `scene`; its cameras are ignored (the including scene has its own, whose shutter the animations
+// are sampled over: set scene.camera first). Warnings go to
 // scene.warnings. Used by the Curtain JSON format's "gltf" entries. On error `scene` may hold a
 // partial import and should be discarded.
 Status appendGltf(Scene& scene, const std::filesystem::path& path, const glm::mat4& transform);

@@ -2,11 +2,13 @@
 
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "gltf_importer.h"
 #include "json_fields.h"
 #include "json_heightfield.h"
+#include "json_motion.h"
 #include "json_scene_parts.h"
 #include "scene_validation.h"
 
@@ -30,6 +32,13 @@ class JsonSceneParser {
     }
     if (root.has("background")) CURTAIN_TRY(readInto(root.child("background"), scene_.background));
     if (root.has("ambient")) CURTAIN_TRY(readInto(root.child("ambient"), scene_.ambient));
+    // The camera before the geometry: motion is sampled over its shutter.
+    if (root.has("camera")) {
+      Result<Camera> camera = parseJsonCamera(root.child("camera"));
+      if (!camera) return camera.error();
+      scene_.camera = camera.value();
+      scene_.hasCamera = true;
+    }
     // Materials first: geometry refers to them by name.
     if (root.has("materials")) CURTAIN_TRY(parseMaterials(root.child("materials")));
     CURTAIN_TRY(forEach(root, "lights", [&](const JsonNode& n) -> Status {
@@ -44,19 +53,14 @@ class JsonSceneParser {
     CURTAIN_TRY(forEach(root, "meshes", [&](const JsonNode& n) { return parseMesh(n); }));
     CURTAIN_TRY(forEach(root, "gltf", [&](const JsonNode& n) { return parseGltf(n); }));
     CURTAIN_TRY(forEach(root, "heightfields", [&](const JsonNode& n) { return appendJsonHeightfield(scene_, n, baseDir_, [&](const JsonNode& o) { return readMaterial(o); }); }));
-    if (root.has("camera")) {
-      Result<Camera> camera = parseJsonCamera(root.child("camera"));
-      if (!camera) return camera.error();
-      scene_.camera = camera.value();
-      scene_.hasCamera = true;
-    } else {
+    if (!root.has("camera")) {
       frameSceneBounds(scene_);
       scene_.hasCamera = false;  // the framing is ours, not the file's
     }
     if (moves_ && !hasMotion(scene_)) {
-      scene_.warnings.push_back(file_ + ": objects have a \"velocity\" but the camera's shutter "
-                                "interval is empty, so nothing is blurred (give \"shutter\": "
-                                "[open, close])");
+      scene_.warnings.push_back(file_ + ": objects have a \"velocity\" or \"motion\" but the "
+                                "camera's shutter interval is empty, so nothing is blurred (give "
+                                "\"shutter\": [open, close])");
     }
     return {};
   }
@@ -125,12 +129,28 @@ class JsonSceneParser {
     return {};
   }
 
+  // "motion": the transform at shutter open and close (json_motion.h).
+  Result<std::optional<JsonMotion>> readMotion(const JsonNode& node) {
+    if (!node.has("motion")) return std::optional<JsonMotion>{};
+    Result<JsonMotion> m = parseJsonMotion(node.child("motion"));
+    if (!m) return m.error();
+    moves_ = true;
+    return std::optional<JsonMotion>(m.value());
+  }
+
   Status parseSphere(const JsonNode& node) {
-    CURTAIN_TRY(checkKeys(node, {"center", "radius", "material", "velocity"}));
+    CURTAIN_TRY(checkKeys(node, {"center", "radius", "material", "velocity", "motion"}));
     SphereDesc s;
     CURTAIN_TRY(required(node, "center", s.center, readVec3));
     CURTAIN_TRY(required(node, "radius", s.radius, readPositive));
     CURTAIN_TRY(readVelocity(node, s.velocity));
+    Result<std::optional<JsonMotion>> motion = readMotion(node);
+    if (!motion) return motion.error();
+    if (motion.value()) {
+      Result<std::vector<SphereKey>> keys = sphereMotionKeys(*motion.value(), s, node.child("motion"));
+      if (!keys) return keys.error();
+      s.motionKeys = std::move(keys.value());
+    }
     Result<uint32_t> material = readMaterial(node);
     if (!material) return material.error();
     s.material = material.value();
@@ -170,7 +190,7 @@ class JsonSceneParser {
 
   Status parseMesh(const JsonNode& node) {
     CURTAIN_TRY(checkKeys(node, {"name", "positions", "indices", "normals", "material", "transform",
-                                 "velocity"}));
+                                 "velocity", "motion"}));
     Mesh mesh;
     mesh.name = "mesh " + node.pointer.substr(node.pointer.rfind('/') + 1);
     if (node.has("name")) {
@@ -220,6 +240,9 @@ class JsonSceneParser {
       instance.objectToWorld = t.value();
     }
     CURTAIN_TRY(readVelocity(node, instance.velocity));
+    Result<std::optional<JsonMotion>> motion = readMotion(node);
+    if (!motion) return motion.error();
+    if (motion.value()) instance.motionKeys = meshMotionKeys(*motion.value(), instance.objectToWorld);
     CURTAIN_TRY(validateMesh(mesh, scene_.materials.size(), file_ + ": " + node.pointer));
     scene_.meshes.push_back(std::move(mesh));
     scene_.instances.push_back(instance);
@@ -227,7 +250,7 @@ class JsonSceneParser {
   }
 
   Status parseGltf(const JsonNode& node) {
-    CURTAIN_TRY(checkKeys(node, {"file", "transform", "velocity"}));
+    CURTAIN_TRY(checkKeys(node, {"file", "transform", "velocity", "motion"}));
     std::string file;
     CURTAIN_TRY(required(node, "file", file, readString));
     glm::mat4 transform(1.0f);
@@ -238,13 +261,20 @@ class JsonSceneParser {
     }
     glm::vec3 velocity(0.0f);
     CURTAIN_TRY(readVelocity(node, velocity));
+    Result<std::optional<JsonMotion>> motion = readMotion(node);
+    if (!motion) return motion.error();
     std::filesystem::path path(file);
     if (path.is_relative()) path = baseDir_ / path;
     const size_t firstInstance = scene_.instances.size();
     Status appended = appendGltf(scene_, path, transform);
     if (!appended) return node.child("file").error(appended.error().message);
-    // The whole file moves as one rigid body on top of any motion of its own.
-    for (size_t i = firstInstance; i < scene_.instances.size(); ++i) scene_.instances[i].velocity += velocity;
+    // The whole file moves as one rigid body on top of any motion of its own (its animations).
+    for (size_t i = firstInstance; i < scene_.instances.size(); ++i) {
+      MeshInstance& instance = scene_.instances[i];
+      instance.velocity += velocity;
+      if (motion.value()) instance.motionKeys = composeMotionKeys(*motion.value(), instance);
+      moves_ = moves_ || !instance.motionKeys.empty();
+    }
     return {};
   }
 
@@ -252,7 +282,7 @@ class JsonSceneParser {
   const std::string& file_;
   std::filesystem::path baseDir_;
   std::map<std::string, uint32_t> materialIndex_;
-  bool moves_ = false;  // some "velocity" is not zero
+  bool moves_ = false;  // some "velocity" is not zero, or something has a "motion"
 };
 
 // nlohmann's message without its "[json.exception.parse_error.101] " prefix.

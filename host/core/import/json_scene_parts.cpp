@@ -36,22 +36,24 @@ Result<uint32_t> readProjection(const JsonNode& node) {
   return gpu::CAMERA_DOME;
 }
 
-Result<glm::mat4> readRotation(const JsonNode& node) {
+// {"axis": [3], "angle": degrees} or {"quaternion": [x, y, z, w]} (stored like glTF), as a unit
+// quaternion in double (motion slerps it).
+Result<glm::dquat> readRotation(const JsonNode& node) {
   if (node.has("quaternion")) {
     CURTAIN_TRY(checkKeys(node, {"quaternion"}));
     JsonNode q = node.child("quaternion");
     Result<glm::vec4> v = readVec4(q);
     if (!v) return v.error();
     if (glm::length(v.value()) == 0.0f) return q.error("quaternion must not be zero");
-    const glm::vec4 n = glm::normalize(v.value());
-    return glm::mat4_cast(glm::quat(n.w, n.x, n.y, n.z));  // stored (x, y, z, w) like glTF
+    const glm::dvec4 n = glm::normalize(glm::dvec4(v.value()));
+    return glm::dquat(n.w, n.x, n.y, n.z);
   }
   CURTAIN_TRY(checkKeys(node, {"axis", "angle"}));
   glm::vec3 axis(0.0f);
   float angle = 0.0f;
   CURTAIN_TRY(readRequiredKey(node, "axis", axis, readDirection));
   CURTAIN_TRY(readRequiredKey(node, "angle", angle, readNumber));
-  return glm::rotate(glm::mat4(1.0f), angle * kDegrees, axis);
+  return glm::angleAxis(double(angle) * double(kDegrees), glm::normalize(glm::dvec3(axis)));
 }
 
 Result<glm::vec3> readScale(const JsonNode& node) {
@@ -225,13 +227,24 @@ Result<glm::mat4> parseJsonTransform(const JsonNode& node) {
     if (glm::determinant(glm::mat3(m)) == 0.0f) return matrix.error("is singular");
     return m;
   }
+  Result<TrsTransform> trs = parseJsonTrs(node);
+  if (!trs) return trs.error();
+  return glm::mat4(trs.value().matrix());
+}
+
+Result<TrsTransform> parseJsonTrs(const JsonNode& node) {
   CURTAIN_TRY(checkKeys(node, {"translate", "rotate", "scale", "matrix"}));
+  if (node.has("matrix")) {
+    return node.child("matrix").error("a motion key takes translate, rotate and scale, not a matrix");
+  }
   glm::vec3 t(0.0f), s(1.0f);
-  glm::mat4 r(1.0f);
+  TrsTransform trs;
   CURTAIN_TRY(readOptionalKey(node, "translate", t, readVec3));
-  CURTAIN_TRY(readOptionalKey(node, "rotate", r, readRotation));
+  CURTAIN_TRY(readOptionalKey(node, "rotate", trs.rotation, readRotation));
   CURTAIN_TRY(readOptionalKey(node, "scale", s, readScale));
-  return glm::translate(glm::mat4(1.0f), t) * r * glm::scale(glm::mat4(1.0f), s);
+  trs.translation = glm::dvec3(t);
+  trs.scale = glm::dvec3(s);
+  return trs;
 }
 
 }  // namespace curtain

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include "../error.h"
+#include "../motion.h"
 #include "../scene.h"
 #include "json_area_lights.h"
 #include "json_fields.h"
@@ -32,5 +33,8 @@ Result<JsonLight> parseJsonLight(const JsonNode& node);
 // composed as T * R * S (glTF's order). "rotate" is {"axis": [3], "angle": degrees} or
 // {"quaternion": [x, y, z, w]}.
 Result<glm::mat4> parseJsonTransform(const JsonNode& node);
+
+// The same without "matrix" (an error there: motion interpolates the parts), as its parts.
+Result<TrsTransform> parseJsonTrs(const JsonNode& node);
 
 }  // namespace curtain
