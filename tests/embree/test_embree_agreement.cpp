@@ -10,17 +10,11 @@
 // results with a few ulps, ~1e-6, of relative error; 1e-4 leaves room for grazing angles), equal
 // distances on different primitives are ties (shared edges, touching spheres). Two correct float
 // tracers can still disagree on rays that graze a silhouette within rounding, or on shadow rays
-// whose segment ends within rounding of a surface; such rays are a tiny fraction of any batch, so up
-// to 1 in 10^4 mismatches is allowed per scene and query, and every count is printed.
-//
-// KNOWN LIMITATION, counted apart: Curtain's float cone test (lib/intersect.glsl) forms
-// C = |f|^2 - (f.a)^2 - r^2 from the origin's offset f, which cancels to relative noise
-// eps |f|^2 / r^2 for a thin cone seen from far away: on the SPD tree (4095 cones) and rings
-// (4200 cylinders) about 1 camera ray in 600 then hits a different cone than the exact test.
-// Moving the origin along the ray to near the cone first (as for spheres, Ray Tracing Gems ch. 7)
-// removes them here (0 left) but trades against the near-surface cases of tests/shaderlib's cone
-// test, so it is left to the intersection code's owner; until then the mismatches where either
-// answer is a cone may reach 1 in 500, and the others keep the 1 in 10^4 bound.
+// whose segment ends within rounding of a surface; such rays are a tiny fraction of any batch, so
+// up to 1 in 10^4 mismatches is allowed per scene and query, and every count is printed. Cones
+// share that bound: until the float cone test stopped cancelling on thin, far cones (issues 6 and
+// 7, lib/intersect.glsl) about 1 camera ray in 600 on the SPD tree and rings hit a different cone
+// than the exact test and had an allowance of 1 in 500; now none does (the counts print them).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -42,7 +36,6 @@ using embree::RayKind;
 
 struct SceneAgreement {
   HitAgreement closest, any;
-  bool hasCones = false;
 };
 
 SceneAgreement compareWithEmbree(vk::Context& ctx, const Scene& scene, const std::string& name) {
@@ -50,7 +43,6 @@ SceneAgreement compareWithEmbree(vk::Context& ctx, const Scene& scene, const std
   auto tracer = RayBatchTracer::create(ctx, scene);
   EXPECT_TRUE(tracer.ok()) << (tracer.ok() ? "" : tracer.error().message);
   if (!tracer.ok()) return out;
-  out.hasCones = !tracer.value()->geometry().cones.empty();
   embree::SceneOptions eo;
   eo.nativeSpheres = false;  // the oracle's double-precision sphere, not Embree's float one
   eo.robust = true;
@@ -85,12 +77,9 @@ SceneAgreement compareWithEmbree(vk::Context& ctx, const Scene& scene, const std
 void expectAgreement(const SceneAgreement& s) {
   EXPECT_GT(s.closest.rays, 40000u);
   EXPECT_GT(s.closest.hits, s.closest.rays / 10) << "the ray batches should hit the scene";
-  EXPECT_LE(s.closest.mismatches - s.closest.coneMismatches, s.closest.rays / 10000);
-  EXPECT_LE(s.closest.coneMismatches, s.closest.rays / 500) << "thin-cone precision (known)";
+  EXPECT_LE(s.closest.mismatches, s.closest.rays / 10000);
   EXPECT_LE(s.closest.maxRelT, 1e-4);
-  // Any-hit answers carry no primitive, so the cone limitation cannot be told apart there: the
-  // bound is the cone one where the scene has cones.
-  EXPECT_LE(s.any.mismatches, (s.hasCones ? s.any.rays / 500 : s.any.rays / 10000));
+  EXPECT_LE(s.any.mismatches, s.any.rays / 10000);
 }
 
 class EmbreeAgreement : public GpuTest {};

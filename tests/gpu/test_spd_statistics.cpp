@@ -38,22 +38,13 @@ bool within10(uint64_t got, uint64_t want) {
   return std::abs(double(got) - double(want)) <= 0.10 * double(want);
 }
 
-class SpdStatistics : public GpuTest {
- protected:
-  void checkRows(bool ringsOnly);
-};
+class SpdStatistics : public GpuTest {};
 
-// KNOWN BUG: rings-s7's thin, far cones lose precision in the float cone test (shaders/lib/
-// intersect.glsl; Embree's hit agreement sees the same, tests/embree): spurious reflected rays
-// put its reflected and shadow counts 19% and 12% above the table. Run it alone until fixed.
-TEST_F(SpdStatistics, DISABLED_KnownBug_RingsConePrecision) { checkRows(true); }
-
-TEST_F(SpdStatistics, RayCountsMatchTheDatabaseAnalysisTable) { checkRows(false); }
-
-void SpdStatistics::checkRows(bool ringsOnly) {
+// rings-s7 (4200 thin cylinders) was 19% (reflected) and 12% (shadow) above the table while the
+// float cone test lost precision on thin, far cones (issues 6 and 7, shaders/lib/intersect.glsl).
+TEST_F(SpdStatistics, RayCountsMatchTheDatabaseAnalysisTable) {
   std::printf("| database | eye hits (SPD) | reflected (SPD) | refracted (SPD) | shadow (SPD) |\n");
   for (const SpdRow& row : kTable) {
-    if ((std::string(row.file) == "spd/rings-s7.nff") != ringsOnly) continue;
     std::filesystem::path path = sharedScene(row.file);
     if (!haveSharedScene(path)) continue;
     Result<Scene> s = loadScene(path);
