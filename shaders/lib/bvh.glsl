@@ -9,8 +9,8 @@
 
 Hit closestHit(vec3 org, vec3 dir, float tMax) {
   Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
-  vec3 invDir = safeInverse(dir);
-  if (slabEntry(org, invDir, nodes[0].boundsMin, nodes[0].boundsMax, hit.t) == INFINITY) return hit;
+  SlabRay slab = slabRay(org, dir);
+  if (slabEntry(slab, nodes[0].boundsMin, nodes[0].boundsMax, hit.t) == INFINITY) return hit;
   uint stackNode[BVH_STACK_SIZE];
   float stackDist[BVH_STACK_SIZE];
   uint sp = 0u;
@@ -23,8 +23,8 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
       }
     } else {
       uint near = node.leftOrFirst, far = near + 1u;
-      float dNear = slabEntry(org, invDir, nodes[near].boundsMin, nodes[near].boundsMax, hit.t);
-      float dFar = slabEntry(org, invDir, nodes[far].boundsMin, nodes[far].boundsMax, hit.t);
+      float dNear = slabEntry(slab, nodes[near].boundsMin, nodes[near].boundsMax, hit.t);
+      float dFar = slabEntry(slab, nodes[far].boundsMin, nodes[far].boundsMax, hit.t);
       if (dFar < dNear) {
         uint tn = near; near = far; far = tn;
         float td = dNear; dNear = dFar; dFar = td;
@@ -55,8 +55,8 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
 
 // True when anything lies on the ray within (0, tMax): stops at the first hit.
 bool anyHit(vec3 org, vec3 dir, float tMax) {
-  vec3 invDir = safeInverse(dir);
-  if (slabEntry(org, invDir, nodes[0].boundsMin, nodes[0].boundsMax, tMax) == INFINITY) return false;
+  SlabRay slab = slabRay(org, dir);
+  if (slabEntry(slab, nodes[0].boundsMin, nodes[0].boundsMax, tMax) == INFINITY) return false;
   uint stackNode[BVH_STACK_SIZE];
   uint sp = 0u;
   uint nodeIndex = 0u;
@@ -69,8 +69,8 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
       }
     } else {
       uint left = node.leftOrFirst, right = left + 1u;
-      bool hitLeft = slabEntry(org, invDir, nodes[left].boundsMin, nodes[left].boundsMax, tMax) != INFINITY;
-      bool hitRight = slabEntry(org, invDir, nodes[right].boundsMin, nodes[right].boundsMax, tMax) != INFINITY;
+      bool hitLeft = slabEntry(slab, nodes[left].boundsMin, nodes[left].boundsMax, tMax) != INFINITY;
+      bool hitRight = slabEntry(slab, nodes[right].boundsMin, nodes[right].boundsMax, tMax) != INFINITY;
       if (hitLeft || hitRight) {
         if (hitLeft && hitRight) stackNode[sp++] = right;
         nodeIndex = hitLeft ? left : right;

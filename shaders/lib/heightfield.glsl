@@ -61,14 +61,15 @@ bool intersectHeightfield(vec3 org, vec3 dir, uint index, float tMax, out float 
   int cellsX = int(f.width) - 1, cellsZ = int(f.height) - 1;
   vec3 o = vec3((org.x - f.origin.x) / f.cellSize.x, org.y, (org.z - f.origin.z) / f.cellSize.y);
   vec3 d = vec3(dir.x / f.cellSize.x, dir.y, dir.z / f.cellSize.y);
-  vec3 invD = safeInverse(d);
-  // The part of the ray inside the field's box (Ize 2013's padded slab test, as lib/intersect.glsl).
-  vec3 t0 = (vec3(0.0, f.boundsMin.y, 0.0) - o) * invD;
-  vec3 t1 = (vec3(float(cellsX), f.boundsMax.y, float(cellsZ)) - o) * invD;
-  vec3 tn = min(t0, t1), tf = max(t0, t1);
-  float t = max(max(tn.x, tn.y), max(tn.z, 0.0));
-  float tEnd = min(min(tf.x, tf.y), min(tf.z, tMax)) * 1.00000024;
-  if (!(t <= tEnd)) return false;
+  // The part of the ray inside the field's box (lib/intersect.glsl's slab test, which keeps a ray
+  // lying in one of the box's planes, e.g. along the field's max-x edge).
+  SlabRay slab = slabRay(o, d);
+  vec3 invD = slab.invDir;
+  float t, tEnd;
+  if (!slabInterval(slab, vec3(0.0, f.boundsMin.y, 0.0),
+                    vec3(float(cellsX), f.boundsMax.y, float(cellsZ)), tMax, t, tEnd)) {
+    return false;
+  }
 
   // Level-0 cell of the walk's current point; the block at level k is (ix, iz) >> k. Stepping
   // moves this integer cell strictly forward (the crossed axis by one block, the other clamped to

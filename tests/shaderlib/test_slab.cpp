@@ -1,19 +1,21 @@
-// slabEntry with safeInverse (lib/intersect.glsl, Ize 2013), exactly as the traversal calls them,
-// against an exact slab test in double written here (the oracle has no BVH, so no slab test).
+// slabEntry with slabRay and safeInverse (lib/intersect.glsl, Ize 2013), exactly as the traversal
+// calls them, against an exact slab test in double written here (the oracle has no BVH, so no slab
+// test).
 //
 // What must hold. The traversal is only correct if the box test is conservative: a box the ray
 // meets (in exact arithmetic on the float inputs) must never be culled, including rays that graze
-// an edge or a corner, start on a slab plane or have zero direction components; so a false miss
-// fails at once, bound 0. The one exception is a ray lying in the plane of a zero-thickness
-// (flat) box with a zero direction component there: the kernel then sees a [0, 0] slab, but every
-// primitive in such a box lies in that plane too, and a ray in a triangle's plane never hits it,
-// so nothing is lost; those are counted in the note. False hits (a culled-in box) are harmless,
-// and allowed when the reference's gap tNear - tFar is within 16 eps of the distances (the 2 ulp
-// padding plus rounding). The entry distance (b - o) / d is judged in units of
-// eps (|entry| + (|b| + |o|) / |d|) of its entering axis (the subtraction's rounding), bound 8.
-// safeInverse must return finite values only, equal to 1/d within 3 ulps (GLSL division is
-// 2.5 ulp) or +-1e30 for |d| <= 1e-30.
+// an edge or a corner, start on a slab plane or have zero direction components, and rays that
+// travel inside a slab plane (zero direction component, origin exactly on a min or a max plane, or
+// in the plane of a zero-thickness box); so a false miss fails at once, bound 0. The ray is
+// (0, tMax], open at the origin like every primitive test, so a box met only at t = 0 is a miss.
+// False hits (a culled-in box) are harmless, and allowed when the reference's gap tNear - tFar is
+// within 16 eps of the distances (the 2 ulp padding plus rounding). The entry distance (b - o) / d
+// is judged in units of eps (|entry| + (|b| + |o|) / |d|) of its entering axis (the subtraction's
+// rounding), bound 8. safeInverse must return finite values only, equal to 1/d within 3 ulps
+// (GLSL division is 2.5 ulp) or +-1e30 for |d| <= 1e-30.
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "gpu/gpu_fixture.h"
 #include "unit_inputs.h"
@@ -31,13 +33,14 @@ struct SlabRef {
   bool hit = false;
   double tNear = 0.0, tFar = 0.0;
   int axis = -1;       // entering axis (-1: inside, entry 0)
-  bool inPlaneFlat = false;  // zero direction component, origin in a flat box's plane
-  bool onMaxPlane = false;   // |d| <= 1e-30 and the origin exactly on the plane it leaves by
+  bool inPlane = false;  // |d| <= 1e-30 and the origin exactly on one of that axis' planes
 };
 
 SlabRef reference(const SlabCase& k) {
   SlabRef r;
-  double tn = 0.0, tf = double(k.tMax);
+  // The ray is (0, tMax], open at the origin as every primitive test is (0 < t), so it starts at
+  // the smallest normal float, as slabInterval does: a box met only at t = 0 holds no hit.
+  double tn = double(std::numeric_limits<float>::min()), tf = double(k.tMax);
   for (int a = 0; a < 3; ++a) {
     double o = k.o[a], d = k.d[a], lo = k.bmin[a], hi = k.bmax[a];
     // |d| <= 1e-30 is parallel by contract: safeInverse clamps it, and such a ray moves less
@@ -49,10 +52,7 @@ SlabRef reference(const SlabCase& k) {
         r.tFar = -1.0;
         return r;
       }
-      if (lo == hi) r.inPlaneFlat = true;
-      // safeInverse gives +1e30 for +-0 and positive tiny d, -1e30 for negative tiny d: the
-      // plane the clamped direction leaves through is the max plane, or the min plane.
-      if (o == (d < 0.0 ? lo : hi)) r.onMaxPlane = true;
+      if (o == lo || o == hi) r.inPlane = true;
       continue;
     }
     double t0 = (lo - o) / d, t1 = (hi - o) / d;
@@ -143,9 +143,9 @@ SlabCase makeCase(InputRng& rng, int kind) {
   }
 }
 
-// kinds: the mix of makeCase kinds; failOnMaxPlane: whether the known bug fails this run.
+// kinds: the mix of makeCase kinds.
 void runSlabTest(vk::Context& ctx, const char* name, const std::vector<int>& kinds, size_t n,
-                 bool failOnMaxPlane, uint64_t seed) {
+                 uint64_t seed) {
   InputRng rng(seed);
   std::vector<SlabCase> cases;
   std::vector<uint32_t> in;
@@ -161,13 +161,14 @@ void runSlabTest(vk::Context& ctx, const char* name, const std::vector<int>& kin
   FunctionFigures entry{name}, inv{"safeInverse"};
   entry.boundUlps = 8;
   inv.boundUlps = 3;
-  size_t falseMiss = 0, falseHit = 0, farFalseHit = 0, inPlaneFlat = 0, onMaxPlane = 0, hits = 0;
+  size_t falseMiss = 0, falseHit = 0, farFalseHit = 0, inPlane = 0, hits = 0;
   for (size_t i = 0; i < n; ++i) {
     const SlabCase& k = cases[i];
     SlabRef ref = reference(k);
     float g = asFloat(out[4 * i]);
     bool gpuHit = g != INFINITY;
     if (ref.hit) ++hits;
+    if (ref.hit && ref.inPlane) ++inPlane;
     for (int a = 0; a < 3; ++a) {
       float gi = asFloat(out[4 * i + 1 + a]);
       float d = k.d[a];
@@ -196,24 +197,20 @@ void runSlabTest(vk::Context& ctx, const char* name, const std::vector<int>& kin
     if (ref.hit == gpuHit) continue;
     ++entry.disagreements;
     if (ref.hit) {
-      if (ref.inPlaneFlat) {
-        ++inPlaneFlat;
-      } else if (ref.tNear >= 1e20) {
-        ++farFalseHit;  // near-parallel axis, the box reached only beyond 1e20: no scene is that long
-      } else if (ref.onMaxPlane && !failOnMaxPlane) {
-        ++onMaxPlane;
+      if (ref.tNear >= 1e20) {
+        // A near-parallel axis, the box reached only beyond 1e20: no scene is that long.
+        ++farFalseHit;
       } else {
         ++falseMiss;
         if (++entry.unexplained <= 5) {
-          ADD_FAILURE() << (ref.onMaxPlane ? "KNOWN BUG (zero direction component, origin on the "
-                                             "plane it leaves by) " : "")
-                        << "false miss, case " << i << " kind " << kinds[i % kinds.size()] << ": o ("
-                        << k.o.x << " " << k.o.y << " " << k.o.z << ") d (" << k.d.x << " "
-                        << k.d.y << " " << k.d.z << ") tNear " << ref.tNear << " tFar "
-                        << ref.tFar << " box (" << k.bmin.x << " " << k.bmin.y << " " << k.bmin.z
-                        << ")-(" << k.bmax.x << " " << k.bmax.y << " " << k.bmax.z << ") tMax "
-                        << k.tMax << " inv " << asFloat(out[4 * i + 1]) << " "
-                        << asFloat(out[4 * i + 2]) << " " << asFloat(out[4 * i + 3]);
+          ADD_FAILURE() << (ref.inPlane ? "(ray in a slab plane) " : "") << "false miss, case " << i
+                        << " kind " << kinds[i % kinds.size()] << ": o (" << k.o.x << " " << k.o.y
+                        << " " << k.o.z << ") d (" << k.d.x << " " << k.d.y << " " << k.d.z
+                        << ") tNear " << ref.tNear << " tFar " << ref.tFar << " box (" << k.bmin.x
+                        << " " << k.bmin.y << " " << k.bmin.z << ")-(" << k.bmax.x << " "
+                        << k.bmax.y << " " << k.bmax.z << ") tMax " << k.tMax << " inv "
+                        << asFloat(out[4 * i + 1]) << " " << asFloat(out[4 * i + 2]) << " "
+                        << asFloat(out[4 * i + 3]);
         }
       }
     } else {
@@ -238,29 +235,31 @@ void runSlabTest(vk::Context& ctx, const char* name, const std::vector<int>& kin
   }
   entry.inputs = inv.inputs = n;
   char note[400];
-  std::snprintf(note, sizeof note, "%zu reference hits; false misses %zu, false hits %zu "
-                "(padding); %zu disagreements at t > 1e20 from the 1e-30 clamp, in-plane rays of flat boxes %zu (harmless), KNOWN BUG zero direction "
-                "component with origin on the plane it leaves by %zu", hits, falseMiss, falseHit, farFalseHit,
-                inPlaneFlat, onMaxPlane);
+  std::snprintf(note, sizeof note,
+                "%zu reference hits (%zu of them rays in a slab plane of the "
+                "box); false misses %zu, false hits %zu (padding); %zu disagreements at t > 1e20 "
+                "from the 1e-30 clamp",
+                hits, inPlane, falseMiss, falseHit, farFalseHit);
   entry.note = note;
   inv.note = "ulps of 1/d; non-finite outputs count as unexplained";
   reportAndCheck(entry);
-  if (!failOnMaxPlane) reportAndCheck(inv);
+  reportAndCheck(inv);
 }
 
 class ShaderLibSlab : public GpuTest {};
 
 TEST_F(ShaderLibSlab, ConservativeAndAccurate) {
-  runSlabTest(ctx(), "slabEntry", {0, 0, 1, 1, 2, 2, 3, 0}, size_t(1) << 20, false, 31337);
+  runSlabTest(ctx(), "slabEntry", {0, 0, 1, 1, 2, 2, 3, 0}, size_t(1) << 20, 31337);
 }
 
-// KNOWN BUG, failing until lib/intersect.glsl is fixed (reported in issue 8's note). A ray with a
-// zero direction component whose origin lies exactly on the box's max plane of that axis is
-// culled: safeInverse turns d = 0 into +1e30, so (bmax - o) * 1e30 = 0 ends that axis' slab at
-// t = 0 and every box entered later is missed (on the min plane the slab is [0, 1e30], fine).
-// A closed mesh then leaks rays that travel exactly along its max-side boundary planes.
-TEST_F(ShaderLibSlab, DISABLED_KnownBug_ZeroDirectionOnMaxPlaneIsCulled) {
-  runSlabTest(ctx(), "slabEntry on slab planes (known bug)", {1, 3}, size_t(1) << 20, true, 5);
+// Issue 8: a ray with a zero direction component whose origin lies exactly on the box's max plane
+// of that axis was culled (safeInverse turns d = 0 into +1e30, so (bmax - o) * 1e30 = 0 ended that
+// axis' slab at t = 0), and a closed mesh leaked rays along its max-side boundary planes; slabRay
+// now moves the origin one float step beyond the plane the clamped direction leaves by. Only rays
+// on slab planes here: origins on a min or max plane (flat boxes too) with zero, denormal and tiny
+// direction components, and axis-parallel rays through the faces' planes.
+TEST_F(ShaderLibSlab, ZeroDirectionOnSlabPlanesKeepsTheBox) {
+  runSlabTest(ctx(), "slabEntry on slab planes", {1, 3}, size_t(1) << 20, 5);
 }
 
 }  // namespace

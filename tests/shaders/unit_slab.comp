@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Shader unit test (tests/shaderlib): safeInverse and slabEntry of lib/intersect.glsl, exactly as
-// the traversal calls them (slabEntry(org, safeInverse(dir), ...)).
+// Shader unit test (tests/shaderlib): slabRay (with safeInverse) and slabEntry of
+// lib/intersect.glsl, exactly as the traversal calls them (slabEntry(slabRay(org, dir), ...)).
 // Record in: org, dir, bmin, bmax, tMax, pad (16 words); out: entry (INFINITY on a miss), invDir.
 #include "lib/common.glsl"
 #include "lib/intersect.glsl"
@@ -17,8 +17,9 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= params.count) return;
   uint b = 16u * i;
-  vec3 inv = safeInverse(inV(b + 3u));
-  float entry = slabEntry(inV(b), inv, inV(b + 6u), inV(b + 9u), inF(b + 12u));
+  SlabRay ray = slabRay(inV(b), inV(b + 3u));
+  vec3 inv = ray.invDir;
+  float entry = slabEntry(ray, inV(b + 6u), inV(b + 9u), inF(b + 12u));
   uint o = 4u * i;
   outWords[o] = floatBitsToUint(entry);
   outWords[o + 1u] = floatBitsToUint(inv.x);

@@ -425,6 +425,11 @@ TEST_F(StabilityCases, LightOnOrInsideSurfacesAndZeroIntensity) {
 // traversal, against the oracle's brute force. Criterion: every ray agrees (both miss, or both hit
 // at the same t within 1e-4 relative; a different triangle at the same t is a shared-edge tie; a
 // GPU hit at t < 1e-6 from an origin that lies on the cube itself is within rounding of t = 0).
+// A ray in the plane of a face that reaches the cube meets the neighbouring face exactly on its
+// edge: the watertight GPU test takes edges as inside, while the oracle's double barycentrics
+// round u + v = 1 either way (on the max planes it misses most such edges, on the min planes the
+// edge is u = 0 and it hits them). Such a GPU hit counts as an edge hit when the oracle, with the
+// origin moved 1e-9 into the cube, hits at the same t.
 void slabPlaneCase(StabilityCases& t, float plane, const std::string& name, bool knownBug) {
   Scene s;
   s.source = "<built-in: cube>";
@@ -449,7 +454,14 @@ void slabPlaneCase(StabilityCases& t, float plane, const std::string& name, bool
   ASSERT_TRUE(tracer.ok()) << tracer.error().message;
   std::vector<gpu::TestHit> hits = tracer.value()->closestHits(rays);
   oracle::Oracle oracle(s);
-  size_t agree = 0, ties = 0, falseMiss = 0, other = 0, refHits = 0, atOrigin = 0;
+  size_t agree = 0, ties = 0, falseMiss = 0, other = 0, refHits = 0, atOrigin = 0, edges = 0;
+  auto sameT = [](double a, double b) { return std::abs(a - b) <= 1e-4 * b + 1e-6; };
+  auto edgeHit = [&](size_t i) {
+    glm::dvec3 inside(rays[i].origin);
+    inside[i % 3] -= 1e-9 * plane;  // axis i % 3 is the one whose plane the ray lies in
+    oracle::Hit h = oracle.closestHit({inside, glm::dvec3(rays[i].direction)}, 0.0, INFINITY);
+    return h.hit && sameT(hits[i].t, h.t);
+  };
   for (size_t i = 0; i < rays.size(); ++i) {
     oracle::Hit o = oracle.closestHit({glm::dvec3(rays[i].origin), glm::dvec3(rays[i].direction)},
                                       0.0, INFINITY);
@@ -457,12 +469,14 @@ void slabPlaneCase(StabilityCases& t, float plane, const std::string& name, bool
     refHits += o.hit;
     if (!g && !o.hit) {
       ++agree;
-    } else if (g && o.hit && std::abs(hits[i].t - o.t) <= 1e-4 * o.t + 1e-6) {
+    } else if (g && o.hit && sameT(hits[i].t, o.t)) {
       ++(hits[i].primRef == o.primRef ? agree : ties);
     } else if (!g && o.hit) {
       ++falseMiss;
     } else if (g && hits[i].t < 1e-6f) {
       ++atOrigin;  // the origin lies on the cube (an edge, when on two planes): t ~ 0 either way
+    } else if (g && edgeHit(i)) {
+      ++edges;
     } else {
       if (++other <= 4) {
         std::printf("  other: o (%g %g %g) d (%g %g %g): gpu %s t %g prim %u, oracle %s t %g prim %u\n",
@@ -472,11 +486,12 @@ void slabPlaneCase(StabilityCases& t, float plane, const std::string& name, bool
       }
     }
   }
-  char buf[400];
+  char buf[480];
   std::snprintf(buf, sizeof buf, "%zu rays (%zu hit in the oracle): %zu agree, %zu shared-edge "
-                "ties, %zu GPU hits at t < 1e-6 from origins on the cube (allowed), %zu GPU misses "
-                "where the oracle hits, %zu other disagreements", rays.size(), refHits, agree,
-                ties, atOrigin, falseMiss, other);
+                "ties, %zu GPU hits at t < 1e-6 from origins on the cube (allowed), %zu GPU hits "
+                "on a face's edge in the ray's plane (allowed), %zu GPU misses where the oracle "
+                "hits, %zu other disagreements", rays.size(), refHits, agree, ties, atOrigin, edges,
+                falseMiss, other);
   EXPECT_EQ(falseMiss + other, 0u) << buf;
   reportCase(name + (knownBug ? " (KNOWN BUG)" : ""),
              "every ray agrees with the oracle (0 misses, 0 other disagreements)", buf,
@@ -487,12 +502,13 @@ TEST_F(StabilityCases, RaysInSlabPlanesOnMinSide) {
   slabPlaneCase(*this, -1.0f, "rays parallel to AABB slabs, origins on the min planes", false);
 }
 
-// KNOWN BUG (fails): lib/intersect.glsl safeInverse turns a zero component into +1e30, so an
-// origin exactly on a box's max plane gets the slab [-1e30, 0] on that axis and the box is culled
-// (tests/shaderlib ShaderLibSlab.KnownBug_ZeroDirectionOnMaxPlaneIsCulled): the ray misses the
-// cube's edges in that plane and the sphere behind.
-TEST_F(StabilityCases, DISABLED_KnownBug_RaysInSlabPlanesOnMaxSide) {
-  slabPlaneCase(*this, 1.0f, "rays parallel to AABB slabs, origins on the max planes", true);
+// Issue 8: safeInverse turns a zero component into +1e30, so an origin exactly on a box's max
+// plane got the slab [-1e30, 0] on that axis and the box was culled: the ray missed the cube's
+// edges in that plane and the sphere behind. lib/intersect.glsl's slabRay now moves the origin
+// one float step beyond the plane the clamped direction leaves by (tests/shaderlib
+// ShaderLibSlab.ZeroDirectionOnSlabPlanesKeepsTheBox).
+TEST_F(StabilityCases, RaysInSlabPlanesOnMaxSide) {
+  slabPlaneCase(*this, 1.0f, "rays parallel to AABB slabs, origins on the max planes", false);
 }
 
 }  // namespace
