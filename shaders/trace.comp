@@ -39,18 +39,36 @@ vec3 directLight(Material m, vec3 p, vec3 n, vec3 nf, vec3 v, vec3 shadowOrigin,
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.lightCount; ++i) {
     Light light = lights[i];
-    vec3 l, e;
-    float dist;
+    vec3 l, e, target;
+    float dist, reach = 1.0;
     if (HAS_AREA_LIGHTS && light.type >= LIGHT_RECTANGLE) {
       vec2 u = samplePoint(lightDimension(bounce), bounce, i, pixel, sampleIndex);
-      if (!areaLightSample(light, p, u, l, e, dist)) continue;
+      if (!areaLightSample(light, p, u, target, l, e, dist)) continue;
+      reach = 1.0 - 1e-4;  // stop short of the emitter so that it does not block itself
     } else if (!lightSample(light, p, l, e, dist)) {
       continue;
+    } else {
+      target = light.position;
     }
     if (dot(n, l) <= 0.0) continue;
     countRays[COUNTER_SHADOW]++;
     // Below the facet's own plane (shading normals): the facet itself blocks the light.
-    if (dot(nf, l) <= 0.0 || anyHit(shadowOrigin, l, dist)) continue;
+    if (dot(nf, l) <= 0.0) continue;
+    // The shadow ray runs from the offset origin to the light's point, not parallel to p -> y:
+    // near an emitter the offset can be comparable to 1e-4 |y - p| and a parallel ray would end
+    // beyond the emitter's plane, inside the light's own geometry (pbrt's SpawnRayTo). Shading
+    // keeps using p's direction l and E (docs/distribution.md, "Area lights").
+    vec3 sl = l;
+    float sd = dist;
+    if (!isinf(dist)) {
+      vec3 d = target - shadowOrigin;
+      float len = length(d);
+      if (len > 0.0 && dot(d, l) > 0.0) {
+        sl = d / len;
+        sd = len;
+      }
+    }
+    if (anyHit(shadowOrigin, sl, sd * reach)) continue;
     sum += e * phong(m, n, v, l);
   }
   return sum;

@@ -76,10 +76,12 @@ bool lightSample(Light light, vec3 p, out vec3 toLight, out vec3 e, out float di
   return true;
 }
 
-// One sample of an area light seen from p (docs/distribution.md, "Area lights"): the direction
-// and distance of the shadow ray, and E = L A cosL / d^2. False when the sampled point faces away.
-bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 toLight, out vec3 e, out float dist) {
-  vec3 y, n;
+// One sample of an area light seen from p (docs/distribution.md, "Area lights"): the sampled
+// point y, the unit direction and distance to it, and E = L A cosL / d^2. False when the sampled
+// point faces away.
+bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 y, out vec3 toLight, out vec3 e,
+                     out float dist) {
+  vec3 n;
   float area;
   toLight = vec3(0.0);
   e = vec3(0.0);
@@ -119,7 +121,7 @@ bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 toLight, out vec3 e, 
   float cosL = -dot(n, toLight);
   if (cosL <= 0.0) return false;
   e = light.intensity * (area * cosL / d2);
-  dist = len * (1.0 - 1e-4);  // stop short of the emitter so that it does not block itself
+  dist = len;
   return true;
 }
 

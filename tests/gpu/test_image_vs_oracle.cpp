@@ -119,9 +119,8 @@ TEST_F(ImageVsOracle, GltfSampleModels) {
   };
   for (const Case& c : {Case{"gltf/TransmissionTest/glTF-Binary/TransmissionTest.glb", 48, 36},
                         Case{"gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb", 96, 72},
-                        // EmissiveStrengthTest (emissive triangles as lights) diverges on 1.9% of
-                        // pixels here, against 1% allowed: under investigation (issue 4 note);
-                        // emissive-triangle lights are compared in tests/effects (Cornell box).
+                        // Emissive cubes as triangle lights (60 of them) close to a backdrop.
+                        Case{"gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb", 96, 72},
                         Case{"gltf/Suzanne/glTF/Suzanne.gltf", 96, 72}}) {
     const char* rel = c.path;
     std::filesystem::path path = sharedScene(rel);
