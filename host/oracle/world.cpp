@@ -80,8 +80,7 @@ void MotionSpan::locate(double t, size_t& s, double& f) const {
   f = x - double(s);
 }
 
-glm::dvec3 WorldTriangle::at(int vertex, double t) const {
-  if (motion.segments == 0) return vertex == 0 ? v0 : vertex == 1 ? v1 : v2;
+glm::dvec3 WorldTriangle::keyedAt(int vertex, double t) const {
   size_t s;
   double f;
   motion.locate(t, s, f);
@@ -92,16 +91,14 @@ glm::dvec3 WorldTriangle::geometricNormalAt(double t) const {
   return motion.segments == 0 ? geometricNormal : triangleNormal(at(0, t), at(1, t), at(2, t));
 }
 
-glm::dvec3 WorldSphere::centerAt(double t) const {
-  if (motion.segments == 0) return center;
+glm::dvec3 WorldSphere::keyedCenterAt(double t) const {
   size_t s;
   double f;
   motion.locate(t, s, f);
   return glm::dvec3((1.0 - f) * keys[s] + f * keys[s + 1]);
 }
 
-double WorldSphere::radiusAt(double t) const {
-  if (motion.segments == 0) return radius;
+double WorldSphere::keyedRadiusAt(double t) const {
   size_t s;
   double f;
   motion.locate(t, s, f);

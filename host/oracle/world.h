@@ -33,8 +33,13 @@ struct WorldTriangle {
   uint32_t material = 0;
   MotionSpan motion;
   std::vector<glm::dvec3> keys;   // 3 (K + 1) vertices: key k's v0, v1, v2 at 3k .. 3k + 2
-  // The vertex at scene time t.
-  glm::dvec3 at(int vertex, double t) const;
+  // The vertex at scene time t (inline for still triangles: the brute-force loops call it for
+  // every triangle and ray).
+  glm::dvec3 at(int vertex, double t) const {
+    if (motion.segments == 0) return vertex == 0 ? v0 : vertex == 1 ? v1 : v2;
+    return keyedAt(vertex, t);
+  }
+  glm::dvec3 keyedAt(int vertex, double t) const;
   // normalize(cross(v1 - v0, v2 - v0)) at scene time t (zero when degenerate then).
   glm::dvec3 geometricNormalAt(double t) const;
 };
@@ -45,8 +50,10 @@ struct WorldSphere {
   uint32_t material = 0;
   MotionSpan motion;
   std::vector<glm::dvec4> keys;   // K + 1 of (centre, radius)
-  glm::dvec3 centerAt(double t) const;
-  double radiusAt(double t) const;
+  glm::dvec3 centerAt(double t) const { return motion.segments == 0 ? center : keyedCenterAt(t); }
+  double radiusAt(double t) const { return motion.segments == 0 ? radius : keyedRadiusAt(t); }
+  glm::dvec3 keyedCenterAt(double t) const;
+  double keyedRadiusAt(double t) const;
 };
 
 struct WorldCone {
