@@ -34,8 +34,9 @@ uint countRays[COUNTER_COUNT];
 
 // Direct light at a hit from every light, with one shadow ray each (whitted.md step 4; area
 // lights: one sample each, distribution.md).
-vec3 directLight(Material m, vec3 p, vec3 n, vec3 nf, vec3 v, vec3 shadowOrigin, uint bounce,
-                 uvec2 pixel, uint sampleIndex) {
+vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce, uvec2 pixel,
+                 uint sampleIndex) {
+  vec3 p = s.position;
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.lightCount; ++i) {
     Light light = lights[i];
@@ -54,6 +55,8 @@ vec3 directLight(Material m, vec3 p, vec3 n, vec3 nf, vec3 v, vec3 shadowOrigin,
     countRays[COUNTER_SHADOW]++;
     // Below the facet's own plane (shading normals): the facet itself blocks the light.
     if (dot(nf, l) <= 0.0) continue;
+    // Its own origin: the triangle re-test term depends on the ray's dominant axis.
+    vec3 shadowOrigin = spawnOrigin(s, l, nf);
     // The shadow ray runs from the offset origin to the light's point, not parallel to p -> y:
     // near an emitter the offset can be comparable to 1e-4 |y - p| and a parallel ray would end
     // beyond the emitter's plane, inside the light's own geometry (pbrt's SpawnRayTo). Shading
@@ -99,8 +102,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 local = vec3(0.0);
     if (HAS_EMISSION) local += m.emission;
     if (HAS_AMBIENT) local += frame.ambient * m.diffuse;
-    vec3 shadowOrigin = offsetRayOrigin(s.position, nf);
-    local += directLight(m, s.position, n, nf, v, shadowOrigin, bounce, pixel, sampleIndex);
+    local += directLight(m, s, n, nf, v, bounce, pixel, sampleIndex);
     radiance += scale * local;
 
     if (!(HAS_REFLECTION || HAS_REFRACTION) || ray.depth >= frame.maxDepth) continue;
@@ -140,7 +142,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     if (maxComponent(weightT) >= frame.minContribution && maxComponent(weightT) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
         vec3 sigmaT = (!HAS_ABSORPTION || thin) ? ray.sigma : (entering ? m.absorption : vec3(0.0));
-        stack[sp++] = PendingRay(offsetRayOrigin(s.position, -nf), refracted, weightT, scale * wT,
+        stack[sp++] = PendingRay(spawnOrigin(s, refracted, -nf), refracted, weightT, scale * wT,
                                  sigmaT, ray.depth + 1u);
         countRays[COUNTER_REFRACTED]++;
       } else {
@@ -150,7 +152,8 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 weightR = ray.weight * wR;
     if (maxComponent(weightR) >= frame.minContribution && maxComponent(weightR) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
-        stack[sp++] = PendingRay(shadowOrigin, reflected, weightR, scale * wR, ray.sigma, ray.depth + 1u);
+        stack[sp++] = PendingRay(spawnOrigin(s, reflected, nf), reflected, weightR, scale * wR,
+                                 ray.sigma, ray.depth + 1u);
         countRays[COUNTER_REFLECTED]++;
       } else {
         countRays[COUNTER_STACK_OVERFLOW]++;

@@ -4,9 +4,10 @@
 
 namespace curtain {
 
-gpu::CameraParams makeCameraParams(const Camera& c, uint32_t width, uint32_t height) {
+gpu::CameraParams makeCameraParams(const Camera& c, uint32_t width, uint32_t height,
+                                   const glm::dvec3& worldOrigin) {
   gpu::CameraParams p{};
-  p.position = c.position;
+  p.position = glm::vec3(glm::dvec3(c.position) - worldOrigin);
   p.forward = glm::normalize(c.target - c.position);
   glm::vec3 up = c.up;
   // An up vector parallel to the view direction leaves the basis undefined: use another axis.

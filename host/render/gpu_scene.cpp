@@ -1,8 +1,59 @@
 #include "gpu_scene.h"
 
+#include <cmath>
+
 namespace curtain {
 
 namespace {
+
+float relative(float x, double o) { return float(double(x) - o); }
+glm::vec3 relative(const glm::vec3& p, const glm::dvec3& o) { return glm::vec3(glm::dvec3(p) - o); }
+
+// [lo, hi] - o, widened by 2^-23 of its larger end and one float step: the primitives it bounds
+// move by their own rounding to nearest, at most half an ulp of a coordinate inside it, so they
+// stay inside. Infinite bounds (an empty box) stay as they are.
+void relativeInterval(float& lo, float& hi, double o) {
+  double l = double(lo) - o, h = double(hi) - o;
+  if (!std::isfinite(l) || !std::isfinite(h)) return;
+  double pad = std::ldexp(std::max(std::abs(l), std::abs(h)), -23);
+  lo = std::nextafter(float(l - pad), -INFINITY);
+  hi = std::nextafter(float(h + pad), INFINITY);
+}
+
+void relativeBox(glm::vec3& lo, glm::vec3& hi, const glm::dvec3& o) {
+  for (int a = 0; a < 3; ++a) relativeInterval(lo[a], hi[a], o[a]);
+}
+
+// The geometry, BVH and lights with every position taken relative to o (see uploadScene).
+struct RelativeScene {
+  GpuGeometry geometry;
+  Bvh bvh;
+  std::vector<gpu::Light> lights;
+};
+
+RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
+                           const std::vector<gpu::Light>& lights, const glm::dvec3& o) {
+  RelativeScene r{g, bvh, lights};
+  for (gpu::Triangle& t : r.geometry.triangles) {
+    t.v0 = relative(t.v0, o);
+    t.v1 = relative(t.v1, o);
+    t.v2 = relative(t.v2, o);
+  }
+  for (gpu::Sphere& s : r.geometry.spheres) s.center = relative(s.center, o);
+  for (gpu::Cone& c : r.geometry.cones) {
+    c.base = relative(c.base, o);
+    c.apex = relative(c.apex, o);
+  }
+  for (gpu::Heightfield& f : r.geometry.heightfields) {
+    f.origin = relative(f.origin, o);
+    relativeBox(f.boundsMin, f.boundsMax, o);
+  }
+  for (float& h : r.geometry.heightfieldHeights) h = relative(h, o.y);  // world heights
+  for (glm::vec2& m : r.geometry.heightfieldMinMax) relativeInterval(m.x, m.y, o.y);
+  for (gpu::BvhNode& n : r.bvh.nodes) relativeBox(n.boundsMin, n.boundsMax, o);
+  for (gpu::Light& l : r.lights) l.position = relative(l.position, o);
+  return r;
+}
 
 template <typename T>
 Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what) {
@@ -34,9 +85,16 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
   };
 }
 
-Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& g,
-                             const Bvh& bvh) {
+Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
+                             const Bvh& worldBvh, const glm::dvec3& worldOrigin) {
   GpuScene s;
+  s.worldOrigin = worldOrigin;
+  RelativeScene moved;
+  const bool translate = worldOrigin != glm::dvec3(0.0);
+  if (translate) moved = makeRelative(geometry, worldBvh, scene.lights, worldOrigin);
+  const GpuGeometry& g = translate ? moved.geometry : geometry;
+  const Bvh& bvh = translate ? moved.bvh : worldBvh;
+  const std::vector<gpu::Light>& lights = translate ? moved.lights : scene.lights;
 #define CURTAIN_UPLOAD(field, data, what)                      \
   {                                                            \
     Result<vk::Buffer> b = makeStorage(ctx, data, what);       \
@@ -50,7 +108,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(spheres, g.spheres, "spheres")
   CURTAIN_UPLOAD(cones, g.cones, "cones")
   CURTAIN_UPLOAD(materials, scene.materials, "materials")
-  CURTAIN_UPLOAD(lights, scene.lights, "lights")
+  CURTAIN_UPLOAD(lights, lights, "lights")
   CURTAIN_UPLOAD(sphereMotion, g.sphereMotion, "sphere motion")
   CURTAIN_UPLOAD(triangleMotion, g.triangleMotion, "triangle motion")
   CURTAIN_UPLOAD(heightfields, g.heightfields, "height fields")

@@ -25,13 +25,20 @@ struct GpuScene {
   vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
   const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`
+  glm::dvec3 worldOrigin{0.0};  // the scene point that is (0, 0, 0) on the GPU (uploadScene)
 };
 
 // Payload sizes of every scene buffer, computed without a device (for `curtain info`).
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& geometry,
                                             const Bvh& bvh);
 
+// Every position goes to the GPU relative to worldOrigin: the renderer passes the camera's
+// position (camera-relative coordinates, docs/whitted.md "Robust offsets"), so that a scene far
+// from the origin keeps float precision where the camera looks; x - o is taken in double from the
+// float inputs, exact when x is within a factor of 2 of o. The BVH's boxes are rounded outward so
+// that they still hold their (rounded) primitives. Directions, radii and motion (displacements)
+// do not change; the default origin leaves every value as it is (the batch tracer's world rays).
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
-                             const Bvh& bvh);
+                             const Bvh& bvh, const glm::dvec3& worldOrigin = glm::dvec3(0.0));
 
 }  // namespace curtain

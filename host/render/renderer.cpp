@@ -49,7 +49,9 @@ Status Renderer::init() {
   Result<Bvh> bvh = buildBinnedSahBvh(geometry);
   if (!bvh.ok()) return makeError(scene_.source, bvh.error().message);
   bvh_ = std::move(bvh.value());
-  Result<GpuScene> uploaded = uploadScene(ctx_, scene_, geometry, bvh_);
+  // Camera-relative coordinates around the first camera position (gpu_scene.h).
+  Result<GpuScene> uploaded =
+      uploadScene(ctx_, scene_, geometry, bvh_, glm::dvec3(scene_.camera.position));
   if (!uploaded.ok()) return uploaded.error();
   gpu_ = std::move(uploaded.value());
   features_ = options_.fullVariant ? uberFeatureSet(options_.maxDepth)
@@ -170,8 +172,9 @@ void Renderer::reset() {
 
 void Renderer::setCamera(const Camera& camera) {
   scene_.camera = camera;
-  frame_.camera = options_.cornerRays ? makeCameraParams(camera, options_.width - 1, options_.height - 1)
-                                      : makeCameraParams(camera, options_.width, options_.height);
+  frame_.camera = options_.cornerRays
+                      ? makeCameraParams(camera, options_.width - 1, options_.height - 1, gpu_.worldOrigin)
+                      : makeCameraParams(camera, options_.width, options_.height, gpu_.worldOrigin);
   reset();
 }
 

@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Shader unit test (tests/shaderlib): offsetRayOrigin of lib/offset.glsl.
-// Record in: p, n, pad (8 words); out: the offset point, pad (4 words).
+// Record in: p, pError, n, pad (12 words); out: the offset point, pad (4 words).
 #include "lib/common.glsl"
 #include "lib/offset.glsl"
 
@@ -15,7 +15,7 @@ vec3 inV(uint i) { return vec3(inF(i), inF(i + 1u), inF(i + 2u)); }
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= params.count) return;
-  vec3 q = offsetRayOrigin(inV(8u * i), inV(8u * i + 3u));
+  vec3 q = offsetRayOrigin(inV(12u * i), inV(12u * i + 3u), inV(12u * i + 6u));
   outWords[4u * i] = floatBitsToUint(q.x);
   outWords[4u * i + 1u] = floatBitsToUint(q.y);
   outWords[4u * i + 2u] = floatBitsToUint(q.z);

@@ -95,9 +95,9 @@ TEST_F(StabilityCases, TotalInternalReflectionAndCameraInsideGlass) {
   tirCase(*this, 1000.0f, 0u);
 }
 
-// KNOWN BUG (fails): the self-intersection of KnownBug_FacingMirrors2000Wide, inside a glass slab
-// 2000 wide: reflected and refracted paths die at the faces.
-TEST_F(StabilityCases, DISABLED_KnownBug_TirInsideGlassSlab2000Wide) {
+// Was a known bug: the self-intersection of FacingMirrors2000Wide, inside a glass slab 2000 wide
+// (reflected and refracted paths died at the faces).
+TEST_F(StabilityCases, TirInsideGlassSlab2000Wide) {
   tirCase(*this, 1000.0f, gpu::MATERIAL_FRESNEL_DIELECTRIC);
 }
 
@@ -128,12 +128,10 @@ void tirCase(StabilityCases& t, float halfWidth, uint32_t flags) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%zu of %zu pixels transmit out, the others reflect totally",
                   out, r.gpu.size());
-    // KNOWN BUG with the 2000-wide slab: the self-intersection of the facing-mirrors case.
     t.finish(std::string("TIR at and around the critical angle, camera inside glass ") +
                std::to_string(int(2 * halfWidth)) + " wide (" +
                (flags ? "Fresnel" : "classic weights") + ")",
-           "both regions present", r, out > 0 && out < r.gpu.size(), buf,
-           halfWidth > 100.0f && flags != 0u);
+           "both regions present", r, out > 0 && out < r.gpu.size(), buf);
   }
 }
 
@@ -176,9 +174,10 @@ TEST_F(StabilityCases, HighIndexAndThinSlabs) {
   thinSlabCase(*this, 1e-3f);
 }
 
-// KNOWN BUG (fails): a pane 1e-5 thick at z = 2 is thinner than the origin offset (256 ulps of 2
-// = 6.1e-5): the refracted ray starts beyond the back face.
-TEST_F(StabilityCases, DISABLED_KnownBug_ThinSlab1em5) { thinSlabCase(*this, 1e-5f); }
+// Was a known bug: a pane 1e-5 thick at z = 2 was thinner than the old fixed origin offset (256
+// ulps of 2 = 6.1e-5), so the refracted ray started beyond the back face. The offset is now the
+// point's error bound (a few ulps of 2 for these axis-aligned faces, lib/offset.glsl).
+TEST_F(StabilityCases, ThinSlab1em5) { thinSlabCase(*this, 1e-5f); }
 
 void thinSlabCase(StabilityCases& t, float thickness) {
   {
@@ -191,10 +190,7 @@ void thinSlabCase(StabilityCases& t, float thickness) {
     RenderPair r = renderPair(t.context(), s, 64, 48, 2, 16);
     char name[80];
     std::snprintf(name, sizeof name, "thin slab, %.0e thick (Fresnel, ior 1.5)", thickness);
-    // KNOWN BUG at 1e-5: offsetRayOrigin moves the refracted origin at z = 2 by 256 ulps of 2,
-    // 6.1e-5, which is past the back face 1e-5 behind: the ray never meets it and travels on
-    // "inside" glass that is not there (the oracle's 3e-9 exclusion distance does not skip it).
-    t.finish(name, "as the common criteria", r, true, "", thickness < 6.1e-5f);
+    t.finish(name, "as the common criteria", r, true, "");
   }
 }
 
@@ -202,16 +198,16 @@ void mirrorsCase(StabilityCases& t, float halfWidth);
 
 TEST_F(StabilityCases, FacingMirrorsDeepTrees) { mirrorsCase(*this, 10.0f); }
 
-// KNOWN BUG (fails), see mirrorsCase: self-intersection on triangles much larger than the offset.
-TEST_F(StabilityCases, DISABLED_KnownBug_FacingMirrors2000Wide) { mirrorsCase(*this, 1000.0f); }
+// Was a known bug, see mirrorsCase: self-intersection on triangles much larger than the offset.
+TEST_F(StabilityCases, FacingMirrors2000Wide) { mirrorsCase(*this, 1000.0f); }
 
 void mirrorsCase(StabilityCases& t, float halfWidth) {
   // Two emissive mirrors 1 apart, reflection 1 or 0.9, camera between them: a ray bouncing n times
   // sees emission * sum_{k<n} r^k, which bounds every pixel (energy never grows). The pending-ray
   // stack holds depth + 1 rays, so it must never overflow, and the GPU traces exactly as many
   // reflected rays as the oracle (the count check).
-  // Two widths: the analytic scene's mirrors are 2000 wide (KNOWN BUG: rays are lost, see below),
-  // and 20 wide.
+  // Two widths: the analytic scene's mirrors are 2000 wide (where rays used to be lost, see
+  // below), and 20 wide.
   for (uint32_t depth : {64u, 128u}) {
     for (float refl : {1.0f, 0.9f}) {
       Scene s = oracle::facingMirrorsScene(glm::vec3(0.01f), glm::vec3(refl), 1.0f);
@@ -232,14 +228,14 @@ void mirrorsCase(StabilityCases& t, float halfWidth) {
       std::snprintf(name, sizeof name, "facing mirrors %.0f wide, depth %u, reflection %.1f",
                     2 * halfWidth, depth, refl);
       EXPECT_EQ(r.rays.reflected, r.oracleStats.reflectedRays) << name;
-      // KNOWN BUG with the 2000-wide mirrors: a reflected ray leaves z = 0 offset by 1/65536
+      // The 2000-wide mirrors were a known bug: a reflected ray left z = 0 offset by 1/65536
       // (|p.z| < 1/32), but re-intersecting a triangle whose vertices lie 1000 away carries a
-      // t error of ~eps * 1000 / cos = 6e-5 / cos (Woop's edge functions are products of
-      // 1000-sized coordinates): the ray finds its own mirror again and the path dies. Also seen
-      // with the camera inside the 2000-wide glass slab (TIR case).
+      // t error of ~eps * 1000 / cos = 6e-5 / cos for rays whose dominant axis lies in the mirror
+      // (Woop's edge functions are products of 1000-sized coordinates): the ray found its own
+      // mirror again and the path died. The offset now covers that error (lib/shading.glsl).
       t.finish(name, "max pixel <= emission * sum r^k (+1e-6 rel.), 0 stack overflows, reflected "
              "ray counts equal", r, worst <= bound * (1 + 1e-6) &&
-             r.rays.reflected == r.oracleStats.reflectedRays, buf, halfWidth > 100.0f);
+             r.rays.reflected == r.oracleStats.reflectedRays, buf);
     }
   }
 }
@@ -356,8 +352,8 @@ TEST_F(StabilityCases, FarSmallSphereAndHugeGroundSphere) {
   hugeGroundCase(*this, 1e6f);
 }
 
-// KNOWN BUG (fails), see hugeGroundCase: acne on a ground sphere of radius 1e4.
-TEST_F(StabilityCases, DISABLED_KnownBug_HugeGroundSphere1e4) { hugeGroundCase(*this, 1e4f); }
+// Was a known bug, see hugeGroundCase: acne on a ground sphere of radius 1e4.
+TEST_F(StabilityCases, HugeGroundSphere1e4) { hugeGroundCase(*this, 1e4f); }
 
 void hugeGroundCase(StabilityCases& t, float radius) {
   {
@@ -381,13 +377,14 @@ void hugeGroundCase(StabilityCases& t, float radius) {
                   "the ball)", acne);
     char name[80];
     std::snprintf(name, sizeof name, "huge sphere (r %.0e) as a ground plane", radius);
-    // KNOWN BUG at r = 1e4: the hit point is rebuilt as centre + r n, whose float error is eps * r
-    // (6e-4) while the origin offset there is 1/65536 (|p_y| < 1/32) or 256 ulps of p_y: shadow
-    // rays start inside the ground sphere and meet its surface again (acne on the far ground).
-    // At r = 1e6 the same shadow rays start inside too, but the sphere's near root from inside
-    // lands beyond the light (every shadow ray passes): no acne, by luck of the geometry.
+    // At r = 1e4 this was a known bug: the hit point is rebuilt as centre + r n, whose float
+    // error is eps * r (6e-4), while the old origin offset there was 1/65536 (|p_y| < 1/32):
+    // shadow rays started inside the ground sphere and met its surface again (acne on the far
+    // ground). The offset now grows until the sphere test sees the origin outside
+    // (lib/shading.glsl, spawnOrigin); at r = 1e6 float rounding puts most points exactly on the
+    // sphere, where no offset is needed, and a bound-sized one (~0.7) would move the ball's shadow.
     t.meanBound = 1e-5 + 4.0 / 16777216.0 * radius;  // positions of magnitude r: eps r of error
-    t.finish(name, "0 acne pixels", r, acne == 0, buf, radius < 1e5f);
+    t.finish(name, "0 acne pixels", r, acne == 0, buf);
   }
 }
 

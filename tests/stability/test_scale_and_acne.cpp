@@ -45,7 +45,7 @@ Scene planeAndSphere(float s, glm::vec3 offset, bool withPlane = true, bool with
 class StabilityScale : public GpuTest {
  protected:
   // Renders the scene at (scale, offset) and the scale-1 reference; checks and reports.
-  void checkConfig(const std::string& name, float scale, float offset, bool knownBug = false) {
+  void checkConfig(const std::string& name, float scale, float offset) {
     const uint32_t w = 64, h = 48, spp = 2;
     RenderPair base = renderPair(ctx(), planeAndSphere(1.0f, glm::vec3(0.0f)), w, h, spp);
     Scene scene = planeAndSphere(scale, glm::vec3(offset, 0.5f * offset, -offset));
@@ -73,7 +73,7 @@ class StabilityScale : public GpuTest {
                   acne, describe(r).c_str(), bound, 100 * vsScale1.fractionDiverged,
                   vsScale1.brighter, vsScale1.darker, vsScale1.meanAbsRest,
                   100 * oracleVsScale1.fractionDiverged, oracleVsScale1.meanAbsRest);
-    reportCase("plane and sphere: " + name + (knownBug ? " (KNOWN BUG)" : ""),
+    reportCase("plane and sphere: " + name,
                "0 non-finite, 0 acne pixels, < 1% pixels diverged from the oracle and mean |diff| "
                "of the rest < 1e-5 + 4 eps offset/scale; the same against the scale-1 GPU image",
                buf, !HasFailure());
@@ -82,21 +82,23 @@ class StabilityScale : public GpuTest {
 
 TEST_F(StabilityScale, PlaneAndSphereScale1) { checkConfig("scale 1", 1.0f, 0.0f); }
 TEST_F(StabilityScale, PlaneAndSphereScale1e4) { checkConfig("scale 1e4", 1e4f, 0.0f); }
-// KNOWN BUG (fails): the same ratio of offset to size as KnownBug_PlaneAndSphereMoved1e5.
-TEST_F(StabilityScale, DISABLED_KnownBug_PlaneAndSphereScale1e4Moved1e9) {
-  checkConfig("scale 1e4, moved 1e9 (the same ratio as 1 moved 1e5)", 1e4f, 1e9f, true);
+// Was a known bug: the same ratio of offset to size as PlaneAndSphereMoved1e5.
+TEST_F(StabilityScale, PlaneAndSphereScale1e4Moved1e9) {
+  checkConfig("scale 1e4, moved 1e9 (the same ratio as 1 moved 1e5)", 1e4f, 1e9f);
 }
 
-// KNOWN BUG (fails): the near-origin branch of offsetRayOrigin (lib/offset.glsl) offsets by a
-// fixed 1/65536 per unit normal whenever |p_i| < 1/32: for a scene 1e-4 across that is 15% of the
-// sphere's radius, so shadow rays start far off the surface and the contact shadow shifts.
-TEST_F(StabilityScale, DISABLED_KnownBug_PlaneAndSphereScale1em4) { checkConfig("scale 1e-4", 1e-4f, 0.0f, true); }
+// Was a known bug: the near-origin branch of the old offsetRayOrigin offset by a fixed 1/65536 per
+// unit normal whenever |p_i| < 1/32: for a scene 1e-4 across that is 15% of the sphere's radius,
+// so shadow rays started far off the surface and the contact shadow shifted. Offsets now scale
+// with the point's error bound, with no absolute floor (lib/offset.glsl).
+TEST_F(StabilityScale, PlaneAndSphereScale1em4) { checkConfig("scale 1e-4", 1e-4f, 0.0f); }
 
-// KNOWN BUG (fails): moved 1e5 away, 256 ulps of a coordinate of 5e4 are 1.0 scene unit (the
-// sphere's radius): shadow rays from the plane near the contact point start inside the sphere
-// and are blocked (acne); float positions there are only good to eps * 1e5 ~ 0.006 anyway. A fix
-// is camera-relative world coordinates on the host (translate by -camera.position before upload).
-TEST_F(StabilityScale, DISABLED_KnownBug_PlaneAndSphereMoved1e5) { checkConfig("scale 1, moved 1e5", 1.0f, 1e5f, true); }
+// Was a known bug: moved 1e5 away, 256 ulps of a coordinate of 5e4 are 1.0 scene unit (the
+// sphere's radius): shadow rays from the plane near the contact point started inside the sphere
+// and were blocked (acne), and float positions there are only good to eps * 1e5 ~ 0.006. The GPU
+// now works in camera-relative coordinates (render/gpu_scene.h: the scene is translated by
+// -camera.position in double before upload), so it sees the scene as the scale-1 one.
+TEST_F(StabilityScale, PlaneAndSphereMoved1e5) { checkConfig("scale 1, moved 1e5", 1.0f, 1e5f); }
 
 }  // namespace
 }  // namespace curtain::test
