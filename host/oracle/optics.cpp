@@ -21,7 +21,7 @@ glm::dvec3 reflect(const glm::dvec3& d, const glm::dvec3& n) { return d - 2.0 * 
 std::optional<glm::dvec3> refract(const glm::dvec3& d, const glm::dvec3& n, double eta) {
   double cosI = glm::dot(n, d);  // <= 0 on the incident side
   double k = 1.0 - eta * eta * (1.0 - cosI * cosI);
-  if (k < 0.0) return std::nullopt;
+  if (k <= 0.0) return std::nullopt;  // at the critical angle too: fresnelDielectric gives 1 there
   return eta * d - (eta * cosI + std::sqrt(k)) * n;
 }
 

@@ -18,8 +18,8 @@ glm::dvec3 reflect(const glm::dvec3& d, const glm::dvec3& n);
 
 // Snell's law for a unit incident direction d and a unit normal n on the incident side
 // (dot(d, n) <= 0), eta = n1 / n2: the unit transmitted direction, or nothing on total internal
-// reflection. Same formula as GLSL refract() (GLSL 4.60 §8.5), so the two sides agree on the
-// boundary case: exactly grazing transmission (eta^2 (1 - cos^2) == 1) still refracts.
+// reflection, which includes the critical angle itself (eta^2 (1 - cos^2) == 1: the transmitted
+// ray would be tangent and, by fresnelDielectric, carry no power).
 std::optional<glm::dvec3> refract(const glm::dvec3& d, const glm::dvec3& n, double eta);
 
 }  // namespace curtain::oracle

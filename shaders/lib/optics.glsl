@@ -5,13 +5,19 @@
 
 vec3 reflectDir(vec3 d, vec3 n) { return d - 2.0 * dot(d, n) * n; }
 
-// Snell's law with eta = n1 / n2; returns false on total internal reflection.
+// cos^2 of the transmitted angle, 1 - eta^2 (1 - cosI^2), written as (1 - eta^2) + eta^2 cosI^2:
+// the direct form rounds 1 - cosI^2 to 1 for cosI < 2.4e-4, which turned grazing rays at IOR 1
+// (eta = 1, where cosT = cosI exactly) into total internal reflection.
+float cos2Transmitted(float cosI, float eta) { return (1.0 - eta * eta) + eta * eta * (cosI * cosI); }
+
+// Snell's law with eta = n1 / n2; returns false on total internal reflection, including exactly
+// at the critical angle (cos2T == 0: grazing transmission carries no power, Fresnel R = 1).
 bool refractDir(vec3 d, vec3 n, float eta, out vec3 t) {
   float cosI = -dot(d, n);
-  float sin2T = eta * eta * max(0.0, 1.0 - cosI * cosI);
+  float cos2T = cos2Transmitted(cosI, eta);
   t = vec3(0.0);
-  if (sin2T >= 1.0) return false;
-  float cosT = sqrt(1.0 - sin2T);
+  if (!(cos2T > 0.0)) return false;
+  float cosT = sqrt(cos2T);
   t = normalize(eta * d + (eta * cosI - cosT) * n);
   return true;
 }
@@ -20,9 +26,9 @@ bool refractDir(vec3 d, vec3 n, float eta, out vec3 t) {
 // internal reflection. cosI is clamped to [0, 1] so grazing rays tend to 1 without NaN.
 float fresnelDielectric(float cosI, float eta) {
   cosI = clamp(cosI, 0.0, 1.0);
-  float sin2T = eta * eta * (1.0 - cosI * cosI);
-  if (sin2T >= 1.0) return 1.0;
-  float cosT = sqrt(1.0 - sin2T);
+  float cos2T = cos2Transmitted(cosI, eta);
+  if (!(cos2T > 0.0)) return 1.0;
+  float cosT = sqrt(cos2T);
   // With n1 = eta and n2 = 1 (only the ratio matters):
   float rPar = (cosI - eta * cosT) / (cosI + eta * cosT);
   float rPerp = (eta * cosI - cosT) / (eta * cosI + cosT);

@@ -74,11 +74,12 @@ TEST_F(ShaderLibOptics, FresnelDielectric) {
   FunctionFigures fig{"fresnelDielectric"};
   fig.boundUlps = 64;
   size_t tir = 0, nonFinite = 0;
-  // An index-matched object must vanish: F(eta = 1) ~ 0. Float computes the radicand as
-  // 1 - eta^2 (1 - cos^2), which at eta = 1 cancels to 0 once cos^2 < eps (cos < 2.4e-4) and then
-  // reports TIR (F = 1): counted and reported (a ring ~1e-8 of the radius wide at silhouettes).
-  // Above, the radicand's relative error eps / cos^2 leaves F ~ (eps / cos^2)^2: < 1e-9 for
-  // cos >= 0.1, which is checked.
+  // An index-matched object must vanish: F(eta = 1) ~ 0 at every angle. The shader computes
+  // cos^2 of the transmitted angle as (1 - eta^2) + eta^2 cos^2, exact at eta = 1, so cosT
+  // equals cos to an ulp and F ~ eps^2 even at grazing incidence (the direct form
+  // 1 - eta^2 (1 - cos^2) cancelled to 0 once cos < 2.4e-4 and reported TIR, F = 1: a bright
+  // ring at the silhouettes of an IOR-1 object). Checked for cos >= 0.1 (F < 1e-9) and for
+  // 0 < cos < 1e-3 (no input with F > 0.5).
   double worstAtEtaOne = 0.0;
   size_t grazingAtEtaOne = 0;
   for (size_t i = 0; i < n; ++i) {
@@ -113,10 +114,11 @@ TEST_F(ShaderLibOptics, FresnelDielectric) {
   char note[200];
   std::snprintf(note, sizeof note, "%zu inputs in TIR; %zu non-finite or out of [0,1]; eta = 1: "
                 "largest F %.1e for cos >= 0.1, F = 1 at %zu inputs with 0 < cos < 1e-3 "
-                "(radicand cancels); relative error over F >= 1e-6", tir, nonFinite,
+                "(must be 0); relative error over F >= 1e-6", tir, nonFinite,
                 worstAtEtaOne, grazingAtEtaOne);
   fig.note = note;
   EXPECT_LE(worstAtEtaOne, 1e-9) << "eta = 1 must reflect (almost) nothing";
+  EXPECT_EQ(grazingAtEtaOne, 0u) << "eta = 1 must not turn grazing rays into TIR";
   reportAndCheck(fig);
 }
 
