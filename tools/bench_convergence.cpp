@@ -5,6 +5,11 @@
 // Each sampler's image is accumulated progressively (every prefix of a table is well distributed,
 // so the 16 spp image is the first 16 samples of the 256 spp one); the reference uses the
 // stratified sampler with another seed, so its own error is independent of every row's.
+// Measured (160x120, 4096-spp reference, llvmpipe), RMSE at 16 / 256 / 1024 spp, before -> after
+// the stratified sampler's index shuffle (docs/distribution.md): stratified 0.0778 / 0.0130 /
+// 0.00446 -> 0.0775 / 0.0127 / 0.00357 (512 -> 1024 spp: 1.72x -> 2.01x lower); random
+// 0.172 / 0.0439 / 0.0231 and bluenoise 0.104 / 0.0194 / 0.00679 -> 0.00645 (same samples; only
+// the reference, a stratified render, changed).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

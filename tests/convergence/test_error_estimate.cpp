@@ -12,7 +12,10 @@
 // the ratio must lie in [0.5, 2]. For stratified and blue-noise samples the full set is better
 // than either half, so the estimate is an upper bound that grows looser with N (measured 2x to
 // 30x at 16-64 spp): only the lower side, 0.7, is asserted, with the noise allowance of the
-// random case. relMSE divides by the image's own noisy mean^2 instead of the reference's, which
+// random case. The stratified sampler's index shuffle (docs/distribution.md) left these ratios
+// where they were: pooled MSE ratio on soft_shadows 7.71 -> 7.68 at 16 spp, 22.8 -> 22.8 at 64
+// (relMSE 4.40 -> 3.52, 6.96 -> 6.80); blue noise 4.61, 6.22 and random 1.21, 1.11 unchanged;
+// whitted (pixel dimension only, which keeps table order) identical. relMSE divides by the image's own noisy mean^2 instead of the reference's, which
 // biases it low where a few samples hit something bright (soft_shadows' visible lights: 0.75), so
 // its lower bound is 0.5. Separately, the estimate must keep falling with N (the halves must
 // converge to the same image): the regression test of the half-buffer split (trace.comp).
