@@ -9,7 +9,9 @@
 // the stratified sampler's index shuffle (docs/distribution.md): stratified 0.0778 / 0.0130 /
 // 0.00446 -> 0.0775 / 0.0127 / 0.00357 (512 -> 1024 spp: 1.72x -> 2.01x lower); random
 // 0.172 / 0.0439 / 0.0231 and bluenoise 0.104 / 0.0194 / 0.00679 -> 0.00645 (same samples; only
-// the reference, a stratified render, changed).
+// the reference, a stratified render, changed). Past 1024 spp (--size 32x24 --reference-spp
+// 16384 --max-spp 4096), stratified at 1024 / 2048 / 4096 spp: 0.0128 / 0.00774 / 0.00612
+// before (flattening), 0.0117 / 0.00556 / 0.00289 after (2x lower per doubling).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
