@@ -1,5 +1,6 @@
 #include "ray_batch_tracer.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "../../shaders/shared/bindings.h"
@@ -31,7 +32,8 @@ uint32_t primitiveFeatureMask(const Bvh& bvh) {
 }  // namespace
 
 Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx, const Scene& scene,
-                                                               const BvhBuildOptions& options) {
+                                                               const BvhBuildOptions& options,
+                                                               uint32_t traversalVariants) {
   std::unique_ptr<RayBatchTracer> t(new RayBatchTracer(ctx));
   t->geometry_ = flattenGeometry(scene);
   Result<Bvh> bvh = buildBinnedSahBvh(t->geometry_, options);
@@ -42,31 +44,35 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   t->gpu_ = std::move(s.value());
 
   const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  t->kernel_ = std::make_unique<vk::Kernel>(
-      ctx, "trace_rays", curtain_shaders_find("trace_rays"),
-      std::vector<vk::KernelBinding>{{gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S},
-                                     {gpu::BINDING_TRIANGLES, S}, {gpu::BINDING_TRIANGLE_NORMALS, S},
-                                     {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
-                                     {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
-                                     {gpu::BINDING_HEIGHTFIELDS, S}, {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S},
-                                     {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
-                                     {gpu::BINDING_TEST_RAYS, S}, {gpu::BINDING_TEST_HITS, S}},
-      // Specialisation constant 1, the feature mask: only the primitive kinds the scene has, and
-      // no motion (test rays carry no time), so the traversal is the renderer's specialised one.
-      std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_)}, uint32_t(2 * sizeof(uint32_t)));
   const GpuScene& g = t->gpu_;
-  t->kernel_->bind(gpu::BINDING_NODES, g.bound(g.nodes));
-  t->kernel_->bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
-  t->kernel_->bind(gpu::BINDING_TRIANGLES, g.bound(g.triangles));
-  t->kernel_->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
-  t->kernel_->bind(gpu::BINDING_SPHERES, g.bound(g.spheres));
-  t->kernel_->bind(gpu::BINDING_CONES, g.bound(g.cones));
-  // Static rays only: the kernel's g_hasMotion stays false, these are never read.
-  t->kernel_->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
-  t->kernel_->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));
-  t->kernel_->bind(gpu::BINDING_HEIGHTFIELDS, g.bound(g.heightfields));
-  t->kernel_->bind(gpu::BINDING_HEIGHTFIELD_HEIGHTS, g.bound(g.heightfieldHeights));
-  t->kernel_->bind(gpu::BINDING_HEIGHTFIELD_MINMAX, g.bound(g.heightfieldMinMax));
+  for (uint32_t variant = 0; variant < std::max(1u, traversalVariants); ++variant) {
+    auto kernel = std::make_unique<vk::Kernel>(
+        ctx, "trace_rays", curtain_shaders_find("trace_rays"),
+        std::vector<vk::KernelBinding>{{gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S},
+                                       {gpu::BINDING_TRIANGLES, S}, {gpu::BINDING_TRIANGLE_NORMALS, S},
+                                       {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
+                                       {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
+                                       {gpu::BINDING_HEIGHTFIELDS, S}, {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S},
+                                       {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
+                                       {gpu::BINDING_TEST_RAYS, S}, {gpu::BINDING_TEST_HITS, S}},
+        // Specialisation constant 1, the feature mask: only the primitive kinds the scene has, and
+        // no motion (test rays carry no time), so the traversal is the renderer's specialised one.
+        // Constant 2 picks the traversal variant.
+        std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), variant}, uint32_t(2 * sizeof(uint32_t)));
+    kernel->bind(gpu::BINDING_NODES, g.bound(g.nodes));
+    kernel->bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
+    kernel->bind(gpu::BINDING_TRIANGLES, g.bound(g.triangles));
+    kernel->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
+    kernel->bind(gpu::BINDING_SPHERES, g.bound(g.spheres));
+    kernel->bind(gpu::BINDING_CONES, g.bound(g.cones));
+    // Static rays only: the kernel's g_hasMotion stays false, these are never read.
+    kernel->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
+    kernel->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));
+    kernel->bind(gpu::BINDING_HEIGHTFIELDS, g.bound(g.heightfields));
+    kernel->bind(gpu::BINDING_HEIGHTFIELD_HEIGHTS, g.bound(g.heightfieldHeights));
+    kernel->bind(gpu::BINDING_HEIGHTFIELD_MINMAX, g.bound(g.heightfieldMinMax));
+    t->kernels_.push_back(std::move(kernel));
+  }
 
   if (ctx.timestampPeriodNs() > 0.0) {
     VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -96,16 +102,18 @@ Status RayBatchTracer::setRays(const std::vector<gpu::TestRay>& rays) {
     if (!h.ok()) return h.error();
     rays_ = std::move(r.value());
     hits_ = std::move(h.value());
-    kernel_->bind(gpu::BINDING_TEST_RAYS, rays_);
-    kernel_->bind(gpu::BINDING_TEST_HITS, hits_);
+    for (auto& kernel : kernels_) {
+      kernel->bind(gpu::BINDING_TEST_RAYS, rays_);
+      kernel->bind(gpu::BINDING_TEST_HITS, hits_);
+    }
     rayCount_ = uint32_t(rays.size());
   }
   rays_.uploadVector(rays);
   return {};
 }
 
-TraceTiming RayBatchTracer::trace(TraceMode mode) {
-  CURTAIN_CHECK(rayCount_ > 0);
+TraceTiming RayBatchTracer::trace(TraceMode mode, uint32_t variant) {
+  CURTAIN_CHECK(rayCount_ > 0 && variant < kernels_.size());
   const uint32_t params[2] = {rayCount_, uint32_t(mode)};
   const uint32_t groups = (rayCount_ + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE;
   const auto start = std::chrono::steady_clock::now();
@@ -114,7 +122,7 @@ TraceTiming RayBatchTracer::trace(TraceMode mode) {
       vkCmdResetQueryPool(cmd, queries_, 0, 2);
       vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
     }
-    kernel_->dispatch(cmd, groups, 1, 1, params);
+    kernels_[variant]->dispatch(cmd, groups, 1, 1, params);
     if (queries_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
     vk::computeBarrier(cmd);
   });

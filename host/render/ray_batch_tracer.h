@@ -26,8 +26,12 @@ struct TraceTiming {
 class RayBatchTracer {
  public:
   // Flattens the scene, builds the BVH with `options` and uploads everything.
+  // `traversalVariants` kernels are made, variant v with trace_rays.comp's TRAVERSAL_VARIANT = v
+  // (0: the renderer's lib/bvh.glsl traversal), so tools/bench_trace can A/B traversal forms in
+  // one process, rep by rep, on a machine whose load varies.
   static Result<std::unique_ptr<RayBatchTracer>> create(vk::Context& ctx, const Scene& scene,
-                                                        const BvhBuildOptions& options = {});
+                                                        const BvhBuildOptions& options = {},
+                                                        uint32_t traversalVariants = 1);
   ~RayBatchTracer();
   RayBatchTracer(const RayBatchTracer&) = delete;
   RayBatchTracer& operator=(const RayBatchTracer&) = delete;
@@ -38,7 +42,7 @@ class RayBatchTracer {
 
   // Benchmark form: upload a batch once, trace it any number of times, download the last result.
   Status setRays(const std::vector<gpu::TestRay>& rays);
-  TraceTiming trace(TraceMode mode);
+  TraceTiming trace(TraceMode mode, uint32_t variant = 0);
   std::vector<gpu::TestHit> hits();
 
   const Bvh& bvh() const { return bvh_; }
@@ -51,7 +55,7 @@ class RayBatchTracer {
   GpuGeometry geometry_;
   Bvh bvh_;
   GpuScene gpu_;
-  std::unique_ptr<vk::Kernel> kernel_;
+  std::vector<std::unique_ptr<vk::Kernel>> kernels_;  // by traversal variant
   vk::Buffer rays_, hits_;
   uint32_t rayCount_ = 0;
   VkQueryPool queries_ = VK_NULL_HANDLE;
