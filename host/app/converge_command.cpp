@@ -139,8 +139,8 @@ int runConverge(const CliOptions& o) {
     // Another seed gives another table and other per-pixel shifts (docs/distribution.md): the
     // reference's error is independent of every measured render's, so it adds to their MSE
     // instead of cancelling. Random samples: their error is pure variance, which the half-buffer
-    // estimate measures without bias (renderer.h), so the floor printed below is the true one;
-    // stratified tables stop converging near RMSE 8e-4 (tests/effects/test_convergence.cpp).
+    // estimate measures without bias (renderer.h), so the floor printed below is the true one
+    // (the estimate is conservative for stratified and blue-noise samples).
     const uint32_t refSeed = co.render.seed ^ 0x5EEDF00Du;
     const GpuGeometry g = flattenGeometry(scene);
     const double primitives = double(g.triangles.size() + g.spheres.size() + g.cones.size());

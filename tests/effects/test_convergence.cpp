@@ -8,11 +8,10 @@
 // dimension cut the variance of the smooth, dominant part (the light-position integral of the
 // penumbra), e.g. O(N^-1.5) for jittered strata of a piecewise-continuous 2D integrand (Mitchell
 // 1996, "Consequences of Stratified Sampling in Graphics"). The reference's own error is kept
-// apart: another seed (independent tables and shifts), 4096 spp, blue noise. Not the stratified
-// sampler: its tables share their index-to-stratum structure across dimensions (the pixel's and
-// the light's x of sample s fall in related strata), so the 4D points are correlated and its error
-// stops falling near 8e-4 on this scene (measured 9.5e-4, 8.6e-4, 8.3e-4 at 256, 1024, 4096 spp,
-// from pairs of seeds), while blue noise reaches 1.8e-4 at 4096.
+// apart: another seed (independent tables and shifts), 4096 spp, blue noise. (Until the stratified
+// sampler's dimensions were decorrelated by the per-dimension index shuffle of
+// docs/distribution.md, its 4D points were correlated and its error stopped falling near 8e-4
+// here; the shuffle removed that floor: about 5e-4 at 256 spp against 9.5e-4 before.)
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -47,7 +47,7 @@ class StabilityCases : public GpuTest {
   double meanBound = 1e-5;  // the next finish()'s bound on the mean |diff| of undiverged pixels
   // The common criteria; `extraOk`/`extra` add the case's own.
   void finish(const std::string& name, const std::string& criterion, const RenderPair& r,
-              bool extraOk, const std::string& extra, bool knownBug = false) {
+              bool extraOk, const std::string& extra) {
     bool agree = r.diff.fractionDiverged < 0.01 && r.diff.meanAbsRest < meanBound;
     EXPECT_EQ(r.nonFinite, 0u) << name;
     EXPECT_LT(r.diff.fractionDiverged, 0.01) << name;
@@ -57,7 +57,7 @@ class StabilityCases : public GpuTest {
     char common[120];
     std::snprintf(common, sizeof common, "0 non-finite; vs oracle < 1%% diverged, mean |diff| < %.0e; ",
                   meanBound);
-    reportCase(name + (knownBug ? " (KNOWN BUG)" : ""), common + criterion,
+    reportCase(name, common + criterion,
                describe(r) + (extra.empty() ? "" : "; " + extra),
                r.nonFinite == 0 && agree && r.rays.stackOverflow == 0 && extraOk);
     meanBound = 1e-5;
@@ -427,7 +427,7 @@ TEST_F(StabilityCases, LightOnOrInsideSurfacesAndZeroIntensity) {
 // round u + v = 1 either way (on the max planes it misses most such edges, on the min planes the
 // edge is u = 0 and it hits them). Such a GPU hit counts as an edge hit when the oracle, with the
 // origin moved 1e-9 into the cube, hits at the same t.
-void slabPlaneCase(StabilityCases& t, float plane, const std::string& name, bool knownBug) {
+void slabPlaneCase(StabilityCases& t, float plane, const std::string& name) {
   Scene s;
   s.source = "<built-in: cube>";
   uint32_t m = oracle::addMaterial(s, makeDiffuseMaterial(glm::vec3(0.5f), true), "grey");
@@ -490,13 +490,13 @@ void slabPlaneCase(StabilityCases& t, float plane, const std::string& name, bool
                 "hits, %zu other disagreements", rays.size(), refHits, agree, ties, atOrigin, edges,
                 falseMiss, other);
   EXPECT_EQ(falseMiss + other, 0u) << buf;
-  reportCase(name + (knownBug ? " (KNOWN BUG)" : ""),
+  reportCase(name,
              "every ray agrees with the oracle (0 misses, 0 other disagreements)", buf,
              falseMiss + other == 0);
 }
 
 TEST_F(StabilityCases, RaysInSlabPlanesOnMinSide) {
-  slabPlaneCase(*this, -1.0f, "rays parallel to AABB slabs, origins on the min planes", false);
+  slabPlaneCase(*this, -1.0f, "rays parallel to AABB slabs, origins on the min planes");
 }
 
 // Issue 8: safeInverse turns a zero component into +1e30, so an origin exactly on a box's max
@@ -505,7 +505,7 @@ TEST_F(StabilityCases, RaysInSlabPlanesOnMinSide) {
 // one float step beyond the plane the clamped direction leaves by (tests/shaderlib
 // ShaderLibSlab.ZeroDirectionOnSlabPlanesKeepsTheBox).
 TEST_F(StabilityCases, RaysInSlabPlanesOnMaxSide) {
-  slabPlaneCase(*this, 1.0f, "rays parallel to AABB slabs, origins on the max planes", false);
+  slabPlaneCase(*this, 1.0f, "rays parallel to AABB slabs, origins on the max planes");
 }
 
 }  // namespace
