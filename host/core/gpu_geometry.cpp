@@ -21,10 +21,9 @@ void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormal
   const std::vector<glm::dmat4> keys = instanceMotionKeys(scene.camera, inst);
   const uint32_t segments = static_cast<uint32_t>(keys.size() - 1);
   CURTAIN_CHECK_LE(segments, gpu::MOTION_MAX_SEGMENTS);
-  // The normal buffer is static: an instance that turns or scales over the shutter is shaded
-  // with its geometric normal, which the shader recomputes from the moved vertices (the oracle
-  // does the same, host/oracle/world.cpp).
-  const bool keepNormals = !mesh.normals.empty() && keysKeepLinearPart(keys);
+  // Normals are stored at key 0; the shader carries them with the triangle's own frame to the
+  // ray's time (lib/shading.glsl carriedNormal; the oracle does the same, host/oracle/surface.cpp).
+  const bool keepNormals = !mesh.normals.empty();
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(glm::mat4(keys[0]))));
   for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     gpu::Triangle t{};

@@ -82,13 +82,6 @@ std::vector<SphereKey> sphereMotionKeys(const Camera& camera, const SphereDesc& 
   return keys;
 }
 
-bool keysKeepLinearPart(const std::vector<glm::dmat4>& keys) {
-  for (const glm::dmat4& k : keys) {
-    if (glm::dmat3(k) != glm::dmat3(keys[0])) return false;
-  }
-  return true;
-}
-
 glm::dmat4 keyedTransformAt(const std::vector<glm::dmat4>& keys, double u) {
   if (keys.size() == 1) return keys[0];
   const double segments = double(keys.size() - 1);

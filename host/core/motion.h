@@ -47,10 +47,6 @@ double motionKeyTime(const Camera& camera, uint32_t k, uint32_t segments);
 std::vector<glm::dmat4> instanceMotionKeys(const Camera& camera, const MeshInstance& instance);
 std::vector<SphereKey> sphereMotionKeys(const Camera& camera, const SphereDesc& sphere);
 
-// True when the instance's linear part (rotation, scale) is the same at every key: its normals then
-// do not change over the shutter.
-bool keysKeepLinearPart(const std::vector<glm::dmat4>& keys);
-
 // The piecewise-linear transform of `keys` (K + 1 over [0, 1]) at shutter fraction u: between two
 // keys it is their lerp, which moves every point linearly as the model says.
 glm::dmat4 keyedTransformAt(const std::vector<glm::dmat4>& keys, double u);

@@ -11,6 +11,18 @@ namespace curtain::oracle {
 
 namespace {
 
+// The rotation of a moving triangle's frame (unit edge v0 -> v1, unit normal, their cross product)
+// from key 0 to `time`, applied to a key-0 shading normal (docs/distribution.md, "Motion").
+glm::dvec3 carried(const WorldTriangle& tri, double time, const glm::dvec3& n) {
+  const glm::dvec3 a0 = tri.v0, a1 = tri.v1;
+  const glm::dvec3 b0 = tri.at(0, time), b1 = tri.at(1, time);
+  const glm::dvec3 edge0 = glm::normalize(a1 - a0), edge1 = glm::normalize(b1 - b0);
+  const glm::dvec3 normal0 = tri.geometricNormal, normal1 = tri.geometricNormalAt(time);
+  const glm::dvec3 side0 = glm::cross(normal0, edge0), side1 = glm::cross(normal1, edge1);
+  return glm::normalize(glm::dot(n, edge0) * edge1 + glm::dot(n, normal0) * normal1 +
+                        glm::dot(n, side0) * side1);
+}
+
 void fillTriangle(const WorldTriangle& tri, glm::dvec2 bary, double time, Hit& hit) {
   hit.u = bary.x;
   hit.v = bary.y;
@@ -20,6 +32,7 @@ void fillTriangle(const WorldTriangle& tri, glm::dvec2 bary, double time, Hit& h
     glm::dvec3 n = (1.0 - bary.x - bary.y) * tri.n0 + bary.x * tri.n1 + bary.y * tri.n2;
     double len = glm::length(n);
     if (len > 0.0) hit.shadingNormal = n / len;  // opposite normals can cancel: keep Ng then
+    if (len > 0.0 && tri.motion.segments != 0) hit.shadingNormal = carried(tri, time, hit.shadingNormal);
   }
   hit.material = tri.material;
 }

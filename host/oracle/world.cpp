@@ -42,9 +42,8 @@ void appendInstance(const Scene& scene, const MeshInstance& instance, World& wor
   // The Scene model's keys (host/core/motion.h); the motion between them is evaluated here.
   const std::vector<glm::dmat4> keys = instanceMotionKeys(scene.camera, instance);
   const glm::dmat4& toWorld = keys[0];
-  // The shader's normal buffer is static, so the model shades an instance whose linear part
-  // changes over the shutter with geometric normals (host/core/gpu_geometry.cpp).
-  hasNormals = hasNormals && keysKeepLinearPart(keys);
+  // Normals are those of key 0; a moving triangle carries them with its own frame
+  // (surface.cpp, docs/distribution.md "Motion").
   glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(toWorld)));
   for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     uint32_t idx[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};

@@ -20,6 +20,19 @@ struct SurfaceHit {
   uint sphere;  // the sphere's index on a sphere hit (spawnOrigin), else INVALID_INDEX
 };
 
+// A moving triangle's shading normal (stored at key 0) carried to the ray's time by the rotation
+// that takes the triangle's key-0 frame (unit edge v1 - v0, unit geometric normal, their cross
+// product) to its frame now (docs/distribution.md, "Motion"): exact for rigid motion, and for a
+// changing scale the normal keeps its components in the triangle's own frame.
+vec3 carriedNormal(Triangle key0, Triangle now, vec3 n) {
+  vec3 e0 = normalize(key0.v1 - key0.v0);
+  vec3 g0 = normalize(cross(key0.v1 - key0.v0, key0.v2 - key0.v0));
+  vec3 e1 = normalize(now.v1 - now.v0);
+  vec3 g1 = normalize(cross(now.v1 - now.v0, now.v2 - now.v0));
+  vec3 c = e1 * dot(n, e0) + g1 * dot(n, g0) + cross(g1, e1) * dot(n, cross(g0, e0));
+  return normalize(c);
+}
+
 // Error bound of a point placed at org + t dir by a solver that does not bound its root (cones;
 // the x and z of a height-field point): 256 ulps of the magnitudes involved, at least the fixed
 // 256-ulp offset these kinds were tested with before (their tests keep passing with it).
@@ -96,6 +109,9 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
       TriangleNormals n = triangleNormals[index];
       vec3 ns = b0 * n.n0 + hit.b1 * n.n1 + hit.b2 * n.n2;
       if (dot(ns, ns) > 0.0) s.shadingNormal = normalize(ns);
+      if (HAS_MOTION_BLUR && g_hasMotion && (tri.flags >> TRIANGLE_MOTION_SHIFT) != 0u) {
+        s.shadingNormal = carriedNormal(triangles[index], tri, s.shadingNormal);
+      }
     }
     s.material = tri.material;
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {

@@ -53,7 +53,71 @@ void addBox(Scene& scene, glm::vec3 lo, glm::vec3 hi, uint32_t material, glm::ve
   scene.instances.push_back(inst);
 }
 
+// A UV sphere of radius 1 about the origin (`rings` x 2 `rings` quads), with its exact unit normals
+// as vertex normals when `smooth`, placed by one instance at rest.
+void addSphereMesh(Scene& scene, uint32_t rings, uint32_t material, bool smooth) {
+  Mesh mesh;
+  mesh.name = smooth ? "smooth sphere" : "faceted sphere";
+  const uint32_t segments = 2 * rings;
+  for (uint32_t i = 0; i <= rings; ++i) {
+    const double theta = 3.14159265358979 * double(i) / rings;
+    for (uint32_t j = 0; j <= segments; ++j) {
+      const double phi = 2.0 * 3.14159265358979 * double(j) / segments;
+      const glm::vec3 p(float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)),
+                        float(-std::sin(theta) * std::sin(phi)));
+      mesh.positions.push_back(p);
+      if (smooth) mesh.normals.push_back(p);
+    }
+  }
+  for (uint32_t i = 0; i < rings; ++i) {
+    for (uint32_t j = 0; j < segments; ++j) {
+      const uint32_t a = i * (segments + 1) + j, b = a + segments + 1;
+      // Counter-clockwise seen from outside; the pole rows lose one degenerate triangle each.
+      if (i > 0) for (uint32_t k : {a, b, a + 1}) mesh.indices.push_back(k);
+      if (i + 1 < rings) for (uint32_t k : {a + 1, b, b + 1}) mesh.indices.push_back(k);
+    }
+  }
+  mesh.material = material;
+  scene.meshes.push_back(mesh);
+  MeshInstance inst;
+  inst.mesh = uint32_t(scene.meshes.size() - 1);
+  scene.instances.push_back(inst);
+}
+
 }  // namespace
+
+Scene spinningSphereScene(double spin, bool smooth) {
+  Scene scene = baseScene("spinning sphere");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.7f), true));
+  Material shiny = makeDiffuseMaterial(glm::vec3(0.6f, 0.3f, 0.2f), true);
+  shiny.specular = glm::vec3(0.4f);
+  shiny.phongExponent = 40.0f;
+  addSphereMesh(scene, 24, addMaterial(scene, shiny, "sphere"), smooth);
+  // Radius 0.6 at (0, 0.7, 0), turned by `spin` radians about its own vertical axis over the
+  // shutter (0: at rest); the axis is tilted 0.3 rad about +X so that no pole sits on it.
+  TrsTransform open, close;
+  open.translation = close.translation = {0.0, 0.7, 0.0};
+  open.scale = close.scale = glm::dvec3(0.6);
+  const glm::dquat tilt = glm::angleAxis(0.3, glm::dvec3(1, 0, 0));
+  open.rotation = tilt;
+  close.rotation = tilt * glm::angleAxis(spin, glm::dvec3(0, 1, 0));
+  if (spin == 0.0) {
+    scene.instances.back().objectToWorld = glm::mat4(open.matrix());
+  } else {
+    const uint32_t segments = segmentsForRotation(spin);
+    for (uint32_t k = 0; k <= segments; ++k) {
+      scene.instances.back().motionKeys.emplace_back(
+          interpolateTrs(open, close, double(k) / segments).matrix());
+    }
+  }
+  scene.lights.push_back(makePointLight({1.5f, 4.0f, 3.0f}, glm::vec3(30.0f), true));
+  scene.camera.position = {0.0f, 1.2f, 3.0f};
+  scene.camera.target = {0.0f, 0.6f, 0.0f};
+  scene.camera.verticalFovRadians = 0.6f;
+  scene.camera.shutterOpen = 0.0f;
+  scene.camera.shutterClose = 1.0f;
+  return scene;
+}
 
 Light makeAreaLight(uint32_t type, glm::vec3 centre, float size, glm::vec3 radiance) {
   Light l{};

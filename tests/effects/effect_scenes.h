@@ -33,6 +33,12 @@ Scene motionBlurScene();
 // grows (9 keys of centre and radius), over the shutter [0.5, 1.5] above a lit floor.
 Scene rotationBlurScene();
 
+// A shiny UV-sphere mesh (24 x 48 quads; vertex normals when `smooth`) turning by `spin` radians
+// about its own tilted axis over the shutter [0, 1] (keyed: segmentsForRotation), above a floor.
+// A turning sphere occupies the same place at every time, so with normals carried by the motion
+// its image is that of the sphere at rest (spin 0).
+Scene spinningSphereScene(double spin, bool smooth);
+
 // A ring of coloured spheres around the camera over a floor, for projections that see all around
 // (fisheye 220 degrees, dome, equirectangular).
 Scene allAroundScene(uint32_t projection);

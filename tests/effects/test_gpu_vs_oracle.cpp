@@ -108,6 +108,11 @@ TEST_F(EffectsVsOracle, RotationalMotionBlur) {
   check(rotationBlurScene(), "rotation blur", 64, 48, 8);
 }
 
+// Shading normals carried by the motion keys (smooth mesh turning a quarter turn).
+TEST_F(EffectsVsOracle, TurningSmoothMesh) {
+  check(spinningSphereScene(0.5 * 3.14159265358979, true), "turning smooth mesh", 64, 48, 8);
+}
+
 TEST_F(EffectsVsOracle, FisheyeCamera) {
   check(allAroundScene(gpu::CAMERA_FISHEYE), "fisheye 220", 64, 48, 4);
 }

@@ -9,6 +9,7 @@
 #include "../gpu/gpu_fixture.h"
 #include "core/motion.h"
 #include "oracle/analytic_scenes.h"
+#include "effect_scenes.h"
 #include "render_support.h"
 
 namespace curtain::test {
@@ -111,6 +112,39 @@ TEST_F(RotationBlur, ThinBarSweepsItsAngle) {
   std::printf("[analytic] rotating bar, 1 segment (chord): swept %.4f rad, ring energy %.5f\n",
               c.sweep, c.energy);
   EXPECT_GT(std::abs(c.sweep / bar.sweep - 1.0), 0.03);
+}
+
+double meanAbsDifference(const LinearImage& a, const LinearImage& b) {
+  double sum = 0.0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    for (int c = 0; c < 3; ++c) sum += std::abs(double(a.pixels[i][c]) - double(b.pixels[i][c]));
+  }
+  return sum / (3.0 * double(a.pixels.size()));
+}
+
+// A sphere turning about its own axis fills the same place at every time, so its blurred image is
+// the image at rest when its shading normals turn with it (docs/distribution.md, "Motion": carried
+// by the triangle's frame). The interpolated normals of a 24 x 48 UV sphere are off the true ones by
+// O(h^2) ~ 0.01 rad, its facet normals by O(h) ~ 0.07 rad: facet normals (the mesh without vertex
+// normals; also what a turning smooth mesh got before its normals were carried) differ from the
+// image at rest by many times more than carried ones (measured: 0.03x).
+TEST_F(RotationBlur, TurningSmoothMeshLooksLikeTheMeshAtRest) {
+  RenderOptions ro;
+  ro.width = 96;
+  ro.height = 72;
+  const uint32_t spp = 64;
+  const double quarter = 0.5 * kPi;
+  GpuRender rest = renderGpu(ctx(), spinningSphereScene(0.0, true), ro, spp, 16);
+  GpuRender turning = renderGpu(ctx(), spinningSphereScene(quarter, true), ro, spp, 16);
+  GpuRender faceted = renderGpu(ctx(), spinningSphereScene(quarter, false), ro, spp, 16);
+  ASSERT_FALSE(rest.image.pixels.empty() || turning.image.pixels.empty() || faceted.image.pixels.empty());
+  saveImage("analytic", "turning_smooth_mesh", turning.image);
+  saveImage("analytic", "turning_faceted_mesh", faceted.image);
+  const double smooth = meanAbsDifference(turning.image, rest.image);
+  const double flat = meanAbsDifference(faceted.image, rest.image);
+  std::printf("[analytic] smooth sphere mesh turning a quarter turn vs at rest: mean |diff| %.2e; "
+              "the faceted mesh turning vs at rest: %.2e (ratio %.3f)\n", smooth, flat, smooth / flat);
+  EXPECT_LT(smooth, 0.25 * flat);
 }
 
 }  // namespace
