@@ -108,6 +108,23 @@ std::vector<RaySet> makeRaySets(const Scene& scene, uint32_t seed) {
     outside.rays.push_back({o, 0.0f, glm::normalize(target - o), INFINITY});
   }
   sets.push_back(std::move(outside));
+  // Rays lying exactly in one of the extent's four side planes (x or z at its min or max, that
+  // direction component exactly 0), from above or below the surface: they meet only the edge
+  // curve of the border cells. The field's box is entered through such a plane, which a slab test
+  // that turns d = 0 into 1 / 1e30 culled on the max side (tests/shaderlib ShaderLibSlab).
+  RaySet inPlane{"in the extent's side planes", {}};
+  for (int i = 0; i < 12000; ++i) {
+    const int side = i % 4;  // min x, max x, min z, max z
+    const bool alongX = side >= 2;  // the ray runs along x in a z plane
+    const double fixed = side == 0 ? x0 : side == 1 ? x0 + sx : side == 2 ? z0 : z0 + sz;
+    const double along = alongX ? x0 + sx * (-0.2 + 1.4 * u01(rng)) : z0 + sz * (-0.2 + 1.4 * u01(rng));
+    glm::vec3 o(float(alongX ? along : fixed), float(f.yMin - 0.3 * span + 1.6 * span * u01(rng)),
+                float(alongX ? fixed : along));
+    const float a = 6.2831853f * u01(rng);
+    glm::vec3 d = alongX ? glm::vec3(std::cos(a), std::sin(a), 0.0f) : glm::vec3(0.0f, std::sin(a), std::cos(a));
+    inPlane.rays.push_back({o, 0.0f, d, INFINITY});
+  }
+  sets.push_back(std::move(inPlane));
   return sets;
 }
 
