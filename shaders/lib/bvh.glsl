@@ -44,6 +44,7 @@ void orderedChildren(SlabRay slab, uint first, float t, out uint near, out uint 
 Hit closestHit(vec3 org, vec3 dir, float tMax) {
   Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
   SlabRay slab = slabRay(org, dir);
+  TriangleShear shear = triangleShear(dir);
   if (slabEntry(slab, nodes[0].boundsMin, nodes[0].boundsMax, hit.t) == INFINITY) return hit;
   uint stackNode[BVH_STACK_SIZE];
   float stackDist[BVH_STACK_SIZE];
@@ -72,7 +73,7 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
       first = nodes[nodeIndex].leftOrFirst;
       count = nodes[nodeIndex].primCount;
     }
-    for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, primRefs[first + i], hit.t, hit);
+    for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, shear, primRefs[first + i], hit.t, hit);
     bool found;
     BVH_POP_CLOSER(hit.t, nodeIndex, found)
     if (!found) break;
@@ -85,6 +86,7 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
 // True when anything lies on the ray within (0, tMax): stops at the first hit.
 bool anyHit(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
+  TriangleShear shear = triangleShear(dir);
   if (slabEntry(slab, nodes[0].boundsMin, nodes[0].boundsMax, tMax) == INFINITY) return false;
   uint stackNode[BVH_STACK_SIZE];
   uint sp = 0u;
@@ -107,7 +109,7 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
       count = nodes[nodeIndex].primCount;
     }
     for (uint i = 0u; i < count; ++i) {
-      if (intersectPrimitive(org, dir, primRefs[first + i], tMax, scratch)) return true;
+      if (intersectPrimitive(org, dir, shear, primRefs[first + i], tMax, scratch)) return true;
     }
     if (sp == 0u) break;
     nodeIndex = stackNode[--sp];
@@ -124,6 +126,7 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
 Hit closestHitSingleLoop(vec3 org, vec3 dir, float tMax) {
   Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
   SlabRay slab = slabRay(org, dir);
+  TriangleShear shear = triangleShear(dir);
   if (slabEntry(slab, nodes[0].boundsMin, nodes[0].boundsMax, hit.t) == INFINITY) return hit;
   uint stackNode[BVH_STACK_SIZE];
   float stackDist[BVH_STACK_SIZE];
@@ -133,7 +136,7 @@ Hit closestHitSingleLoop(vec3 org, vec3 dir, float tMax) {
     BvhNode node = nodes[nodeIndex];
     if (node.primCount > 0u) {
       for (uint i = 0u; i < node.primCount; ++i) {
-        intersectPrimitive(org, dir, primRefs[node.leftOrFirst + i], hit.t, hit);
+        intersectPrimitive(org, dir, shear, primRefs[node.leftOrFirst + i], hit.t, hit);
       }
     } else {
       uint near, far;
@@ -159,6 +162,7 @@ Hit closestHitSingleLoop(vec3 org, vec3 dir, float tMax) {
 
 bool anyHitSingleLoop(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
+  TriangleShear shear = triangleShear(dir);
   if (slabEntry(slab, nodes[0].boundsMin, nodes[0].boundsMax, tMax) == INFINITY) return false;
   uint stackNode[BVH_STACK_SIZE];
   uint sp = 0u;
@@ -168,7 +172,7 @@ bool anyHitSingleLoop(vec3 org, vec3 dir, float tMax) {
     BvhNode node = nodes[nodeIndex];
     if (node.primCount > 0u) {
       for (uint i = 0u; i < node.primCount; ++i) {
-        if (intersectPrimitive(org, dir, primRefs[node.leftOrFirst + i], tMax, scratch)) return true;
+        if (intersectPrimitive(org, dir, shear, primRefs[node.leftOrFirst + i], tMax, scratch)) return true;
       }
     } else {
       uint left = node.leftOrFirst, right = left + 1u;

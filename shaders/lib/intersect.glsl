@@ -6,14 +6,26 @@
 // Watertight ray-triangle test (Woop, Benthin & Wald 2013, JCGT 2(1)). A shared edge is decided
 // by the same edge function from both triangles, so rays through edges and vertices never slip
 // through a closed mesh. b1, b2 are the barycentric weights of v1 and v2.
-bool intersectTriangle(vec3 org, vec3 dir, vec3 v0, vec3 v1, vec3 v2, float tMax,
-                       out float t, out float b1, out float b2) {
+// The per-ray part of the test (Woop et al.'s precomputation): the axis permutation that makes
+// kz the dominant direction axis, and the shear constants. A traversal makes it once per ray.
+struct TriangleShear {
+  int kx, ky, kz;
+  float sx, sy, sz;
+};
+
+TriangleShear triangleShear(vec3 dir) {
   vec3 ad = abs(dir);
   int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
   int kx = kz == 2 ? 0 : kz + 1;
   int ky = kx == 2 ? 0 : kx + 1;
   if (dir[kz] < 0.0) { int tmp = kx; kx = ky; ky = tmp; }
-  float sx = dir[kx] / dir[kz], sy = dir[ky] / dir[kz], sz = 1.0 / dir[kz];
+  return TriangleShear(kx, ky, kz, dir[kx] / dir[kz], dir[ky] / dir[kz], 1.0 / dir[kz]);
+}
+
+bool intersectTriangle(vec3 org, TriangleShear s, vec3 v0, vec3 v1, vec3 v2, float tMax,
+                       out float t, out float b1, out float b2) {
+  int kx = s.kx, ky = s.ky, kz = s.kz;
+  float sx = s.sx, sy = s.sy, sz = s.sz;
   vec3 a = v0 - org, b = v1 - org, c = v2 - org;
   float ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
   float bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
@@ -33,6 +45,11 @@ bool intersectTriangle(vec3 org, vec3 dir, vec3 v0, vec3 v1, vec3 v2, float tMax
   b1 = v * inv;
   b2 = w * inv;
   return true;
+}
+
+bool intersectTriangle(vec3 org, vec3 dir, vec3 v0, vec3 v1, vec3 v2, float tMax,
+                       out float t, out float b1, out float b2) {
+  return intersectTriangle(org, triangleShear(dir), v0, v1, v2, tMax, t, b1, b2);
 }
 
 // Ray-sphere with the cancellation-free discriminant and root selection of Haines et al.,

@@ -68,14 +68,14 @@ struct Hit {
 };
 
 // Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
-bool intersectPrimitive(vec3 org, vec3 dir, uint ref, float tMax, inout Hit hit) {
+bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, inout Hit hit) {
   uint kind = ref >> PRIM_KIND_SHIFT;
   uint index = ref & PRIM_INDEX_MASK;
   float t, b1 = 0.0, b2 = 0.0;
   bool found = false;
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
     Triangle tri = triangleAtTime(index);
-    found = intersectTriangle(org, dir, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
+    found = intersectTriangle(org, shear, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
     Sphere s = sphereAtTime(index);
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
