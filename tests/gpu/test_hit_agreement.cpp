@@ -10,8 +10,10 @@
 // so up to 1 in 10^4 is allowed, and every count is printed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <thread>
 
@@ -74,8 +76,9 @@ struct Agreement {
   double maxRelT = 0.0;
 };
 
-Agreement compareClosestHits(vk::Context& ctx, const Scene& scene, const std::string& name) {
-  std::vector<gpu::TestRay> rays = makeRays(scene, 256, 200, 50000, 7);
+Agreement compareClosestHits(vk::Context& ctx, const Scene& scene, const std::string& name,
+                             uint32_t cameraW = 256, uint32_t cameraH = 200, uint32_t randomCount = 50000) {
+  std::vector<gpu::TestRay> rays = makeRays(scene, cameraW, cameraH, randomCount, 7);
   auto tracer = RayBatchTracer::create(ctx, scene);
   EXPECT_TRUE(tracer.ok()) << (tracer.ok() ? "" : tracer.error().message);
   if (!tracer.ok()) return {};
@@ -127,6 +130,35 @@ class HitAgreement : public GpuTest {};
 
 TEST_F(HitAgreement, DefaultScene) {
   expectAgreement(compareClosestHits(ctx(), makeWhittedScene(), "built-in whitted"));
+}
+
+// Issue 6: every database in ../shared/scenes/spd (all 39 files, every size the folder holds)
+// loads, traces on the GPU and agrees with the brute-force oracle, on fewer rays than above so the
+// oracle (rays x primitives, up to tens of thousands of primitives) stays within seconds each:
+// 64 x 48 camera rays and 2,000 random rays. At that count the 1-in-10^4 rate of grazing flips
+// allowed above is below one ray, so one per scene is allowed.
+TEST_F(HitAgreement, EverySpdDatabase) {
+  std::filesystem::path dir = sharedScene("spd");
+  if (!haveSharedScene(dir)) return;
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".nff") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 39u);
+  size_t rays = 0, mismatches = 0;
+  for (const std::filesystem::path& path : files) {
+    Result<Scene> s = loadScene(path);
+    ASSERT_TRUE(s.ok()) << s.error().message;
+    Agreement a = compareClosestHits(ctx(), s.value(), "spd/" + path.filename().string(), 64, 48, 2000);
+    EXPECT_GT(a.hits, 0u) << path;
+    EXPECT_LE(a.mismatches, 1u) << path;
+    EXPECT_LT(a.maxRelT, 1e-4) << path;
+    rays += a.rays;
+    mismatches += a.mismatches;
+  }
+  std::printf("[hit agreement] %zu SPD files, %zu rays, %zu mismatches in all\n", files.size(), rays,
+              mismatches);
 }
 
 TEST_F(HitAgreement, SharedScenes) {
