@@ -5,11 +5,23 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "error.h"
+
 namespace curtain {
 
 glm::dmat4 TrsTransform::matrix() const {
   return glm::translate(glm::dmat4(1.0), translation) * glm::mat4_cast(rotation) *
          glm::scale(glm::dmat4(1.0), scale);
+}
+
+std::vector<glm::mat4> trsMotionKeys(const TrsTransform& open, const TrsTransform& close,
+                                     uint32_t segments) {
+  CURTAIN_CHECK_LT(0u, segments);
+  std::vector<glm::mat4> keys;
+  for (uint32_t k = 0; k <= segments; ++k) {
+    keys.emplace_back(interpolateTrs(open, close, double(k) / segments).matrix());
+  }
+  return keys;
 }
 
 TrsTransform interpolateTrs(const TrsTransform& a, const TrsTransform& b, double f) {

@@ -26,6 +26,11 @@ struct TrsTransform {
 // slerped along the shorter arc; f = 0 gives a, f = 1 gives b.
 TrsTransform interpolateTrs(const TrsTransform& a, const TrsTransform& b, double f);
 
+// K + 1 = segments + 1 keys (MeshInstance::motionKeys) of the motion from `open` to `close`:
+// interpolateTrs at k / K.
+std::vector<glm::mat4> trsMotionKeys(const TrsTransform& open, const TrsTransform& close,
+                                     uint32_t segments);
+
 // The angle (radians, in [0, pi]) of the rotation that takes a to b, the shorter way round.
 double rotationAngle(const glm::dquat& a, const glm::dquat& b);
 

@@ -104,11 +104,7 @@ Scene spinningSphereScene(double spin, bool smooth) {
   if (spin == 0.0) {
     scene.instances.back().objectToWorld = glm::mat4(open.matrix());
   } else {
-    const uint32_t segments = segmentsForRotation(spin);
-    for (uint32_t k = 0; k <= segments; ++k) {
-      scene.instances.back().motionKeys.emplace_back(
-          interpolateTrs(open, close, double(k) / segments).matrix());
-    }
+    scene.instances.back().motionKeys = trsMotionKeys(open, close, segmentsForRotation(spin));
   }
   scene.lights.push_back(makePointLight({1.5f, 4.0f, 3.0f}, glm::vec3(30.0f), true));
   scene.camera.position = {0.0f, 1.2f, 3.0f};
@@ -208,11 +204,8 @@ Scene rotationBlurScene() {
   TrsTransform open, close;
   open.translation = close.translation = {0.0, 0.45, 0.0};
   close.rotation = glm::angleAxis(0.5 * 3.14159265358979, glm::dvec3(0, 1, 0));
-  const uint32_t segments = segmentsForRotation(rotationAngle(open.rotation, close.rotation));
-  for (uint32_t k = 0; k <= segments; ++k) {
-    scene.instances.back().motionKeys.emplace_back(
-        interpolateTrs(open, close, double(k) / segments).matrix());
-  }
+  scene.instances.back().motionKeys =
+      trsMotionKeys(open, close, segmentsForRotation(rotationAngle(open.rotation, close.rotation)));
   // A sphere on a circular path about the bar's axis that doubles its radius: keyed centres and
   // radii.
   scene.spheres.push_back({{1.4f, 0.35f, 0.0f}, 0.2f, diffuse(scene, {0.2f, 0.5f, 0.9f}, "orbit")});

@@ -38,10 +38,7 @@ Scene barScene(const Bar& bar, uint32_t segments) {
   open.translation = close.translation = {0.0, 0.0, -1.0};
   open.rotation = glm::angleAxis(-bar.sweep / 2, glm::dvec3(0, 0, 1));
   close.rotation = glm::angleAxis(bar.sweep / 2, glm::dvec3(0, 0, 1));
-  for (uint32_t k = 0; k <= segments; ++k) {
-    scene.instances.back().motionKeys.emplace_back(
-        interpolateTrs(open, close, double(k) / segments).matrix());
-  }
+  scene.instances.back().motionKeys = trsMotionKeys(open, close, segments);
   scene.camera.position = {0.0f, 0.0f, 0.0f};
   scene.camera.target = {0.0f, 0.0f, -1.0f};
   scene.camera.verticalFovRadians = float(2.0 * std::atan(0.5));  // the plane spans [-0.5, 0.5]
