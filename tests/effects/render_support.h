@@ -8,6 +8,7 @@
 #include "core/scene.h"
 #include "oracle/render_image.h"
 #include "render/renderer.h"
+#include "support/oracle_images.h"
 
 namespace curtain::test {
 
@@ -22,18 +23,6 @@ struct GpuRender {
 // Renders `spp` samples per pixel, `perDispatch` at a time. Fails the test on an error.
 GpuRender renderGpu(vk::Context& ctx, const Scene& scene, const RenderOptions& options, uint32_t spp,
                     uint32_t perDispatch = 8);
-
-// GPU and oracle images of the same scene and samples: the fraction of pixels where some channel
-// differs by more than 1e-3 (diverged ray trees), the mean |difference| over the other pixels and
-// channels, and the largest difference.
-struct ImageDiff {
-  double meanAbs = 0.0;
-  double maxAbs = 0.0;
-  double fractionAbove = 0.0;
-};
-ImageDiff compareImages(const LinearImage& gpu, const oracle::OracleImage& ref);
-
-LinearImage toLinear(const oracle::OracleImage& image);
 
 // Writes `image` as <build>/Testing/<test>/<name>.png (for looking at, never compared).
 void saveImage(const std::string& test, const std::string& name, const LinearImage& image);

@@ -24,38 +24,11 @@
 #include "oracle/analytic_scenes.h"
 #include "oracle/render_image.h"
 #include "render/renderer.h"
+#include "support/oracle_images.h"
 #include "support/test_support.h"
 
 namespace curtain::test {
 namespace {
-
-struct ImageDiff {
-  double meanAbs = 0.0;  // over the pixels that did not diverge
-  double maxAbs = 0.0;
-  double fractionAbove = 0.0;  // pixels with some channel differing by more than 1e-3
-};
-
-ImageDiff compare(const LinearImage& gpu, const oracle::OracleImage& ref) {
-  ImageDiff d;
-  size_t above = 0;
-  for (size_t i = 0; i < gpu.pixels.size(); ++i) {
-    double worst = 0.0, sum = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      double e = std::abs(double(gpu.pixels[i][c]) - ref.pixels[i][c]);
-      sum += e;
-      worst = std::max(worst, e);
-    }
-    d.maxAbs = std::max(d.maxAbs, worst);
-    if (worst > 1e-3) {
-      ++above;
-    } else {
-      d.meanAbs += sum;
-    }
-  }
-  d.meanAbs /= 3.0 * std::max<size_t>(1, gpu.pixels.size() - above);
-  d.fractionAbove = double(above) / gpu.pixels.size();
-  return d;
-}
 
 class ImageVsOracle : public GpuTest {
  protected:
@@ -76,7 +49,7 @@ class ImageVsOracle : public GpuTest {
     auto ref = oracle::renderImage(scene, w, h, spp, makeStratified02Table(gpu::SAMPLE_TABLE_SIZE, 1),
                                    1, to);
     ASSERT_TRUE(ref.ok()) << ref.error().message;
-    ImageDiff d = compare(gpuImage, ref.value());
+    ImageDiff d = compareImages(gpuImage, ref.value());
     const RayCounts& rc = renderer.value()->rayCounts();
     const oracle::Stats& os = ref->stats;
     std::printf("[image] %-34s %ux%u %u spp: %.3f%% pixels diverged (> 1e-3, max %.3f), mean |diff| of the rest %.2e; "
@@ -90,9 +63,7 @@ class ImageVsOracle : public GpuTest {
     std::string stem = name;
     for (char& c : stem) if (c == '/' || c == '.') c = '_';
     (void)writeImage(out / (stem + "_gpu.png"), gpuImage);
-    LinearImage refImage{w, h, {}};
-    for (const glm::dvec3& p : ref->pixels) refImage.pixels.push_back(glm::vec3(p));
-    (void)writeImage(out / (stem + "_oracle.png"), refImage);
+    (void)writeImage(out / (stem + "_oracle.png"), toLinear(ref.value()));
     EXPECT_LT(d.meanAbs, 1e-5);
     EXPECT_LT(d.fractionAbove, 0.01);
     EXPECT_EQ(rc.camera, os.cameraRays);
