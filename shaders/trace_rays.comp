@@ -9,7 +9,7 @@
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
 // Which traversal form (A/B measurement in tools/bench_trace --variants): 0 is lib/bvh.glsl's,
-// 1 its previous single-loop form.
+// 1 its previous form (node indices on the stack, read as whole nodes).
 layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
 layout(push_constant) uniform Params { uint rayCount; uint mode; } params;
 layout(scalar, binding = BINDING_TEST_RAYS) readonly buffer RayBuffer { TestRay rays[]; };
@@ -20,11 +20,11 @@ void main() {
   if (i >= params.rayCount) return;
   TestRay r = rays[i];
   if (params.mode == 0u) {
-    Hit h = TRAVERSAL_VARIANT == 1u ? closestHitSingleLoop(r.origin, r.direction, r.tMax)
+    Hit h = TRAVERSAL_VARIANT == 1u ? closestHitNodeIndices(r.origin, r.direction, r.tMax)
                                     : closestHit(r.origin, r.direction, r.tMax);
     hits[i] = TestHit(h.t, h.primRef, h.b1, h.b2);
   } else {
-    bool occluded = TRAVERSAL_VARIANT == 1u ? anyHitSingleLoop(r.origin, r.direction, r.tMax)
+    bool occluded = TRAVERSAL_VARIANT == 1u ? anyHitNodeIndices(r.origin, r.direction, r.tMax)
                                             : anyHit(r.origin, r.direction, r.tMax);
     hits[i] = TestHit(0.0, occluded ? 1u : 0u, 0.0, 0.0);
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "../../shaders/shared/bindings.h"
+
 namespace curtain {
 
 namespace {
@@ -58,14 +60,35 @@ RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
 template <typename T>
 Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what) {
   if (data.empty()) return vk::Buffer{};  // left out: see gpu_scene.h
+  // Texel usage too: the traversal may read nodes, references and triangles through texel views.
   Result<vk::Buffer> b = vk::Buffer::create(ctx, data.size() * sizeof(T),
-                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                             vk::MemoryKind::DeviceLocal, what);
   if (b.ok()) b->uploadVector(data);
   return b;
 }
 
 }  // namespace
+
+std::vector<vk::KernelBinding> sceneTexelBindings() {
+  const VkDescriptorType T = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  // Texel strides in lib/scene_buffers.glsl: BvhNode 2 x 16 bytes, Triangle 3 x 16, Sphere 3 x 8,
+  // Cone 5 x 8 (sizes asserted in core/gpu_layout_checks.cpp).
+  return {{gpu::BINDING_NODES, T, VK_FORMAT_R32G32B32A32_UINT},
+          {gpu::BINDING_PRIM_REFS, T, VK_FORMAT_R32_UINT},
+          {gpu::BINDING_TRIANGLES, T, VK_FORMAT_R32G32B32A32_UINT},
+          {gpu::BINDING_SPHERES, T, VK_FORMAT_R32G32_UINT},
+          {gpu::BINDING_CONES, T, VK_FORMAT_R32G32_UINT}};
+}
+
+void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
+  kernel.bind(gpu::BINDING_NODES, g.bound(g.nodes));
+  kernel.bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
+  kernel.bind(gpu::BINDING_TRIANGLES, g.bound(g.triangles));
+  kernel.bind(gpu::BINDING_SPHERES, g.bound(g.spheres));
+  kernel.bind(gpu::BINDING_CONES, g.bound(g.cones));
+}
 
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g, const Bvh& bvh) {
   return {
@@ -87,6 +110,23 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
 
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
                              const Bvh& worldBvh, const glm::dvec3& worldOrigin) {
+  // The texel views must fit the device's limit (lavapipe: 2^27 texels; the Vulkan minimum 2^16).
+  const uint64_t maxTexels = ctx.properties().limits.maxTexelBufferElements;
+  const struct {
+    const char* what;
+    uint64_t texels;
+  } views[] = {{"BVH nodes", 2ull * worldBvh.nodes.size()},
+               {"primitive references", worldBvh.primRefs.size()},
+               {"triangles", 3ull * geometry.triangles.size()},
+               {"spheres", 3ull * geometry.spheres.size()},
+               {"cones", 5ull * geometry.cones.size()}};
+  for (const auto& v : views) {
+    if (v.texels > maxTexels) {
+      return makeError(scene.source, std::string("the scene's ") + v.what + " need " +
+                                         std::to_string(v.texels) + " texels, more than this device's " +
+                                         std::to_string(maxTexels) + " (maxTexelBufferElements)");
+    }
+  }
   GpuScene s;
   s.worldOrigin = worldOrigin;
   RelativeScene moved;
@@ -115,7 +155,8 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
   CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
 #undef CURTAIN_UPLOAD
-  Result<vk::Buffer> placeholder = vk::Buffer::create(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+  Result<vk::Buffer> placeholder = vk::Buffer::create(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                                       VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                                       vk::MemoryKind::DeviceLocal, "placeholder");
   if (!placeholder.ok()) return placeholder.error();
   s.placeholder = std::move(placeholder.value());

@@ -10,6 +10,7 @@
 #include "core/bvh.h"
 #include "core/scene.h"
 #include "vk/buffer.h"
+#include "vk/kernel.h"
 
 namespace curtain {
 
@@ -27,6 +28,12 @@ struct GpuScene {
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`
   glm::dvec3 worldOrigin{0.0};  // the scene point that is (0, 0, 0) on the GPU (uploadScene)
 };
+
+// The geometry the traversal reads per step, bound as uniform texel buffers (integer views of the
+// same buffers; lib/scene_buffers.glsl says why): nodes, primitive references, triangles, spheres,
+// cones, with their view formats. Every kernel that includes lib/scene_buffers.glsl has these.
+std::vector<vk::KernelBinding> sceneTexelBindings();
+void bindSceneTexels(vk::Kernel& kernel, const GpuScene& scene);
 
 // Payload sizes of every scene buffer, computed without a device (for `curtain info`).
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& geometry,

@@ -95,8 +95,7 @@ Status Renderer::init() {
   const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   std::vector<B> traceBindings = {
       {gpu::BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-      {gpu::BINDING_NODES, S}, {gpu::BINDING_PRIM_REFS, S}, {gpu::BINDING_TRIANGLES, S},
-      {gpu::BINDING_TRIANGLE_NORMALS, S}, {gpu::BINDING_SPHERES, S}, {gpu::BINDING_CONES, S},
+      {gpu::BINDING_TRIANGLE_NORMALS, S},
       {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLE_TABLES, S},
       {gpu::BINDING_BLUE_NOISE_MASK, S}, {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
       {gpu::BINDING_ACCUM, S}, {gpu::BINDING_ACCUM_ODD, S}, {gpu::BINDING_COUNTERS, S}};
@@ -104,6 +103,7 @@ Status Renderer::init() {
                      gpu::BINDING_HEIGHTFIELD_MINMAX}) {
     traceBindings.push_back({b, S});
   }
+  for (const B& b : sceneTexelBindings()) traceBindings.push_back(b);
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
   // mask that selects the variant.
   trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"), traceBindings,
@@ -113,12 +113,8 @@ Status Renderer::init() {
       std::vector<B>{{gpu::BINDING_ACCUM, S}, {gpu::BINDING_OUTPUT, S}}, std::vector<uint32_t>{},
       uint32_t(2 * sizeof(uint32_t)));  // pixel count, swap red and blue
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
-  trace_->bind(gpu::BINDING_NODES, gpu_.bound(gpu_.nodes));
-  trace_->bind(gpu::BINDING_PRIM_REFS, gpu_.bound(gpu_.primRefs));
-  trace_->bind(gpu::BINDING_TRIANGLES, gpu_.bound(gpu_.triangles));
+  bindSceneTexels(*trace_, gpu_);
   trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.bound(gpu_.triangleNormals));
-  trace_->bind(gpu::BINDING_SPHERES, gpu_.bound(gpu_.spheres));
-  trace_->bind(gpu::BINDING_CONES, gpu_.bound(gpu_.cones));
   trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
   trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
   trace_->bind(gpu::BINDING_SAMPLE_TABLES, sampleTableBuffer_);

@@ -17,10 +17,12 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
   VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &module_));
 
   std::vector<VkDescriptorSetLayoutBinding> lb;
-  uint32_t storageCount = 0, uniformCount = 0;
+  uint32_t storageCount = 0, uniformCount = 0, texelCount = 0;
   for (const KernelBinding& b : bindings_) {
     lb.push_back({b.binding, b.type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    (b.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER ? uniformCount : storageCount)++;
+    (b.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER         ? uniformCount
+     : b.type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER ? texelCount
+                                                         : storageCount)++;
   }
   VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dslci.bindingCount = uint32_t(lb.size());
@@ -53,6 +55,7 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
   std::vector<VkDescriptorPoolSize> sizes;
   if (storageCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storageCount});
   if (uniformCount) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniformCount});
+  if (texelCount) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texelCount});
   VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpci.maxSets = 1;
   dpci.poolSizeCount = uint32_t(sizes.size());
@@ -67,6 +70,7 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
 
 Kernel::~Kernel() {
   VkDevice dev = ctx_.device();
+  for (auto& [binding, view] : views_) vkDestroyBufferView(dev, view, nullptr);
   vkDestroyDescriptorPool(dev, pool_, nullptr);
   vkDestroyPipeline(dev, pipeline_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
@@ -75,23 +79,43 @@ Kernel::~Kernel() {
 }
 
 void Kernel::bind(uint32_t binding, const Buffer& buffer) {
-  VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  bool found = false;
+  const KernelBinding* kb = nullptr;
   for (const KernelBinding& b : bindings_) {
-    if (b.binding == binding) {
-      type = b.type;
-      found = true;
-    }
+    if (b.binding == binding) kb = &b;
   }
-  CURTAIN_CHECK(found);
+  CURTAIN_CHECK(kb != nullptr);
   VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set_;
   w.dstBinding = binding;
   w.descriptorCount = 1;
-  w.descriptorType = type;
+  w.descriptorType = kb->type;
   w.pBufferInfo = &info;
+  VkBufferView view = VK_NULL_HANDLE;
+  if (kb->type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+    CURTAIN_CHECK(kb->texelFormat != VK_FORMAT_UNDEFINED);
+    VkBufferViewCreateInfo vci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    vci.buffer = buffer.handle();
+    vci.format = kb->texelFormat;
+    vci.offset = 0;
+    vci.range = VK_WHOLE_SIZE;
+    VK_CHECK(vkCreateBufferView(ctx_.device(), &vci, nullptr, &view));
+    w.pBufferInfo = nullptr;
+    w.pTexelBufferView = &view;
+  }
   vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+  if (view != VK_NULL_HANDLE) {
+    // The descriptor no longer refers to the binding's previous view: replace it.
+    bool replaced = false;
+    for (auto& [b, v] : views_) {
+      if (b == binding) {
+        vkDestroyBufferView(ctx_.device(), v, nullptr);
+        v = view;
+        replaced = true;
+      }
+    }
+    if (!replaced) views_.emplace_back(binding, view);
+  }
 }
 
 void Kernel::dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z,

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "buffer.h"
@@ -16,7 +17,8 @@ namespace curtain::vk {
 
 struct KernelBinding {
   uint32_t binding;
-  VkDescriptorType type;  // VK_DESCRIPTOR_TYPE_STORAGE_BUFFER or _UNIFORM_BUFFER
+  VkDescriptorType type;  // VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _UNIFORM_TEXEL_BUFFER
+  VkFormat texelFormat = VK_FORMAT_UNDEFINED;  // the view's format (texel buffers only)
 };
 
 class Kernel {
@@ -28,6 +30,8 @@ class Kernel {
   Kernel(const Kernel&) = delete;
   Kernel& operator=(const Kernel&) = delete;
 
+  // Texel-buffer bindings get a view of the whole buffer in their KernelBinding's format (the
+  // buffer needs VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT); the kernel owns the view.
   void bind(uint32_t binding, const Buffer& buffer);
   void dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y = 1, uint32_t z = 1,
                 const void* pushConstants = nullptr);
@@ -44,6 +48,7 @@ class Kernel {
   VkPipeline pipeline_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
+  std::vector<std::pair<uint32_t, VkBufferView>> views_;  // (binding, its current view)
 };
 
 // A barrier that makes compute-shader writes visible to the next dispatch and to transfers.

@@ -27,7 +27,7 @@ void motionSegment(uint segments, out uint s, out float f) {
 // A primitive's geometry at g_rayTime (docs/distribution.md, "Motion"): key 0 plus the lerp of
 // the displacements of keys s and s + 1 (key 0's displacement is zero).
 Triangle triangleAtTime(uint index) {
-  Triangle tri = triangles[index];
+  Triangle tri = triangleAt(index);
   uint segments = tri.flags >> TRIANGLE_MOTION_SHIFT;
   if (HAS_MOTION_BLUR && g_hasMotion && segments > 0u) {
     uint s;
@@ -44,7 +44,7 @@ Triangle triangleAtTime(uint index) {
 }
 
 Sphere sphereAtTime(uint index) {
-  Sphere sp = spheres[index];
+  Sphere sp = sphereAt(index);
   uint segments = sp.motion >> SPHERE_MOTION_SHIFT;
   if (HAS_MOTION_BLUR && g_hasMotion && segments > 0u) {
     uint s;
@@ -80,7 +80,7 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
     Sphere s = sphereAtTime(index);
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
   } else if (HAS_CONES && kind == PRIM_CONE) {
-    found = intersectCone(org, dir, cones[index], tMax, t);
+    found = intersectCone(org, dir, coneAt(index), tMax, t);
   } else if (HAS_HEIGHTFIELDS && kind == PRIM_HEIGHTFIELD) {
     ivec2 cell;  // carried in the barycentric slots (exact as floats below 2^24)
     found = intersectHeightfield(org, dir, index, tMax, t, cell);

@@ -1,16 +1,59 @@
 // The scene's GPU buffers (bindings from shared/bindings.h). Read-only in every kernel.
+//
+// What the traversal reads per step (nodes, primitive references, triangles, spheres, cones) is
+// bound as uniform texel buffers (integer views of the same std430/scalar arrays) and read
+// through the fetch functions below, never as storage buffers. On lavapipe (Mesa 22.3) a storage
+// buffer load at a lane-varying address compiles into a loop over the 8 SIMD lanes with a branch
+// per lane and component, while a texel fetch is one branch-free gather per component; measured
+// on lavapipe: 1.66x geometric mean over 30 traversal rows (bench/results.md, issue 7). GPUs read
+// both through their texture/L1 path, so the layout costs them nothing.
 #ifndef CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #define CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #include "lib/common.glsl"
-layout(scalar, binding = BINDING_NODES) readonly buffer NodeBuffer { BvhNode nodes[]; };
-layout(scalar, binding = BINDING_PRIM_REFS) readonly buffer PrimRefBuffer { uint primRefs[]; };
-layout(scalar, binding = BINDING_TRIANGLES) readonly buffer TriangleBuffer { Triangle triangles[]; };
+layout(binding = BINDING_NODES) uniform usamplerBuffer nodeTexels;         // RGBA32UI, 2 per node
+layout(binding = BINDING_PRIM_REFS) uniform usamplerBuffer primRefTexels;  // R32UI
+layout(binding = BINDING_TRIANGLES) uniform usamplerBuffer triangleTexels;  // RGBA32UI, 3 per triangle
+layout(binding = BINDING_SPHERES) uniform usamplerBuffer sphereTexels;      // RG32UI, 3 per sphere
+layout(binding = BINDING_CONES) uniform usamplerBuffer coneTexels;          // RG32UI, 5 per cone
 layout(scalar, binding = BINDING_TRIANGLE_NORMALS) readonly buffer TriangleNormalBuffer { TriangleNormals triangleNormals[]; };
-layout(scalar, binding = BINDING_SPHERES) readonly buffer SphereBuffer { Sphere spheres[]; };
-layout(scalar, binding = BINDING_CONES) readonly buffer ConeBuffer { Cone cones[]; };
 layout(scalar, binding = BINDING_SPHERE_MOTION) readonly buffer SphereMotionBuffer { SphereMotion sphereMotion[]; };
 layout(scalar, binding = BINDING_TRIANGLE_MOTION) readonly buffer TriangleMotionBuffer { TriangleMotion triangleMotion[]; };
 layout(scalar, binding = BINDING_HEIGHTFIELDS) readonly buffer HeightfieldBuffer { Heightfield heightfields[]; };
 layout(scalar, binding = BINDING_HEIGHTFIELD_HEIGHTS) readonly buffer HeightfieldHeightBuffer { float heightfieldHeights[]; };
 layout(scalar, binding = BINDING_HEIGHTFIELD_MINMAX) readonly buffer HeightfieldMinMaxBuffer { vec2 heightfieldMinMax[]; };
+
+// The two texels of node i: (boundsMin, leftOrFirst) and (boundsMax, primCount).
+uvec4 nodeTexelLo(uint i) { return texelFetch(nodeTexels, int(2u * i)); }
+uvec4 nodeTexelHi(uint i) { return texelFetch(nodeTexels, int(2u * i + 1u)); }
+BvhNode nodeAt(uint i) {
+  uvec4 lo = nodeTexelLo(i), hi = nodeTexelHi(i);
+  return BvhNode(uintBitsToFloat(lo.xyz), lo.w, uintBitsToFloat(hi.xyz), hi.w);
+}
+
+uint primRefAt(uint i) { return texelFetch(primRefTexels, int(i)).x; }
+
+// Fields a caller does not use are dead code: their fetches are removed by the compiler.
+Triangle triangleAt(uint i) {
+  uvec4 a = texelFetch(triangleTexels, int(3u * i));
+  uvec4 b = texelFetch(triangleTexels, int(3u * i + 1u));
+  uvec4 c = texelFetch(triangleTexels, int(3u * i + 2u));
+  return Triangle(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w, uintBitsToFloat(c.xyz), c.w);
+}
+
+Sphere sphereAt(uint i) {
+  uvec2 a = texelFetch(sphereTexels, int(3u * i)).xy;
+  uvec2 b = texelFetch(sphereTexels, int(3u * i + 1u)).xy;
+  uvec2 c = texelFetch(sphereTexels, int(3u * i + 2u)).xy;
+  return Sphere(uintBitsToFloat(uvec3(a, b.x)), uintBitsToFloat(b.y), c.x, c.y);
+}
+
+Cone coneAt(uint i) {
+  uvec2 a = texelFetch(coneTexels, int(5u * i)).xy;
+  uvec2 b = texelFetch(coneTexels, int(5u * i + 1u)).xy;
+  uvec2 c = texelFetch(coneTexels, int(5u * i + 2u)).xy;
+  uvec2 d = texelFetch(coneTexels, int(5u * i + 3u)).xy;
+  uvec2 e = texelFetch(coneTexels, int(5u * i + 4u)).xy;
+  return Cone(uintBitsToFloat(uvec3(a, b.x)), uintBitsToFloat(b.y), uintBitsToFloat(uvec3(c, d.x)),
+              uintBitsToFloat(d.y), e.x, e.y);
+}
 #endif

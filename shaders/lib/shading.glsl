@@ -110,7 +110,7 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
       vec3 ns = b0 * n.n0 + hit.b1 * n.n1 + hit.b2 * n.n2;
       if (dot(ns, ns) > 0.0) s.shadingNormal = normalize(ns);
       if (HAS_MOTION_BLUR && g_hasMotion && (tri.flags >> TRIANGLE_MOTION_SHIFT) != 0u) {
-        s.shadingNormal = carriedNormal(triangles[index], tri, s.shadingNormal);
+        s.shadingNormal = carriedNormal(triangleAt(index), tri, s.shadingNormal);
       }
     }
     s.material = tri.material;
@@ -132,7 +132,7 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
     s.shadingNormal = s.geometricNormal;
     s.positionError = rootPointError(org, dir, hit.t);
   } else if (HAS_CONES) {
-    Cone c = cones[index];
+    Cone c = coneAt(index);
     s.position = org + hit.t * dir;
     s.geometricNormal = coneNormal(c, s.position);
     s.shadingNormal = s.geometricNormal;

@@ -1,4 +1,6 @@
-// Descriptor binding slots of the trace and resolve kernels (set 0).
+// Descriptor binding slots of the trace and resolve kernels (set 0). BINDING_NODES, _PRIM_REFS,
+// _TRIANGLES, _SPHERES and _CONES are uniform texel buffers (lib/scene_buffers.glsl), the rest
+// storage or uniform buffers.
 #ifndef CURTAIN_SHARED_BINDINGS_H
 #define CURTAIN_SHARED_BINDINGS_H
 #include "bridge.h"

@@ -17,6 +17,11 @@ CURTAIN_CONST(uint, BVH_STACK_SIZE, 64u);
 CURTAIN_CONST(uint, BVH_MAX_DEPTH, 63u);
 // Largest primitive count in one BVH leaf.
 CURTAIN_CONST(uint, BVH_MAX_LEAF_SIZE, 8u);
+// The traversal carries a node as one word (lib/bvh.glsl): primCount in the top 4 bits (it is at
+// most BVH_MAX_LEAF_SIZE), leftOrFirst below; the builder refuses trees whose node or primitive
+// reference indices reach BVH_PACKED_FIRST_MASK.
+CURTAIN_CONST(uint, BVH_PACKED_COUNT_SHIFT, 28u);
+CURTAIN_CONST(uint, BVH_PACKED_FIRST_MASK, 0x0FFFFFFFu);
 
 // The ray-tree depth can be set up to this (--max-depth). The pending-ray stack needs at most
 // depth + 1 entries: each popped ray pushes at most two (reflected, refracted).
