@@ -2,7 +2,7 @@
 //
 //   build/tools/bench_trace [SCENE ...] [--rays primary,shadow,secondary,random] [--size WxH]
 //                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]
-//                           [--variants N]
+//                           [--variants N] [--traversal-cost C] [--max-leaf N]
 //
 // SCENE is a scene file or "builtin" (core/default_scene.h); without one, the seven standard SPD
 // databases at their default sizes (../shared/scenes/spd/README.md) and the built-in scene. Ray
@@ -12,7 +12,9 @@
 // --threads threads. Times are medians of --reps runs after one warm-up; Curtain's are kernel times
 // from Vulkan timestamp queries where the device has them, wall time of the submission otherwise
 // (the report says which). --variants N also times trace_rays.comp's traversal variants 1..N-1,
-// interleaved rep by rep with variant 0, and counts hits that differ from variant 0's. Results: a table on stdout, DIR/bench_trace.csv and DIR/bench_trace.json.
+// interleaved rep by rep with variant 0, and counts hits that differ from variant 0's.
+// --traversal-cost and --max-leaf set Curtain's SAH build (core/bvh.h BvhBuildOptions) to tune
+// the tree against measured ray cost. Results: a table on stdout, DIR/bench_trace.csv and DIR/bench_trace.json.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +48,7 @@ struct Args {
   unsigned threads = 2;
   bool packets = true;
   uint32_t variants = 1;  // --variants N: also time trace_rays.comp's TRAVERSAL_VARIANT 1..N-1
+  curtain::BvhBuildOptions bvh;  // --traversal-cost, --max-leaf
   std::string out = "bench-results";
   std::string device;
 };
@@ -57,7 +60,7 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
 [[noreturn]] void usage(const std::string& why) {
   std::fprintf(stderr, "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
                "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
-               "[--no-packets] [--device NAME] [--variants N]\n", why.c_str());
+               "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N]\n", why.c_str());
   std::exit(2);
 }
 
@@ -92,6 +95,19 @@ Args parseArgs(int argc, char** argv) {
       a.device = value();
     } else if (s == "--variants") {
       a.variants = uint32_t(std::max(1, std::atoi(value().c_str())));
+    } else if (s == "--traversal-cost") {
+      const std::string v = value();
+      char* end = nullptr;
+      a.bvh.traversalCost = std::strtof(v.c_str(), &end);
+      if (end == v.c_str() || *end || !(a.bvh.traversalCost > 0.0f) || !std::isfinite(a.bvh.traversalCost)) {
+        usage("--traversal-cost: expected a positive number, got '" + v + "'");
+      }
+    } else if (s == "--max-leaf") {
+      const int n = std::atoi(value().c_str());
+      if (n < 1 || n > int(curtain::gpu::BVH_MAX_LEAF_SIZE)) {
+        usage("--max-leaf: expected 1 to " + std::to_string(curtain::gpu::BVH_MAX_LEAF_SIZE));
+      }
+      a.bvh.maxLeafSize = uint32_t(n);
     } else if (s == "--no-packets") {
       a.packets = false;
     } else if (s.starts_with("--")) {
@@ -160,7 +176,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const Scene& scene = loaded.value();
-    auto tracer = RayBatchTracer::create(*ctx.value(), scene, {}, args.variants);
+    auto tracer = RayBatchTracer::create(*ctx.value(), scene, args.bvh, args.variants);
     if (!tracer.ok()) {
       std::fprintf(stderr, "bench_trace: %s: %s (skipped)\n", name.c_str(), tracer.error().message.c_str());
       continue;
