@@ -108,6 +108,8 @@ Args parseArgs(int argc, char** argv) {
         usage("--max-leaf: expected 1 to " + std::to_string(curtain::gpu::BVH_MAX_LEAF_SIZE));
       }
       a.bvh.maxLeafSize = uint32_t(n);
+    } else if (s == "--bins") {
+      a.bvh.binCount = uint32_t(std::max(2, std::atoi(value().c_str())));
     } else if (s == "--no-packets") {
       a.packets = false;
     } else if (s.starts_with("--")) {
