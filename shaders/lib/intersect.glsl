@@ -200,12 +200,21 @@ SlabRay slabRay(vec3 org, vec3 dir) {
 // NaN. The start is open, as for every primitive test (0 < t): tNear is at least the smallest
 // normal float, so a box the ray meets only at t = 0 (an origin on the plane it leaves by) is
 // culled; it can hold no hit.
+// Minimum and maximum as a compare and a select. GLSL's min and max must return the number when
+// one operand is NaN, which lavapipe compiles into three instructions each (min, unordered
+// compare, blend); nothing in the slab test is NaN (invDir is finite), so these give the same
+// values in two.
+float minOrdered(float a, float b) { return a < b ? a : b; }
+float maxOrdered(float a, float b) { return a > b ? a : b; }
+vec3 minOrdered(vec3 a, vec3 b) { return mix(b, a, lessThan(a, b)); }
+vec3 maxOrdered(vec3 a, vec3 b) { return mix(b, a, greaterThan(a, b)); }
+
 bool slabInterval(SlabRay r, vec3 bmin, vec3 bmax, float tMax, out float tNear, out float tFar) {
   vec3 t0 = (bmin - r.orgMin) * r.invDir;
   vec3 t1 = (bmax - r.orgMax) * r.invDir;
-  vec3 tn = min(t0, t1), tf = max(t0, t1);
-  tNear = max(max(tn.x, tn.y), max(tn.z, 1.17549435e-38));
-  tFar = min(min(tf.x, tf.y), min(tf.z, tMax)) * 1.00000024;
+  vec3 tn = minOrdered(t0, t1), tf = maxOrdered(t0, t1);
+  tNear = maxOrdered(maxOrdered(tn.x, tn.y), maxOrdered(tn.z, 1.17549435e-38));
+  tFar = minOrdered(minOrdered(tf.x, tf.y), minOrdered(tf.z, tMax)) * 1.00000024;
   return tNear <= tFar;
 }
 
