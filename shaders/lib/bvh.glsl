@@ -59,19 +59,14 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
       // Nearer entry first; on a tie the left child.
       bool swap = dB < dA;
       float dNear = swap ? dB : dA, dFar = swap ? dA : dB;
-      if (dNear != INFINITY) {
-        if (dFar != INFINITY) {
-          stackNode[sp] = swap ? pA : pB;
-          stackDist[sp] = dFar;
-          ++sp;
-        }
-        packed = swap ? pB : pA;
-      } else {
-        // Neither child: pop the next subtree that can still hold a closer hit.
-        bool found;
-        BVH_POP_CLOSER(hit.t, packed, found)
-        if (!found) return hit;
+      // Neither child: leave the descent, the pop below serves both cases.
+      if (dNear == INFINITY) break;
+      if (dFar != INFINITY) {
+        stackNode[sp] = swap ? pA : pB;
+        stackDist[sp] = dFar;
+        ++sp;
       }
+      packed = swap ? pB : pA;
     }
     uint first = packedFirst(packed), count = packedCount(packed);
     for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, shear, primRefAt(first + i), hit.t, hit);
