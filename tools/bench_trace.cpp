@@ -14,7 +14,8 @@
 // (the report says which). --variants N also times trace_rays.comp's traversal variants 1..N-1,
 // interleaved rep by rep with variant 0, and counts hits that differ from variant 0's.
 // --traversal-cost and --max-leaf set Curtain's SAH build (core/bvh.h BvhBuildOptions) to tune
-// the tree against measured ray cost. Results: a table on stdout, DIR/bench_trace.csv and DIR/bench_trace.json.
+// the tree against measured ray cost. Results: a table on stdout, DIR/bench_trace.csv and
+// DIR/bench_trace.json.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -58,9 +59,12 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
                                 "spd/tree-s11.nff",  "builtin"};
 
 [[noreturn]] void usage(const std::string& why) {
-  std::fprintf(stderr, "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
-               "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
-               "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N]\n", why.c_str());
+  std::fprintf(
+      stderr,
+      "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
+      "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
+      "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N]\n",
+      why.c_str());
   std::exit(2);
 }
 
@@ -99,7 +103,8 @@ Args parseArgs(int argc, char** argv) {
       const std::string v = value();
       char* end = nullptr;
       a.bvh.traversalCost = std::strtof(v.c_str(), &end);
-      if (end == v.c_str() || *end || !(a.bvh.traversalCost > 0.0f) || !std::isfinite(a.bvh.traversalCost)) {
+      if (end == v.c_str() || *end || !(a.bvh.traversalCost > 0.0f) ||
+          !std::isfinite(a.bvh.traversalCost)) {
         usage("--traversal-cost: expected a positive number, got '" + v + "'");
       }
     } else if (s == "--max-leaf") {

@@ -245,7 +245,8 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
                  std::to_string(gpu::PRIM_INDEX_MASK)};
   }
   // The traversal packs (leftOrFirst, primCount) into one word (shared/config.h).
-  if (options.maxLeafSize == 0 || options.maxLeafSize > (0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT)) {
+  if (options.maxLeafSize == 0 ||
+      options.maxLeafSize > (0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT)) {
     return Error{"BVH: the largest leaf size must be 1 to " +
                  std::to_string(0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT) + ", not " +
                  std::to_string(options.maxLeafSize)};
@@ -253,8 +254,10 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
   Bvh bvh;
   Builder builder(prims, options, bvh);
   CURTAIN_TRY(builder.build());
-  if (bvh.nodes.size() > gpu::BVH_PACKED_FIRST_MASK || bvh.primRefs.size() > gpu::BVH_PACKED_FIRST_MASK) {
-    return Error{"BVH: " + std::to_string(bvh.nodes.size()) + " nodes exceed the traversal's limit of " +
+  if (bvh.nodes.size() > gpu::BVH_PACKED_FIRST_MASK ||
+      bvh.primRefs.size() > gpu::BVH_PACKED_FIRST_MASK) {
+    return Error{"BVH: " + std::to_string(bvh.nodes.size()) +
+                 " nodes exceed the traversal's limit of " +
                  std::to_string(gpu::BVH_PACKED_FIRST_MASK)};
   }
   computeStats(bvh, options);

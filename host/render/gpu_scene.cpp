@@ -61,10 +61,10 @@ template <typename T>
 Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what) {
   if (data.empty()) return vk::Buffer{};  // left out: see gpu_scene.h
   // Texel usage too: the traversal may read nodes, references and triangles through texel views.
-  Result<vk::Buffer> b = vk::Buffer::create(ctx, data.size() * sizeof(T),
-                                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                                VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                            vk::MemoryKind::DeviceLocal, what);
+  Result<vk::Buffer> b = vk::Buffer::create(
+      ctx, data.size() * sizeof(T),
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+      vk::MemoryKind::DeviceLocal, what);
   if (b.ok()) b->uploadVector(data);
   return b;
 }
@@ -123,7 +123,8 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   for (const auto& v : views) {
     if (v.texels > maxTexels) {
       return makeError(scene.source, std::string("the scene's ") + v.what + " need " +
-                                         std::to_string(v.texels) + " texels, more than this device's " +
+                                         std::to_string(v.texels) +
+                                         " texels, more than this device's " +
                                          std::to_string(maxTexels) + " (maxTexelBufferElements)");
     }
   }
@@ -155,9 +156,9 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
   CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
 #undef CURTAIN_UPLOAD
-  Result<vk::Buffer> placeholder = vk::Buffer::create(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                                                                       VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                                      vk::MemoryKind::DeviceLocal, "placeholder");
+  Result<vk::Buffer> placeholder = vk::Buffer::create(
+      ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+      vk::MemoryKind::DeviceLocal, "placeholder");
   if (!placeholder.ok()) return placeholder.error();
   s.placeholder = std::move(placeholder.value());
   s.bufferSizes = sceneBufferSizes(scene, g, bvh);

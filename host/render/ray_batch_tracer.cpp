@@ -46,10 +46,10 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const GpuScene& g = t->gpu_;
   std::vector<vk::KernelBinding> bindings = {
-      {gpu::BINDING_TRIANGLE_NORMALS, S},  {gpu::BINDING_SPHERE_MOTION, S},
-      {gpu::BINDING_TRIANGLE_MOTION, S},   {gpu::BINDING_HEIGHTFIELDS, S},
+      {gpu::BINDING_TRIANGLE_NORMALS, S},    {gpu::BINDING_SPHERE_MOTION, S},
+      {gpu::BINDING_TRIANGLE_MOTION, S},     {gpu::BINDING_HEIGHTFIELDS, S},
       {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S}, {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
-      {gpu::BINDING_TEST_RAYS, S},         {gpu::BINDING_TEST_HITS, S}};
+      {gpu::BINDING_TEST_RAYS, S},           {gpu::BINDING_TEST_HITS, S}};
   for (const vk::KernelBinding& b : sceneTexelBindings()) bindings.push_back(b);
   for (uint32_t variant = 0; variant < std::max(1u, traversalVariants); ++variant) {
     auto kernel = std::make_unique<vk::Kernel>(
@@ -57,7 +57,8 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
         // Specialisation constant 1, the feature mask: only the primitive kinds the scene has, and
         // no motion (test rays carry no time), so the traversal is the renderer's specialised one.
         // Constant 2 picks the traversal variant.
-        std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), variant}, uint32_t(2 * sizeof(uint32_t)));
+        std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), variant},
+        uint32_t(2 * sizeof(uint32_t)));
     bindSceneTexels(*kernel, g);
     kernel->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
     // Static rays only: the kernel's g_hasMotion stays false, these are never read.

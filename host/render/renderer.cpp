@@ -93,12 +93,17 @@ Status Renderer::init() {
 
   using B = vk::KernelBinding;
   const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  std::vector<B> traceBindings = {
-      {gpu::BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-      {gpu::BINDING_TRIANGLE_NORMALS, S},
-      {gpu::BINDING_MATERIALS, S}, {gpu::BINDING_LIGHTS, S}, {gpu::BINDING_SAMPLE_TABLES, S},
-      {gpu::BINDING_BLUE_NOISE_MASK, S}, {gpu::BINDING_SPHERE_MOTION, S}, {gpu::BINDING_TRIANGLE_MOTION, S},
-      {gpu::BINDING_ACCUM, S}, {gpu::BINDING_ACCUM_ODD, S}, {gpu::BINDING_COUNTERS, S}};
+  std::vector<B> traceBindings = {{gpu::BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
+                                  {gpu::BINDING_TRIANGLE_NORMALS, S},
+                                  {gpu::BINDING_MATERIALS, S},
+                                  {gpu::BINDING_LIGHTS, S},
+                                  {gpu::BINDING_SAMPLE_TABLES, S},
+                                  {gpu::BINDING_BLUE_NOISE_MASK, S},
+                                  {gpu::BINDING_SPHERE_MOTION, S},
+                                  {gpu::BINDING_TRIANGLE_MOTION, S},
+                                  {gpu::BINDING_ACCUM, S},
+                                  {gpu::BINDING_ACCUM_ODD, S},
+                                  {gpu::BINDING_COUNTERS, S}};
   for (uint32_t b : {gpu::BINDING_HEIGHTFIELDS, gpu::BINDING_HEIGHTFIELD_HEIGHTS,
                      gpu::BINDING_HEIGHTFIELD_MINMAX}) {
     traceBindings.push_back({b, S});

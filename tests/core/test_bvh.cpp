@@ -148,6 +148,25 @@ TEST(Bvh, TreeTooDeepForTheStackIsAnError) {
   EXPECT_NE(bvh.error().message.find("more than 6 levels"), std::string::npos) << bvh.error().message;
 }
 
+TEST(Bvh, LeafSizeBeyondThePackedCountIsAnError) {
+  // The traversal carries a node as one word with its primitive count in the top 4 bits
+  // (shared/config.h): 15 primitives per leaf at most, and at least one.
+  GpuGeometry g = flattenGeometry(randomSoup(200, 0, 3));
+  for (uint32_t size : {0u, 16u, 1000u}) {
+    BvhBuildOptions o;
+    o.maxLeafSize = size;
+    auto bvh = buildBinnedSahBvh(g, o);
+    ASSERT_FALSE(bvh.ok()) << size;
+    EXPECT_NE(bvh.error().message.find("leaf size must be 1 to 15"), std::string::npos)
+        << bvh.error().message;
+  }
+  BvhBuildOptions o;
+  o.maxLeafSize = 15;
+  auto bvh = buildBinnedSahBvh(g, o);
+  ASSERT_TRUE(bvh.ok()) << bvh.error().message;
+  for (const gpu::BvhNode& n : bvh->nodes) EXPECT_LE(n.primCount, 15u);
+}
+
 TEST(Bvh, SharedScenesInvariants) {
   for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
                           "meshes/stanford-bunny/stanford-bunny.obj"}) {
