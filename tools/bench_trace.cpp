@@ -114,7 +114,9 @@ Args parseArgs(int argc, char** argv) {
       }
       a.bvh.maxLeafSize = uint32_t(n);
     } else if (s == "--bins") {
-      a.bvh.binCount = uint32_t(std::max(2, std::atoi(value().c_str())));
+      const int n = std::atoi(value().c_str());
+      if (n < 2 || n > 1024) usage("--bins: expected 2 to 1024");
+      a.bvh.binCount = uint32_t(n);
     } else if (s == "--no-packets") {
       a.packets = false;
     } else if (s.starts_with("--")) {

@@ -26,6 +26,11 @@ uint packedNode(uvec4 lo, uvec4 hi) { return lo.w | (hi.w << BVH_PACKED_COUNT_SH
 uint packedCount(uint packed) { return packed >> BVH_PACKED_COUNT_SHIFT; }
 uint packedFirst(uint packed) { return packed & BVH_PACKED_FIRST_MASK; }
 
+// The entry distance into the box of the node whose texels are lo, hi (INFINITY: missed).
+float nodeEntry(SlabRay slab, uvec4 lo, uvec4 hi, float tMax) {
+  return slabEntry(slab, uintBitsToFloat(lo.xyz), uintBitsToFloat(hi.xyz), tMax);
+}
+
 // Pops the next subtree that can still hold a hit closer than T into NODE (FOUND false when none
 // is left), from the closest-hit stacks stackNode/stackDist and their depth sp. A macro, not a
 // function: GLSL passes arrays by copy.
@@ -44,7 +49,7 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);
   uvec4 rootLo = nodeTexelLo(0u), rootHi = nodeTexelHi(0u);
-  if (slabEntry(slab, uintBitsToFloat(rootLo.xyz), uintBitsToFloat(rootHi.xyz), hit.t) == INFINITY) return hit;
+  if (nodeEntry(slab, rootLo, rootHi, hit.t) == INFINITY) return hit;
   uint stackNode[BVH_STACK_SIZE];  // packed nodes
   float stackDist[BVH_STACK_SIZE];
   uint sp = 0u;
@@ -53,8 +58,8 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
     while (packedCount(packed) == 0u) {
       uvec4 aLo = nodeTexelLo(packed), aHi = nodeTexelHi(packed);
       uvec4 bLo = nodeTexelLo(packed + 1u), bHi = nodeTexelHi(packed + 1u);
-      float dA = slabEntry(slab, uintBitsToFloat(aLo.xyz), uintBitsToFloat(aHi.xyz), hit.t);
-      float dB = slabEntry(slab, uintBitsToFloat(bLo.xyz), uintBitsToFloat(bHi.xyz), hit.t);
+      float dA = nodeEntry(slab, aLo, aHi, hit.t);
+      float dB = nodeEntry(slab, bLo, bHi, hit.t);
       uint pA = packedNode(aLo, aHi), pB = packedNode(bLo, bHi);
       // Nearer entry first; on a tie the left child.
       bool swap = dB < dA;
@@ -83,7 +88,7 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);
   uvec4 rootLo = nodeTexelLo(0u), rootHi = nodeTexelHi(0u);
-  if (slabEntry(slab, uintBitsToFloat(rootLo.xyz), uintBitsToFloat(rootHi.xyz), tMax) == INFINITY) return false;
+  if (nodeEntry(slab, rootLo, rootHi, tMax) == INFINITY) return false;
   uint stackNode[BVH_STACK_SIZE];  // packed nodes
   uint sp = 0u;
   uint packed = packedNode(rootLo, rootHi);
@@ -92,8 +97,8 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
     while (packedCount(packed) == 0u) {
       uvec4 aLo = nodeTexelLo(packed), aHi = nodeTexelHi(packed);
       uvec4 bLo = nodeTexelLo(packed + 1u), bHi = nodeTexelHi(packed + 1u);
-      bool hitA = slabEntry(slab, uintBitsToFloat(aLo.xyz), uintBitsToFloat(aHi.xyz), tMax) != INFINITY;
-      bool hitB = slabEntry(slab, uintBitsToFloat(bLo.xyz), uintBitsToFloat(bHi.xyz), tMax) != INFINITY;
+      bool hitA = nodeEntry(slab, aLo, aHi, tMax) != INFINITY;
+      bool hitB = nodeEntry(slab, bLo, bHi, tMax) != INFINITY;
       if (hitA || hitB) {
         if (hitA && hitB) stackNode[sp++] = packedNode(bLo, bHi);
         packed = hitA ? packedNode(aLo, aHi) : packedNode(bLo, bHi);
