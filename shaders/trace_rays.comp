@@ -12,13 +12,17 @@ layout(local_size_x = LINEAR_GROUP_SIZE) in;
 // 1 its previous form (node indices on the stack, read as whole nodes).
 layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
 layout(push_constant) uniform Params { uint rayCount; uint mode; } params;
-layout(scalar, binding = BINDING_TEST_RAYS) readonly buffer RayBuffer { TestRay rays[]; };
+// TestRay as two RGBA32UI texels, (origin, tMin) and (direction, tMax): on lavapipe a texel fetch
+// is branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).
+layout(binding = BINDING_TEST_RAYS) uniform usamplerBuffer rayTexels;
 layout(scalar, binding = BINDING_TEST_HITS) writeonly buffer HitBuffer { TestHit hits[]; };
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= params.rayCount) return;
-  TestRay r = rays[i];
+  vec4 a = uintBitsToFloat(texelFetch(rayTexels, int(2u * i)));
+  vec4 b = uintBitsToFloat(texelFetch(rayTexels, int(2u * i + 1u)));
+  TestRay r = TestRay(a.xyz, a.w, b.xyz, b.w);
   if (params.mode == 0u) {
     Hit h = TRAVERSAL_VARIANT == 1u ? closestHitNodeIndices(r.origin, r.direction, r.tMax)
                                     : closestHit(r.origin, r.direction, r.tMax);

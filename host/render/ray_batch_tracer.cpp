@@ -46,10 +46,17 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const GpuScene& g = t->gpu_;
   std::vector<vk::KernelBinding> bindings = {
-      {gpu::BINDING_TRIANGLE_NORMALS, S},    {gpu::BINDING_SPHERE_MOTION, S},
-      {gpu::BINDING_TRIANGLE_MOTION, S},     {gpu::BINDING_HEIGHTFIELDS, S},
-      {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S}, {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
-      {gpu::BINDING_TEST_RAYS, S},           {gpu::BINDING_TEST_HITS, S}};
+      {gpu::BINDING_TRIANGLE_NORMALS, S},
+      {gpu::BINDING_SPHERE_MOTION, S},
+      {gpu::BINDING_TRIANGLE_MOTION, S},
+      {gpu::BINDING_HEIGHTFIELDS, S},
+      {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S},
+      {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
+      {gpu::BINDING_TEST_HITS, S},
+      // Rays are read as two RGBA32UI texels each (bit-exact): on lavapipe a texel fetch is
+      // branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).
+      {gpu::BINDING_TEST_RAYS, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+       VK_FORMAT_R32G32B32A32_UINT}};
   for (const vk::KernelBinding& b : sceneTexelBindings()) bindings.push_back(b);
   for (uint32_t variant = 0; variant < std::max(1u, traversalVariants); ++variant) {
     auto kernel = std::make_unique<vk::Kernel>(
@@ -85,11 +92,17 @@ RayBatchTracer::~RayBatchTracer() {
 
 Status RayBatchTracer::setRays(const std::vector<gpu::TestRay>& rays) {
   CURTAIN_CHECK(!rays.empty());
+  const uint64_t maxTexels = ctx_.properties().limits.maxTexelBufferElements;
+  if (2 * uint64_t(rays.size()) > maxTexels) {
+    return Error{"ray batch: " + std::to_string(rays.size()) + " rays need " +
+                 std::to_string(2 * uint64_t(rays.size())) + " texels, more than the device's " +
+                 std::to_string(maxTexels) + " (maxTexelBufferElements)"};
+  }
   if (rays.size() != rayCount_) {
     rays_ = {};
     hits_ = {};
     Result<vk::Buffer> r = vk::Buffer::create(ctx_, rays.size() * sizeof(gpu::TestRay),
-                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                              VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
                                               vk::MemoryKind::DeviceLocal, "test rays");
     if (!r.ok()) return r.error();
     Result<vk::Buffer> h = vk::Buffer::create(ctx_, rays.size() * sizeof(gpu::TestHit),
