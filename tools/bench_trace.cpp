@@ -2,7 +2,8 @@
 //
 //   build/tools/bench_trace [SCENE ...] [--rays primary,shadow,secondary,random] [--size WxH]
 //                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]
-//                           [--variants N] [--traversal-cost C] [--max-leaf N]
+//                           [--variants N] [--traversal-cost C] [--max-leaf N] [--bins N]
+//                           [--camera-order tiled|rows] [--shadow-order light|pixel]
 //
 // SCENE is a scene file or "builtin" (core/default_scene.h); without one, the seven standard SPD
 // databases at their default sizes (../shared/scenes/spd/README.md) and the built-in scene. Ray
@@ -14,7 +15,9 @@
 // (the report says which). --variants N also times trace_rays.comp's traversal variants 1..N-1,
 // interleaved rep by rep with variant 0, and counts hits that differ from variant 0's.
 // --traversal-cost and --max-leaf set Curtain's SAH build (core/bvh.h BvhBuildOptions) to tune
-// the tree against measured ray cost. Results: a table on stdout, DIR/bench_trace.csv and
+// the tree against measured ray cost. --camera-order and --shadow-order pick the order of the
+// rays in a batch (host/embree/ray_batches.h; defaults tiled and light, the renderer's order of
+// shadow rays); Embree traces the same batch. Results: a table on stdout, DIR/bench_trace.csv and
 // DIR/bench_trace.json.
 #include <algorithm>
 #include <cmath>
@@ -50,6 +53,8 @@ struct Args {
   bool packets = true;
   uint32_t variants = 1;  // --variants N: also time trace_rays.comp's TRAVERSAL_VARIANT 1..N-1
   curtain::BvhBuildOptions bvh;  // --traversal-cost, --max-leaf
+  eb::CameraOrder cameraOrder = eb::CameraOrder::Tiled;    // --camera-order tiled|rows
+  eb::ShadowOrder shadowOrder = eb::ShadowOrder::ByLight;  // --shadow-order light|pixel
   std::string out = "bench-results";
   std::string device;
 };
@@ -59,12 +64,13 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
                                 "spd/tree-s11.nff",  "builtin"};
 
 [[noreturn]] void usage(const std::string& why) {
-  std::fprintf(
-      stderr,
-      "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
-      "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
-      "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N]\n",
-      why.c_str());
+  std::fprintf(stderr,
+               "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
+               "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
+               "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N] "
+               "[--bins N]\n"
+               "       [--camera-order tiled|rows] [--shadow-order light|pixel]\n",
+               why.c_str());
   std::exit(2);
 }
 
@@ -117,6 +123,16 @@ Args parseArgs(int argc, char** argv) {
       const int n = std::atoi(value().c_str());
       if (n < 2 || n > 1024) usage("--bins: expected 2 to 1024");
       a.bvh.binCount = uint32_t(n);
+    } else if (s == "--camera-order") {
+      const std::string v = value();
+      if (v != "tiled" && v != "rows")
+        usage("--camera-order: expected tiled or rows, got '" + v + "'");
+      a.cameraOrder = v == "tiled" ? eb::CameraOrder::Tiled : eb::CameraOrder::Rows;
+    } else if (s == "--shadow-order") {
+      const std::string v = value();
+      if (v != "light" && v != "pixel")
+        usage("--shadow-order: expected light or pixel, got '" + v + "'");
+      a.shadowOrder = v == "light" ? eb::ShadowOrder::ByLight : eb::ShadowOrder::ByPixel;
     } else if (s == "--no-packets") {
       a.packets = false;
     } else if (s.starts_with("--")) {
@@ -169,11 +185,14 @@ int main(int argc, char** argv) {
     const char* env = std::getenv("CURTAIN_SCENES_DIR");
     return std::filesystem::path(env ? env : CURTAIN_SCENES_DIR);
   }();
-  std::printf("bench_trace: device %s; Curtain times: %s; Embree %s on %u threads; %ux%u; "
-              "median of %u runs after a warm-up\n",
-              ctx.value()->deviceName().c_str(),
-              timestamps ? "Vulkan timestamp queries (kernel only)" : "wall time (no timestamps)",
-              "3", args.threads, args.width, args.height, args.reps);
+  std::printf(
+      "bench_trace: device %s; Curtain times: %s; Embree %s on %u threads; %ux%u (%s, "
+      "shadow rays by %s); median of %u runs after a warm-up\n",
+      ctx.value()->deviceName().c_str(),
+      timestamps ? "Vulkan timestamp queries (kernel only)" : "wall time (no timestamps)", "3",
+      args.threads, args.width, args.height,
+      args.cameraOrder == eb::CameraOrder::Tiled ? "8x8 Morton tiles" : "row order",
+      args.shadowOrder == eb::ShadowOrder::ByLight ? "light" : "pixel", args.reps);
 
   std::vector<SceneStats> sceneStats;
   std::vector<Row> rows;
@@ -230,6 +249,8 @@ int main(int argc, char** argv) {
       eb::RayBatchOptions ro;
       ro.width = args.width;
       ro.height = args.height;
+      ro.cameraOrder = args.cameraOrder;
+      ro.shadowOrder = args.shadowOrder;
       Result<std::vector<gpu::TestRay>> batch = eb::makeRayBatch(scene, embree, kind, ro);
       if (!batch.ok()) {
         std::fprintf(stderr, "  %s: %s (skipped)\n", eb::rayKindName(kind), batch.error().message.c_str());
@@ -319,6 +340,8 @@ int main(int argc, char** argv) {
   js["statistic"] = "median";
   js["threads"] = args.threads;
   js["size"] = {args.width, args.height};
+  js["camera_order"] = args.cameraOrder == eb::CameraOrder::Tiled ? "tiled" : "rows";
+  js["shadow_order"] = args.shadowOrder == eb::ShadowOrder::ByLight ? "light" : "pixel";
   for (const SceneStats& s : sceneStats) {
     js["scenes"].push_back({{"scene", s.name}, {"primitives", s.primitives},
                             {"curtain_build_s", s.curtainBuild}, {"embree_build_s", s.embreeBuild},

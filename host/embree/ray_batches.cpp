@@ -47,10 +47,23 @@ Result<std::vector<gpu::TestRay>> cameraRays(const curtain::Scene& scene, const 
   if (!cam.ok()) return cam.error();
   std::vector<gpu::TestRay> rays;
   rays.reserve(size_t(o.width) * o.height);
-  for (uint32_t y = 0; y < o.height; ++y) {
-    for (uint32_t x = 0; x < o.width; ++x) {
-      oracle::Ray r = oracle::cameraRay(cam.value(), x, y, glm::dvec2(0.5));
-      rays.push_back({glm::vec3(r.origin), 0.0f, glm::vec3(r.direction), INFINITY});
+  auto add = [&](uint32_t x, uint32_t y) {
+    oracle::Ray r = oracle::cameraRay(cam.value(), x, y, glm::dvec2(0.5));
+    rays.push_back({glm::vec3(r.origin), 0.0f, glm::vec3(r.direction), INFINITY});
+  };
+  if (o.cameraOrder == CameraOrder::Rows) {
+    for (uint32_t y = 0; y < o.height; ++y) {
+      for (uint32_t x = 0; x < o.width; ++x) add(x, y);
+    }
+    return rays;
+  }
+  for (uint32_t ty = 0; ty < o.height; ty += 8) {
+    for (uint32_t tx = 0; tx < o.width; tx += 8) {
+      for (uint32_t m = 0; m < 64; ++m) {  // x from m's even bits, y from its odd bits
+        const uint32_t x = tx + ((m & 1) | ((m >> 1) & 2) | ((m >> 2) & 4));
+        const uint32_t y = ty + (((m >> 1) & 1) | ((m >> 2) & 2) | ((m >> 3) & 4));
+        if (x < o.width && y < o.height) add(x, y);
+      }
     }
   }
   return rays;
@@ -83,6 +96,7 @@ Result<std::vector<gpu::TestRay>> makeRayBatch(const curtain::Scene& scene, cons
   std::vector<glm::vec3> normals;
   traceBatch(embreeScene, primary.value(), Query::ClosestHit, BatchOptions{}, hits, &normals);
   std::vector<gpu::TestRay> rays;
+  std::vector<std::vector<gpu::TestRay>> perLight(scene.lights.size());
   for (size_t i = 0; i < hits.size(); ++i) {
     if (hits[i].primRef == gpu::INVALID_INDEX) continue;
     const gpu::TestRay& cam = primary.value()[i];
@@ -99,18 +113,22 @@ Result<std::vector<gpu::TestRay>> makeRayBatch(const curtain::Scene& scene, cons
     }
     // Shadow rays only toward lights the surface faces (as the SPD statistics count them).
     const glm::vec3 o = offsetRayOrigin(p, n);
-    for (const Light& light : scene.lights) {
+    for (size_t l = 0; l < scene.lights.size(); ++l) {
+      const Light& light = scene.lights[l];
+      std::vector<gpu::TestRay>& out =
+          options.shadowOrder == ShadowOrder::ByLight ? perLight[l] : rays;
       if (light.type == gpu::LIGHT_DIRECTIONAL) {
         const glm::vec3 d = -glm::normalize(light.direction);
-        if (glm::dot(d, n) > 0.0f) rays.push_back({o, 0.0f, d, INFINITY});
+        if (glm::dot(d, n) > 0.0f) out.push_back({o, 0.0f, d, INFINITY});
         continue;
       }
       const glm::vec3 toLight = light.position - o;
       const float dist = glm::length(toLight);
       if (!(dist > 0.0f) || glm::dot(toLight, n) <= 0.0f) continue;
-      rays.push_back({o, 0.0f, toLight / dist, dist});
+      out.push_back({o, 0.0f, toLight / dist, dist});
     }
   }
+  for (const std::vector<gpu::TestRay>& v : perLight) rays.insert(rays.end(), v.begin(), v.end());
   return rays;
 }
 

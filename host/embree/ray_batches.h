@@ -16,10 +16,22 @@ enum class RayKind { Primary, Shadow, Secondary, Random };
 const char* rayKindName(RayKind kind);  // "primary", "shadow", "secondary", "random"
 bool parseRayKind(const std::string& name, RayKind& kind);
 
+// The order of a batch's camera rays (and so of the shadow and reflection rays made from their
+// hits). Tiled: 8x8 pixel tiles in row order, Morton order inside a tile, so that 8 consecutive
+// rays (one lavapipe SIMD group) cover a 4x2 pixel block. Rows: scanline order.
+enum class CameraOrder { Tiled, Rows };
+// The order of shadow rays. ByLight: every ray to light 0, then to light 1, ...: the order in
+// which the renderer's SIMD lanes trace them (each invocation loops over the lights, so a group
+// traces one light at a time for neighbouring pixels). ByPixel: each hit's rays together, so that
+// neighbouring lanes aim at different lights.
+enum class ShadowOrder { ByLight, ByPixel };
+
 struct RayBatchOptions {
-  uint32_t width = 960, height = 540;  // camera rays: one through each pixel centre, row order
+  uint32_t width = 960, height = 540;  // camera rays: one through each pixel centre
   uint32_t randomCount = 0;            // random rays; 0: width * height
   uint32_t seed = 1;
+  CameraOrder cameraOrder = CameraOrder::Tiled;
+  ShadowOrder shadowOrder = ShadowOrder::ByLight;
 };
 
 // An Error when the scene's camera is not a pinhole (the only projection the batches support).
