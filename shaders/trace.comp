@@ -164,7 +164,13 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
 }
 
 void main() {
-  uvec2 pixel = gl_GlobalInvocationID.xy;
+  // The workgroup's 8x8 pixels in Morton order (x from the invocation index's even bits, y from
+  // its odd bits), so that 8 consecutive invocations (one lavapipe SIMD group) trace a 4x2 block
+  // rather than a row of 8: the bench_trace batches' tiled order (host/embree/ray_batches.h).
+  uint li = gl_LocalInvocationIndex;
+  uvec2 inTile = uvec2((li & 1u) | ((li >> 1u) & 2u) | ((li >> 2u) & 4u),
+                       ((li >> 1u) & 1u) | ((li >> 2u) & 2u) | ((li >> 3u) & 4u));
+  uvec2 pixel = gl_WorkGroupID.xy * uvec2(TRACE_GROUP_X, TRACE_GROUP_Y) + inTile;
   if (pixel.x >= frame.imageSize.x || pixel.y >= frame.imageSize.y) return;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
   g_hasMotion = frame.hasMotion != 0u;

@@ -184,6 +184,8 @@ void Renderer::addSamples(uint32_t samples) {
   frame_.sampleBase = samplesDone_;
   frame_.samplesPerDispatch = samples;
   frameBuffer_.upload(&frame_, sizeof(frame_));
+  static_assert(gpu::TRACE_GROUP_X == 8 && gpu::TRACE_GROUP_Y == 8,
+                "trace.comp orders a group's pixels as an 8x8 Morton tile");
   const uint32_t gx = (options_.width + gpu::TRACE_GROUP_X - 1) / gpu::TRACE_GROUP_X;
   const uint32_t gy = (options_.height + gpu::TRACE_GROUP_Y - 1) / gpu::TRACE_GROUP_Y;
   auto start = std::chrono::steady_clock::now();
