@@ -4,12 +4,13 @@
 // in closest-hit (mode 0) or any-hit (mode 1) form: host/render/ray_batch_tracer.h runs it for the
 // GPU tests (against the CPU oracle and Embree) and tools/bench_trace (against Embree).
 #include "lib/common.glsl"
-#define BVH_TRAVERSAL_VARIANTS 1
 #include "lib/bvh.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
-// Which traversal form (A/B measurement in tools/bench_trace --variants): 0 is lib/bvh.glsl's,
-// 1 its previous form (node indices on the stack, read as whole nodes).
+// Which traversal form (A/B measurement in tools/bench_trace --variants): 0 is lib/bvh.glsl's.
+// No other form is under test at present (the binary-node form went with the 4-wide tree), so
+// --variants 2 times two identical pipelines: the in-process method's own bias. A change under
+// test goes in as TRAVERSAL_VARIANT 1.
 layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
 layout(push_constant) uniform Params { uint rayCount; uint mode; } params;
 // TestRay as two RGBA32UI texels, (origin, tMin) and (direction, tMax): on lavapipe a texel fetch
@@ -24,12 +25,10 @@ void main() {
   vec4 b = uintBitsToFloat(texelFetch(rayTexels, int(2u * i + 1u)));
   TestRay r = TestRay(a.xyz, a.w, b.xyz, b.w);
   if (params.mode == 0u) {
-    Hit h = TRAVERSAL_VARIANT == 1u ? closestHitNodeIndices(r.origin, r.direction, r.tMax)
-                                    : closestHit(r.origin, r.direction, r.tMax);
+    Hit h = closestHit(r.origin, r.direction, r.tMax);
     hits[i] = TestHit(h.t, h.primRef, h.b1, h.b2);
   } else {
-    bool occluded = TRAVERSAL_VARIANT == 1u ? anyHitNodeIndices(r.origin, r.direction, r.tMax)
-                                            : anyHit(r.origin, r.direction, r.tMax);
+    bool occluded = anyHit(r.origin, r.direction, r.tMax);
     hits[i] = TestHit(0.0, occluded ? 1u : 0u, 0.0, 0.0);
   }
 }

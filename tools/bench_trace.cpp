@@ -20,6 +20,7 @@
 // shadow rays); Embree traces the same batch. Results: a table on stdout, DIR/bench_trace.csv and
 // DIR/bench_trace.json.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -30,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bvh_wide.h"
 #include "core/default_scene.h"
 #include "core/scene_loader.h"
 #include "embree/embree_trace.h"
@@ -155,7 +157,8 @@ struct SceneStats {
   std::string name;
   size_t primitives = 0;
   double curtainBuild = 0, embreeBuild = 0, sah = 0;
-  size_t nodes = 0;
+  size_t nodes = 0;      // binary
+  size_t wideNodes = 0;  // the 4-wide collapse the GPU traverses
   double curtainBytesPerPrim = 0, embreeReportedBytes = 0, embreeBytesPerPrim = 0;
 };
 
@@ -228,20 +231,31 @@ int main(int argc, char** argv) {
     st.embreeBuild = embree.stats().buildSeconds;
     st.sah = bs.sahCost;
     st.nodes = bs.nodeCount;
+    // The GPU holds the 4-wide collapse of the binary tree (core/bvh_wide.h): its time counts as
+    // build time, its texels as the BVH's bytes.
+    const auto collapseStart = std::chrono::steady_clock::now();
+    Result<WideBvh> wide = collapseToWide(curtain.bvh());
+    st.curtainBuild +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - collapseStart).count();
+    st.wideNodes = wide.ok() ? wide->nodeCount : 0;
+    const size_t wideBytes = wide.ok() ? wide->texels.size() * sizeof(glm::uvec4) : 0;
     const double primBytes = double(g.triangles.size() * sizeof(gpu::Triangle) +
                                     g.spheres.size() * sizeof(gpu::Sphere) + g.cones.size() * sizeof(gpu::Cone));
     const double prims = double(std::max<size_t>(1, st.primitives));
-    st.curtainBytesPerPrim = (double(curtain.bvh().nodes.size() * sizeof(gpu::BvhNode) +
-                                     curtain.bvh().primRefs.size() * sizeof(uint32_t)) + primBytes) / prims;
+    st.curtainBytesPerPrim =
+        (double(wideBytes + curtain.bvh().primRefs.size() * sizeof(uint32_t)) + primBytes) / prims;
     st.embreeReportedBytes = double(embree.stats().memoryBytes);
     // Embree reads triangle vertices from the shared GpuGeometry array and cones through
     // callbacks: its footprint is what it reports plus those arrays.
     st.embreeBytesPerPrim = (st.embreeReportedBytes + double(embree.stats().sharedBytes)) / prims;
     sceneStats.push_back(st);
-    std::printf("\n%s: %zu primitives | Curtain BVH %.3f s, SAH %.2f, %zu nodes, %.1f B/prim | "
-                "Embree %s BVH %.3f s, %.1f B/prim (reported %.2f MB + shared arrays)\n",
-                name.c_str(), st.primitives, st.curtainBuild, st.sah, st.nodes, st.curtainBytesPerPrim,
-                embree.version().c_str(), st.embreeBuild, st.embreeBytesPerPrim, st.embreeReportedBytes / 1e6);
+    std::printf(
+        "\n%s: %zu primitives | Curtain BVH %.3f s, SAH %.2f, %zu nodes (%zu 4-wide), %.1f B/prim "
+        "| "
+        "Embree %s BVH %.3f s, %.1f B/prim (reported %.2f MB + shared arrays)\n",
+        name.c_str(), st.primitives, st.curtainBuild, st.sah, st.nodes, st.wideNodes,
+        st.curtainBytesPerPrim, embree.version().c_str(), st.embreeBuild, st.embreeBytesPerPrim,
+        st.embreeReportedBytes / 1e6);
     std::printf("  %-9s %-7s %9s | %8s %8s %8s %8s | %6s | %s\n", "rays", "query", "count", "Curtain",
                 "Embree1", "Embree8", "Embree16", "C/E1", "agreement with Embree (agree/ties/mismatch)");
 
@@ -343,9 +357,13 @@ int main(int argc, char** argv) {
   js["camera_order"] = args.cameraOrder == eb::CameraOrder::Tiled ? "tiled" : "rows";
   js["shadow_order"] = args.shadowOrder == eb::ShadowOrder::ByLight ? "light" : "pixel";
   for (const SceneStats& s : sceneStats) {
-    js["scenes"].push_back({{"scene", s.name}, {"primitives", s.primitives},
-                            {"curtain_build_s", s.curtainBuild}, {"embree_build_s", s.embreeBuild},
-                            {"sah_cost", s.sah}, {"nodes", s.nodes},
+    js["scenes"].push_back({{"scene", s.name},
+                            {"primitives", s.primitives},
+                            {"curtain_build_s", s.curtainBuild},
+                            {"embree_build_s", s.embreeBuild},
+                            {"sah_cost", s.sah},
+                            {"nodes", s.nodes},
+                            {"wide_nodes", s.wideNodes},
                             {"curtain_bytes_per_prim", s.curtainBytesPerPrim},
                             {"embree_reported_bytes", s.embreeReportedBytes},
                             {"embree_bytes_per_prim", s.embreeBytesPerPrim}});

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "../../shaders/shared/bindings.h"
+#include "core/bvh_wide.h"
 
 namespace curtain {
 
@@ -73,8 +74,8 @@ Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, con
 
 std::vector<vk::KernelBinding> sceneTexelBindings() {
   const VkDescriptorType T = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-  // Texel strides in lib/scene_buffers.glsl: BvhNode 2 x 16 bytes, Triangle 3 x 16, Sphere 3 x 8,
-  // Cone 5 x 8 (sizes asserted in core/gpu_layout_checks.cpp).
+  // Texel strides in lib/scene_buffers.glsl: a 4-wide node 7 x 16 bytes (core/bvh_wide.h), Triangle
+  // 3 x 16, Sphere 3 x 8, Cone 5 x 8 (sizes asserted in core/gpu_layout_checks.cpp).
   return {{gpu::BINDING_NODES, T, VK_FORMAT_R32G32B32A32_UINT},
           {gpu::BINDING_PRIM_REFS, T, VK_FORMAT_R32_UINT},
           {gpu::BINDING_TRIANGLES, T, VK_FORMAT_R32G32B32A32_UINT},
@@ -90,9 +91,19 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   kernel.bind(gpu::BINDING_CONES, g.bound(g.cones));
 }
 
+namespace {
+
+// The 4-wide tree the GPU holds (0 if it cannot be made: uploadScene reports why).
+size_t wideBvhBytes(const Bvh& bvh) {
+  Result<WideBvh> w = collapseToWide(bvh);
+  return w.ok() ? w->texels.size() * sizeof(glm::uvec4) : 0;
+}
+
+}  // namespace
+
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g, const Bvh& bvh) {
   return {
-      {"bvh nodes", bvh.nodes.size() * sizeof(gpu::BvhNode)},
+      {"bvh nodes", wideBvhBytes(bvh)},
       {"primitive refs", bvh.primRefs.size() * sizeof(uint32_t)},
       {"triangles", g.triangles.size() * sizeof(gpu::Triangle)},
       {"triangle normals", g.triangleNormals.size() * sizeof(gpu::TriangleNormals)},
@@ -115,8 +126,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   const struct {
     const char* what;
     uint64_t texels;
-  } views[] = {{"BVH nodes", 2ull * worldBvh.nodes.size()},
-               {"primitive references", worldBvh.primRefs.size()},
+  } views[] = {{"primitive references", worldBvh.primRefs.size()},
                {"triangles", 3ull * geometry.triangles.size()},
                {"spheres", 3ull * geometry.spheres.size()},
                {"cones", 5ull * geometry.cones.size()}};
@@ -142,7 +152,15 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
     if (!b.ok()) return b.error();                             \
     s.field = std::move(b.value());                            \
   }
-  CURTAIN_UPLOAD(nodes, bvh.nodes, "BVH nodes")
+  Result<WideBvh> wide = collapseToWide(bvh);
+  if (!wide.ok()) return makeError(scene.source, wide.error().message);
+  if (uint64_t(wide->texels.size()) > maxTexels) {
+    return makeError(scene.source, "the scene's 4-wide BVH nodes need " +
+                                       std::to_string(wide->texels.size()) +
+                                       " texels, more than this device's " +
+                                       std::to_string(maxTexels) + " (maxTexelBufferElements)");
+  }
+  CURTAIN_UPLOAD(nodes, wide->texels, "BVH nodes")
   CURTAIN_UPLOAD(primRefs, bvh.primRefs, "primitive references")
   CURTAIN_UPLOAD(triangles, g.triangles, "triangles")
   CURTAIN_UPLOAD(triangleNormals, g.triangleNormals, "triangle normals")

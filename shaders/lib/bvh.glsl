@@ -1,35 +1,63 @@
 // BVH traversal with an explicit fixed-size stack (no recursion), in closest-hit and any-hit
-// forms. The host guarantees the tree depth fits BVH_STACK_SIZE (host/core/bvh.cpp).
+// forms, over the 4-wide tree collapsed from the binary SAH build (core/bvh_wide.h). The host
+// guarantees the deepest path's stack entries fit BVH_STACK_SIZE.
 //
 // Both use the "while-while" loop of Aila & Laine 2009 ("Understanding the Efficiency of Ray
 // Traversal on GPUs"): an inner loop descends through interior nodes until the ray holds a leaf
 // (or nothing is left), then the leaf's primitives are intersected. On lavapipe each invocation is
 // a SIMD lane, and a single loop with a leaf-or-interior branch runs both sides, masked, whenever
-// the lanes disagree; with the nested loops the lanes at interior nodes keep descending together
-// and, most likely, the primitive tests run with more lanes active. Measured against the single
-// loop on lavapipe: 1.11-1.21x (geometric mean over 16 rows, five rounds; bench/results.md).
+// the lanes disagree; with the nested loops the lanes at interior nodes keep descending together.
+// Measured against the single loop on lavapipe: 1.11-1.21x (bench/results.md).
 //
-// Memory traffic (issue 7): a node is read as its two texels (lib/scene_buffers.glsl), both
-// children's texels are read together, and the ray carries and stacks a child's packed
-// (leftOrFirst, primCount) instead of its index, so that descending and popping read no node a
-// second time: 4 texel fetches per interior step instead of 6 loads.
+// Nodes (issue 7): a wide node is 7 RGBA32UI texels, one coordinate of its four child boxes per
+// texel and then the four child words, so one descent step tests four boxes with vec4 arithmetic
+// and the ray carries and stacks child words, never reading a node twice. Against the binary
+// tree (two texels per node, both children read per step): closest hit 1.09x, any hit 1.01x on
+// the SPD rows (Curtain/Embree ratios of an ABBA A/B, bench/results.md); the wide tree has about
+// a third as many levels, which on lavapipe means fewer loop rounds that the slowest lane decides.
 #ifndef CURTAIN_LIB_BVH_GLSL
 #define CURTAIN_LIB_BVH_GLSL
 #include "lib/scene_buffers.glsl"
 #include "lib/intersect.glsl"
 #include "lib/primitives.glsl"
 
-// A node's (leftOrFirst, primCount) in one word: primCount <= BVH_MAX_LEAF_SIZE < 16 in the top 4
-// bits, leftOrFirst below (the host refuses trees whose indices need more: host/core/bvh.cpp).
-// A packed value with count 0 is an interior node whose children are nodes first, first + 1.
-uint packedNode(uvec4 lo, uvec4 hi) { return lo.w | (hi.w << BVH_PACKED_COUNT_SHIFT); }
+// A child word (core/bvh_wide.h): an interior child's wide node index (count 0), or a leaf's
+// primCount <= BVH_MAX_LEAF_SIZE < 16 in the top 4 bits over its first primitive reference.
 uint packedCount(uint packed) { return packed >> BVH_PACKED_COUNT_SHIFT; }
 uint packedFirst(uint packed) { return packed & BVH_PACKED_FIRST_MASK; }
 
-// The entry distance into the box of the node whose texels are lo, hi (INFINITY: missed).
-float nodeEntry(SlabRay slab, uvec4 lo, uvec4 hi, float tMax) {
-  return slabEntry(slab, uintBitsToFloat(lo.xyz), uintBitsToFloat(hi.xyz), tMax);
+// The entry distances into the four child boxes of wide node n within (0, tMax] (INFINITY:
+// missed or an empty slot), and the children's words. The six box texels hold one coordinate of
+// all four boxes each, so the four slab tests run as vec4 operations.
+void wideChildren(SlabRay slab, uint n, float tMax, out vec4 d, out uvec4 word) {
+  int base = int(7u * n);
+  vec4 minX = uintBitsToFloat(texelFetch(nodeTexels, base));
+  vec4 minY = uintBitsToFloat(texelFetch(nodeTexels, base + 1));
+  vec4 minZ = uintBitsToFloat(texelFetch(nodeTexels, base + 2));
+  vec4 maxX = uintBitsToFloat(texelFetch(nodeTexels, base + 3));
+  vec4 maxY = uintBitsToFloat(texelFetch(nodeTexels, base + 4));
+  vec4 maxZ = uintBitsToFloat(texelFetch(nodeTexels, base + 5));
+  word = texelFetch(nodeTexels, base + 6);
+  // slabInterval (lib/intersect.glsl) on four boxes at once, term for term.
+  vec4 t0x = (minX - slab.orgMin.x) * slab.invDir.x, t1x = (maxX - slab.orgMax.x) * slab.invDir.x;
+  vec4 t0y = (minY - slab.orgMin.y) * slab.invDir.y, t1y = (maxY - slab.orgMax.y) * slab.invDir.y;
+  vec4 t0z = (minZ - slab.orgMin.z) * slab.invDir.z, t1z = (maxZ - slab.orgMax.z) * slab.invDir.z;
+  vec4 tNear = maxOrdered(maxOrdered(minOrdered(t0x, t1x), minOrdered(t0y, t1y)),
+                          maxOrdered(minOrdered(t0z, t1z), vec4(1.17549435e-38)));
+  vec4 tFar = minOrdered(minOrdered(maxOrdered(t0x, t1x), maxOrdered(t0y, t1y)),
+                         minOrdered(maxOrdered(t0z, t1z), vec4(tMax))) * 1.00000024;
+  uvec4 hitBox = uvec4(lessThanEqual(tNear, tFar)) & uvec4(notEqual(word, uvec4(BVH_WIDE_EMPTY)));
+  d = mix(vec4(INFINITY), tNear, bvec4(hitBox));
 }
+
+// Compare-exchange of child slots I < J by entry distance (a sorting network's step).
+#define BVH_WIDE_ORDER(I, J) \
+  { \
+    bool s = d[J] < d[I]; \
+    float dI = s ? d[J] : d[I], dJ = s ? d[I] : d[J]; \
+    uint wI = s ? word[J] : word[I], wJ = s ? word[I] : word[J]; \
+    d[I] = dI; d[J] = dJ; word[I] = wI; word[J] = wJ; \
+  }
 
 // Pops the next subtree that can still hold a hit closer than T into NODE (FOUND false when none
 // is left), from the closest-hit stacks stackNode/stackDist and their depth sp. A macro, not a
@@ -48,30 +76,24 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
   Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);
-  uvec4 rootLo = nodeTexelLo(0u), rootHi = nodeTexelHi(0u);
-  if (nodeEntry(slab, rootLo, rootHi, hit.t) == INFINITY) return hit;
-  uint stackNode[BVH_STACK_SIZE];  // packed nodes
+  uint stackNode[BVH_STACK_SIZE];  // child words
   float stackDist[BVH_STACK_SIZE];
   uint sp = 0u;
-  uint packed = packedNode(rootLo, rootHi);
+  uint packed = 0u;  // the root
   while (true) {
     while (packedCount(packed) == 0u) {
-      uvec4 aLo = nodeTexelLo(packed), aHi = nodeTexelHi(packed);
-      uvec4 bLo = nodeTexelLo(packed + 1u), bHi = nodeTexelHi(packed + 1u);
-      float dA = nodeEntry(slab, aLo, aHi, hit.t);
-      float dB = nodeEntry(slab, bLo, bHi, hit.t);
-      uint pA = packedNode(aLo, aHi), pB = packedNode(bLo, bHi);
-      // Nearer entry first; on a tie the left child.
-      bool swap = dB < dA;
-      float dNear = swap ? dB : dA, dFar = swap ? dA : dB;
-      // Neither child: leave the descent, the pop below serves both cases.
-      if (dNear == INFINITY) break;
-      if (dFar != INFINITY) {
-        stackNode[sp] = swap ? pA : pB;
-        stackDist[sp] = dFar;
-        ++sp;
-      }
-      packed = swap ? pB : pA;
+      vec4 d;
+      uvec4 word;
+      wideChildren(slab, packed, hit.t, d, word);
+      // Nearest first (misses, at INFINITY, last); equal distances keep their slot order.
+      BVH_WIDE_ORDER(0, 1) BVH_WIDE_ORDER(2, 3) BVH_WIDE_ORDER(0, 2) BVH_WIDE_ORDER(1, 3)
+      BVH_WIDE_ORDER(1, 2)
+      // No child hit: leave the descent, the pop below serves both cases.
+      if (d.x == INFINITY) break;
+      if (d.w != INFINITY) { stackNode[sp] = word.w; stackDist[sp] = d.w; ++sp; }
+      if (d.z != INFINITY) { stackNode[sp] = word.z; stackDist[sp] = d.z; ++sp; }
+      if (d.y != INFINITY) { stackNode[sp] = word.y; stackDist[sp] = d.y; ++sp; }
+      packed = word.x;
     }
     uint first = packedFirst(packed), count = packedCount(packed);
     for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, shear, primRefAt(first + i), hit.t, hit);
@@ -83,29 +105,33 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
 }
 
 // True when anything lies on the ray within (0, tMax): stops at the first hit. Children are
-// visited left first (nearer-first measured 0.91x for any hit: bench/results.md).
+// visited in slot order (the binary tree's left to right; nearer-first measured 0.91x for any hit
+// on binary nodes, and no better since: bench/results.md).
 bool anyHit(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);
-  uvec4 rootLo = nodeTexelLo(0u), rootHi = nodeTexelHi(0u);
-  if (nodeEntry(slab, rootLo, rootHi, tMax) == INFINITY) return false;
-  uint stackNode[BVH_STACK_SIZE];  // packed nodes
+  uint stackNode[BVH_STACK_SIZE];  // child words
   uint sp = 0u;
-  uint packed = packedNode(rootLo, rootHi);
+  uint packed = 0u;  // the root
   Hit scratch;
   while (true) {
     while (packedCount(packed) == 0u) {
-      uvec4 aLo = nodeTexelLo(packed), aHi = nodeTexelHi(packed);
-      uvec4 bLo = nodeTexelLo(packed + 1u), bHi = nodeTexelHi(packed + 1u);
-      bool hitA = nodeEntry(slab, aLo, aHi, tMax) != INFINITY;
-      bool hitB = nodeEntry(slab, bLo, bHi, tMax) != INFINITY;
-      if (hitA || hitB) {
-        if (hitA && hitB) stackNode[sp++] = packedNode(bLo, bHi);
-        packed = hitA ? packedNode(aLo, aHi) : packedNode(bLo, bHi);
-      } else {
-        if (sp == 0u) return false;
-        packed = stackNode[--sp];
+      vec4 d;
+      uvec4 word;
+      wideChildren(slab, packed, tMax, d, word);
+      // The lowest slot hit is entered, the others are pushed, higher slots first.
+      uint next = BVH_WIDE_EMPTY;
+      for (int k = 3; k >= 0; --k) {
+        if (d[k] != INFINITY) {
+          if (next != BVH_WIDE_EMPTY) stackNode[sp++] = next;
+          next = word[k];
+        }
       }
+      if (next == BVH_WIDE_EMPTY) {
+        if (sp == 0u) return false;
+        next = stackNode[--sp];
+      }
+      packed = next;
     }
     uint first = packedFirst(packed), count = packedCount(packed);
     for (uint i = 0u; i < count; ++i) {
@@ -116,105 +142,4 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
   }
   return false;
 }
-
-#ifdef BVH_TRAVERSAL_VARIANTS
-// The two children of an interior node (first, first + 1), nearer entry first: their indices and
-// entry distances within (0, t] (INFINITY: missed).
-void orderedChildren(SlabRay slab, uint first, float t, out uint near, out uint far, out float dNear,
-                     out float dFar) {
-  near = first;
-  far = first + 1u;
-  BvhNode a = nodeAt(near), b = nodeAt(far);
-  dNear = slabEntry(slab, a.boundsMin, a.boundsMax, t);
-  dFar = slabEntry(slab, b.boundsMin, b.boundsMax, t);
-  if (dFar < dNear) {
-    uint tn = near; near = far; far = tn;
-    float td = dNear; dNear = dFar; dFar = td;
-  }
-}
-
-// The previous form (node indices on the stack, each node's leftOrFirst and primCount read again
-// when it is entered), kept as trace_rays.comp's TRAVERSAL_VARIANT 1 so tools/bench_trace
-// --variants 2 can A/B future changes against it in one process.
-Hit closestHitNodeIndices(vec3 org, vec3 dir, float tMax) {
-  Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
-  SlabRay slab = slabRay(org, dir);
-  TriangleShear shear = triangleShear(dir);
-  BvhNode root = nodeAt(0u);
-  if (slabEntry(slab, root.boundsMin, root.boundsMax, hit.t) == INFINITY) return hit;
-  uint stackNode[BVH_STACK_SIZE];
-  float stackDist[BVH_STACK_SIZE];
-  uint sp = 0u;
-  uint nodeIndex = 0u;
-  uint first = root.leftOrFirst, count = root.primCount;
-  while (true) {
-    while (count == 0u) {
-      uint near, far;
-      float dNear, dFar;
-      orderedChildren(slab, first, hit.t, near, far, dNear, dFar);
-      if (dNear != INFINITY) {
-        if (dFar != INFINITY) {
-          stackNode[sp] = far;
-          stackDist[sp] = dFar;
-          ++sp;
-        }
-        nodeIndex = near;
-      } else {
-        bool found;
-        BVH_POP_CLOSER(hit.t, nodeIndex, found)
-        if (!found) return hit;
-      }
-      BvhNode node = nodeAt(nodeIndex);
-      first = node.leftOrFirst;
-      count = node.primCount;
-    }
-    for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, shear, primRefAt(first + i), hit.t, hit);
-    bool found;
-    BVH_POP_CLOSER(hit.t, nodeIndex, found)
-    if (!found) break;
-    BvhNode node = nodeAt(nodeIndex);
-    first = node.leftOrFirst;
-    count = node.primCount;
-  }
-  return hit;
-}
-
-bool anyHitNodeIndices(vec3 org, vec3 dir, float tMax) {
-  SlabRay slab = slabRay(org, dir);
-  TriangleShear shear = triangleShear(dir);
-  BvhNode root = nodeAt(0u);
-  if (slabEntry(slab, root.boundsMin, root.boundsMax, tMax) == INFINITY) return false;
-  uint stackNode[BVH_STACK_SIZE];
-  uint sp = 0u;
-  uint nodeIndex = 0u;
-  uint first = root.leftOrFirst, count = root.primCount;
-  Hit scratch;
-  while (true) {
-    while (count == 0u) {
-      BvhNode left = nodeAt(first), right = nodeAt(first + 1u);
-      bool hitLeft = slabEntry(slab, left.boundsMin, left.boundsMax, tMax) != INFINITY;
-      bool hitRight = slabEntry(slab, right.boundsMin, right.boundsMax, tMax) != INFINITY;
-      if (hitLeft || hitRight) {
-        if (hitLeft && hitRight) stackNode[sp++] = first + 1u;
-        nodeIndex = hitLeft ? first : first + 1u;
-      } else {
-        if (sp == 0u) return false;
-        nodeIndex = stackNode[--sp];
-      }
-      BvhNode node = nodeAt(nodeIndex);
-      first = node.leftOrFirst;
-      count = node.primCount;
-    }
-    for (uint i = 0u; i < count; ++i) {
-      if (intersectPrimitive(org, dir, shear, primRefAt(first + i), tMax, scratch)) return true;
-    }
-    if (sp == 0u) break;
-    nodeIndex = stackNode[--sp];
-    BvhNode node = nodeAt(nodeIndex);
-    first = node.leftOrFirst;
-    count = node.primCount;
-  }
-  return false;
-}
-#endif  // BVH_TRAVERSAL_VARIANTS
 #endif

@@ -208,6 +208,8 @@ float minOrdered(float a, float b) { return a < b ? a : b; }
 float maxOrdered(float a, float b) { return a > b ? a : b; }
 vec3 minOrdered(vec3 a, vec3 b) { return mix(b, a, lessThan(a, b)); }
 vec3 maxOrdered(vec3 a, vec3 b) { return mix(b, a, greaterThan(a, b)); }
+vec4 minOrdered(vec4 a, vec4 b) { return mix(b, a, lessThan(a, b)); }
+vec4 maxOrdered(vec4 a, vec4 b) { return mix(b, a, greaterThan(a, b)); }
 
 bool slabInterval(SlabRay r, vec3 bmin, vec3 bmax, float tMax, out float tNear, out float tFar) {
   vec3 t0 = (bmin - r.orgMin) * r.invDir;

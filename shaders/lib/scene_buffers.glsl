@@ -1,6 +1,6 @@
 // The scene's GPU buffers (bindings from shared/bindings.h). Read-only in every kernel.
 //
-// What the traversal reads per step (nodes, primitive references, triangles, spheres, cones) is
+// What the traversal reads per step (4-wide nodes, primitive references, triangles, spheres, cones) is
 // bound as uniform texel buffers (integer views of the same std430/scalar arrays) and read
 // through the fetch functions below, never as storage buffers. On lavapipe (Mesa 22.3) a storage
 // buffer load at a lane-varying address compiles into a loop over the 8 SIMD lanes with a branch
@@ -11,7 +11,7 @@
 #ifndef CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #define CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #include "lib/common.glsl"
-layout(binding = BINDING_NODES) uniform usamplerBuffer nodeTexels;         // RGBA32UI, 2 per node
+layout(binding = BINDING_NODES) uniform usamplerBuffer nodeTexels;         // RGBA32UI, 7 per 4-wide node
 layout(binding = BINDING_PRIM_REFS) uniform usamplerBuffer primRefTexels;  // R32UI
 layout(binding = BINDING_TRIANGLES) uniform usamplerBuffer triangleTexels;  // RGBA32UI, 3 per triangle
 layout(binding = BINDING_SPHERES) uniform usamplerBuffer sphereTexels;      // RG32UI, 3 per sphere
@@ -23,13 +23,7 @@ layout(scalar, binding = BINDING_HEIGHTFIELDS) readonly buffer HeightfieldBuffer
 layout(scalar, binding = BINDING_HEIGHTFIELD_HEIGHTS) readonly buffer HeightfieldHeightBuffer { float heightfieldHeights[]; };
 layout(scalar, binding = BINDING_HEIGHTFIELD_MINMAX) readonly buffer HeightfieldMinMaxBuffer { vec2 heightfieldMinMax[]; };
 
-// The two texels of node i: (boundsMin, leftOrFirst) and (boundsMax, primCount).
-uvec4 nodeTexelLo(uint i) { return texelFetch(nodeTexels, int(2u * i)); }
-uvec4 nodeTexelHi(uint i) { return texelFetch(nodeTexels, int(2u * i + 1u)); }
-BvhNode nodeAt(uint i) {
-  uvec4 lo = nodeTexelLo(i), hi = nodeTexelHi(i);
-  return BvhNode(uintBitsToFloat(lo.xyz), lo.w, uintBitsToFloat(hi.xyz), hi.w);
-}
+// Nodes are read by lib/bvh.glsl's wideChildren (layout: core/bvh_wide.h).
 
 uint primRefAt(uint i) { return texelFetch(primRefTexels, int(i)).x; }
 

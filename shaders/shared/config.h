@@ -22,6 +22,9 @@ CURTAIN_CONST(uint, BVH_MAX_LEAF_SIZE, 8u);
 // reference indices reach BVH_PACKED_FIRST_MASK.
 CURTAIN_CONST(uint, BVH_PACKED_COUNT_SHIFT, 28u);
 CURTAIN_CONST(uint, BVH_PACKED_FIRST_MASK, 0x0FFFFFFFu);
+// An unused child slot of a 4-wide node (core/bvh_wide.h): count bits 15 with every index bit set,
+// a word no leaf has (indices stay below BVH_PACKED_FIRST_MASK).
+CURTAIN_CONST(uint, BVH_WIDE_EMPTY, 0xFFFFFFFFu);
 
 // The ray-tree depth can be set up to this (--max-depth). The pending-ray stack needs at most
 // depth + 1 entries: each popped ray pushes at most two (reflected, refracted).

@@ -1,0 +1,86 @@
+#include "bvh_wide.h"
+
+#include <algorithm>
+#include <bit>
+#include <string>
+
+namespace curtain {
+
+namespace {
+
+float halfArea(const gpu::BvhNode& n) {
+  const glm::vec3 e = glm::max(n.boundsMax - n.boundsMin, glm::vec3(0.0f));
+  return e.x * e.y + e.y * e.z + e.z * e.x;
+}
+
+}  // namespace
+
+Result<WideBvh> collapseToWide(const Bvh& bvh) {
+  CURTAIN_CHECK(!bvh.nodes.empty());
+  const std::vector<gpu::BvhNode>& nodes = bvh.nodes;
+  auto isLeaf = [&](uint32_t i) { return nodes[i].primCount > 0; };
+  WideBvh w;
+  // Wide node i opens binary node order[i]; `depth` is the stack entries its path can hold above
+  // it.
+  std::vector<uint32_t> order{0}, depth{0};
+  for (size_t i = 0; i < order.size(); ++i) {
+    const uint32_t b = order[i];
+    std::vector<uint32_t> kids;
+    if (isLeaf(b)) {
+      kids = {b};  // a one-leaf tree: the root's only child
+    } else if (!(nodes[b].boundsMin.x <= nodes[b].boundsMax.x)) {
+      kids = {};  // the empty scene's root (inverted box, no children)
+    } else {
+      kids = {nodes[b].leftOrFirst, nodes[b].leftOrFirst + 1};
+    }
+    while (kids.size() < 4) {
+      auto open = kids.end();
+      for (auto it = kids.begin(); it != kids.end(); ++it) {
+        if (!isLeaf(*it) && (open == kids.end() || halfArea(nodes[*it]) > halfArea(nodes[*open])))
+          open = it;
+      }
+      if (open == kids.end()) break;
+      const uint32_t first = nodes[*open].leftOrFirst;
+      *open = first;
+      kids.insert(open + 1, first + 1);  // keeps the binary tree's left-to-right order
+    }
+    glm::uvec4 t[7];
+    for (uint32_t k = 0; k < 4; ++k) {
+      if (k >= kids.size()) {
+        for (int a = 0; a < 6; ++a) t[a][k] = 0u;
+        t[6][k] = gpu::BVH_WIDE_EMPTY;
+        continue;
+      }
+      const gpu::BvhNode& n = nodes[kids[k]];
+      for (int a = 0; a < 3; ++a) {
+        t[a][k] = std::bit_cast<uint32_t>(n.boundsMin[a]);
+        t[3 + a][k] = std::bit_cast<uint32_t>(n.boundsMax[a]);
+      }
+      if (isLeaf(kids[k])) {
+        t[6][k] = n.leftOrFirst | (n.primCount << gpu::BVH_PACKED_COUNT_SHIFT);
+      } else {
+        t[6][k] = uint32_t(order.size());
+        order.push_back(kids[k]);
+        // The traversal descends into one child and pushes the others (at most kids - 1).
+        depth.push_back(depth[i] + uint32_t(kids.size()) - 1);
+      }
+    }
+    const uint32_t pathDepth = depth[i] + uint32_t(std::max<size_t>(kids.size(), 1)) - 1;
+    w.maxStackDepth = std::max(w.maxStackDepth, pathDepth);
+    w.texels.insert(w.texels.end(), std::begin(t), std::end(t));
+  }
+  w.nodeCount = uint32_t(order.size());
+  if (w.maxStackDepth > gpu::BVH_STACK_SIZE) {
+    return Error{"BVH: the 4-wide tree needs " + std::to_string(w.maxStackDepth) +
+                 " traversal stack entries on its deepest path, more than the " +
+                 std::to_string(gpu::BVH_STACK_SIZE) + " the traversal has"};
+  }
+  if (w.nodeCount >= gpu::BVH_PACKED_FIRST_MASK) {
+    return Error{"BVH: " + std::to_string(w.nodeCount) +
+                 " wide nodes exceed the traversal's limit of " +
+                 std::to_string(gpu::BVH_PACKED_FIRST_MASK)};
+  }
+  return w;
+}
+
+}  // namespace curtain
