@@ -8,6 +8,7 @@
 #include "app/converge_command.h"
 #include "app/sampling_report.h"
 #include "app/view_command.h"
+#include "core/bvh_wide.h"
 #include "core/default_scene.h"
 #include "core/feature_set.h"
 #include "core/gpu_geometry.h"
@@ -86,6 +87,14 @@ int runInfo(const CliOptions& o) {
               "built in %.3f s\n",
               b.nodeCount, b.leafCount, b.maxDepth, b.sahCost, b.minLeafSize, b.maxLeafSize,
               b.meanLeafSize, b.buildSeconds);
+  // The GPU traverses the tree's 4-wide collapse (core/bvh_wide.h).
+  Result<WideBvh> wide = collapseToWide(bvh.value());
+  if (wide.ok()) {
+    std::printf("gpu bvh: %u 4-wide nodes, at most %u stack entries on a path (of %u)\n",
+                wide->nodeCount, wide->maxStackDepth, gpu::BVH_STACK_SIZE);
+  } else {
+    std::printf("gpu bvh: %s\n", wide.error().message.c_str());
+  }
   std::printf("gpu buffers:\n");
   size_t total = 0;
   for (const GpuBufferInfo& info : sceneBufferSizes(s, g, bvh.value())) {
