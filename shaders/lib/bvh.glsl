@@ -85,7 +85,7 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
       vec4 d;
       uvec4 word;
       wideChildren(slab, packed, hit.t, d, word);
-      // Nearest first (misses, at INFINITY, last); equal distances keep their slot order.
+      // Nearest first (misses, at INFINITY, last); equal distances in the order the network gives.
       BVH_WIDE_ORDER(0, 1) BVH_WIDE_ORDER(2, 3) BVH_WIDE_ORDER(0, 2) BVH_WIDE_ORDER(1, 3)
       BVH_WIDE_ORDER(1, 2)
       // No child hit: leave the descent, the pop below serves both cases.
