@@ -93,17 +93,11 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
 
 namespace {
 
-// The 4-wide tree the GPU holds (0 if it cannot be made: uploadScene reports why).
-size_t wideBvhBytes(const Bvh& bvh) {
-  Result<WideBvh> w = collapseToWide(bvh);
-  return w.ok() ? w->texels.size() * sizeof(glm::uvec4) : 0;
-}
-
-}  // namespace
-
-std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g, const Bvh& bvh) {
+// Payload sizes, with the 4-wide tree's bytes given (uploadScene has the tree already).
+std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g, const Bvh& bvh,
+                                       size_t wideNodeBytes) {
   return {
-      {"bvh nodes", wideBvhBytes(bvh)},
+      {"bvh nodes", wideNodeBytes},
       {"primitive refs", bvh.primRefs.size() * sizeof(uint32_t)},
       {"triangles", g.triangles.size() * sizeof(gpu::Triangle)},
       {"triangle normals", g.triangleNormals.size() * sizeof(gpu::TriangleNormals)},
@@ -117,6 +111,14 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
       {"height field heights", g.heightfieldHeights.size() * sizeof(float)},
       {"height field quadtrees", g.heightfieldMinMax.size() * sizeof(glm::vec2)},
   };
+}
+
+}  // namespace
+
+std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g,
+                                            const Bvh& bvh) {
+  Result<WideBvh> w = collapseToWide(bvh);  // 0 bytes if it cannot be made: uploadScene says why
+  return bufferSizes(scene, g, bvh, w.ok() ? w->texels.size() * sizeof(glm::uvec4) : 0);
 }
 
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
@@ -179,7 +181,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
       vk::MemoryKind::DeviceLocal, "placeholder");
   if (!placeholder.ok()) return placeholder.error();
   s.placeholder = std::move(placeholder.value());
-  s.bufferSizes = sceneBufferSizes(scene, g, bvh);
+  s.bufferSizes = bufferSizes(scene, g, bvh, wide->texels.size() * sizeof(glm::uvec4));
   return s;
 }
 
