@@ -256,8 +256,9 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
   CURTAIN_TRY(builder.build());
   if (bvh.nodes.size() > gpu::BVH_PACKED_FIRST_MASK ||
       bvh.primRefs.size() > gpu::BVH_PACKED_FIRST_MASK) {
-    return Error{"BVH: " + std::to_string(bvh.nodes.size()) +
-                 " nodes exceed the traversal's limit of " +
+    return Error{"BVH: " + std::to_string(bvh.nodes.size()) + " nodes or " +
+                 std::to_string(bvh.primRefs.size()) +
+                 " primitive references exceed the traversal's limit of " +
                  std::to_string(gpu::BVH_PACKED_FIRST_MASK)};
   }
   computeStats(bvh, options);

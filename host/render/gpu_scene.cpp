@@ -123,23 +123,6 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
 
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
                              const Bvh& worldBvh, const glm::dvec3& worldOrigin) {
-  // The texel views must fit the device's limit (lavapipe: 2^27 texels; the Vulkan minimum 2^16).
-  const uint64_t maxTexels = ctx.properties().limits.maxTexelBufferElements;
-  const struct {
-    const char* what;
-    uint64_t texels;
-  } views[] = {{"primitive references", worldBvh.primRefs.size()},
-               {"triangles", 3ull * geometry.triangles.size()},
-               {"spheres", 3ull * geometry.spheres.size()},
-               {"cones", 5ull * geometry.cones.size()}};
-  for (const auto& v : views) {
-    if (v.texels > maxTexels) {
-      return makeError(scene.source, std::string("the scene's ") + v.what + " need " +
-                                         std::to_string(v.texels) +
-                                         " texels, more than this device's " +
-                                         std::to_string(maxTexels) + " (maxTexelBufferElements)");
-    }
-  }
   GpuScene s;
   s.worldOrigin = worldOrigin;
   RelativeScene moved;
@@ -148,19 +131,31 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   const GpuGeometry& g = translate ? moved.geometry : geometry;
   const Bvh& bvh = translate ? moved.bvh : worldBvh;
   const std::vector<gpu::Light>& lights = translate ? moved.lights : scene.lights;
-#define CURTAIN_UPLOAD(field, data, what)                      \
-  {                                                            \
-    Result<vk::Buffer> b = makeStorage(ctx, data, what);       \
-    if (!b.ok()) return b.error();                             \
-    s.field = std::move(b.value());                            \
-  }
   Result<WideBvh> wide = collapseToWide(bvh);
   if (!wide.ok()) return makeError(scene.source, wide.error().message);
-  if (uint64_t(wide->texels.size()) > maxTexels) {
-    return makeError(scene.source, "the scene's 4-wide BVH nodes need " +
-                                       std::to_string(wide->texels.size()) +
-                                       " texels, more than this device's " +
-                                       std::to_string(maxTexels) + " (maxTexelBufferElements)");
+  // The texel views must fit the device's limit (lavapipe: 2^27 texels; the Vulkan minimum 2^16).
+  const uint64_t maxTexels = ctx.properties().limits.maxTexelBufferElements;
+  const struct {
+    const char* what;
+    uint64_t texels;
+  } views[] = {{"4-wide BVH nodes", wide->texels.size()},
+               {"primitive references", bvh.primRefs.size()},
+               {"triangles", 3ull * g.triangles.size()},
+               {"spheres", 3ull * g.spheres.size()},
+               {"cones", 5ull * g.cones.size()}};
+  for (const auto& v : views) {
+    if (v.texels > maxTexels) {
+      return makeError(scene.source, std::string("the scene's ") + v.what + " need " +
+                                         std::to_string(v.texels) +
+                                         " texels, more than this device's " +
+                                         std::to_string(maxTexels) + " (maxTexelBufferElements)");
+    }
+  }
+#define CURTAIN_UPLOAD(field, data, what)                \
+  {                                                      \
+    Result<vk::Buffer> b = makeStorage(ctx, data, what); \
+    if (!b.ok()) return b.error();                       \
+    s.field = std::move(b.value());                      \
   }
   CURTAIN_UPLOAD(nodes, wide->texels, "BVH nodes")
   CURTAIN_UPLOAD(primRefs, bvh.primRefs, "primitive references")

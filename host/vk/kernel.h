@@ -17,8 +17,8 @@ namespace curtain::vk {
 
 struct KernelBinding {
   uint32_t binding;
-  VkDescriptorType
-      type;  // VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _UNIFORM_TEXEL_BUFFER
+  // VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _UNIFORM_TEXEL_BUFFER
+  VkDescriptorType type;
   VkFormat texelFormat = VK_FORMAT_UNDEFINED;  // the view's format (texel buffers only)
 };
 

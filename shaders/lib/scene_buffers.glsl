@@ -1,7 +1,7 @@
 // The scene's GPU buffers (bindings from shared/bindings.h). Read-only in every kernel.
 //
-// What the traversal reads per step (4-wide nodes, primitive references, triangles, spheres, cones) is
-// bound as uniform texel buffers (integer views of the same std430/scalar arrays) and read
+// What the traversal reads per step (4-wide nodes, primitive references, triangles, spheres,
+// cones) is bound as uniform texel buffers (integer views of the same std430/scalar arrays) and read
 // through the fetch functions below, never as storage buffers. On lavapipe (Mesa 22.3) a storage
 // buffer load at a lane-varying address compiles into a loop over the 8 SIMD lanes with a branch
 // per lane and component, while a texel fetch is a branch-free function (for RGBA32UI eight

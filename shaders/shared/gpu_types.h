@@ -17,7 +17,8 @@ CURTAIN_CONST(uint, PRIM_CONE, 2u);
 CURTAIN_CONST(uint, PRIM_HEIGHTFIELD, 3u);
 CURTAIN_CONST(uint, INVALID_INDEX, 0xFFFFFFFFu);
 
-// A binary BVH node, 32 bytes. Interior: primCount == 0 and the children are nodes[leftOrFirst]
+// A node of the binary SAH tree the host builds, 32 bytes (the GPU traverses its 4-wide collapse,
+// core/bvh_wide.h). Interior: primCount == 0 and the children are nodes[leftOrFirst]
 // and nodes[leftOrFirst + 1]. Leaf: primCount > 0 primitives at primRefs[leftOrFirst ...].
 struct BvhNode {
   vec3 boundsMin;
