@@ -3,7 +3,8 @@
 //   build/tools/bench_trace [SCENE ...] [--rays primary,shadow,secondary,random] [--size WxH]
 //                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]
 //                           [--variants N] [--traversal-cost C] [--max-leaf N] [--bins N]
-//                           [--camera-order tiled|rows] [--shadow-order light|pixel]
+//                           [--spatial-splits F] [--camera-order tiled|rows] [--shadow-order
+//                           light|pixel]
 //
 // SCENE is a scene file or "builtin" (core/default_scene.h); without one, the seven standard SPD
 // databases at their default sizes (../shared/scenes/spd/README.md) and the built-in scene. Ray
@@ -14,9 +15,10 @@
 // from Vulkan timestamp queries where the device has them, wall time of the submission otherwise
 // (the report says which). --variants N also times trace_rays.comp's traversal variants 1..N-1,
 // interleaved rep by rep with variant 0, and counts hits that differ from variant 0's.
-// --traversal-cost and --max-leaf set Curtain's SAH build (core/bvh.h BvhBuildOptions) to tune
-// the tree against measured ray cost. --camera-order and --shadow-order pick the order of the
-// rays in a batch (host/embree/ray_batches.h; defaults tiled and light, the renderer's order of
+// --traversal-cost, --max-leaf, --bins and --spatial-splits (extra references per primitive that
+// spatial splits may add; 0 turns them off) set Curtain's SAH build (core/bvh.h BvhBuildOptions)
+// to tune the tree against measured ray cost. --camera-order and --shadow-order pick the order of
+// the rays in a batch (host/embree/ray_batches.h; defaults tiled and light, the renderer's order of
 // shadow rays); Embree traces the same batch. Results: a table on stdout, DIR/bench_trace.csv and
 // DIR/bench_trace.json.
 #include <algorithm>
@@ -70,7 +72,7 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
                "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
                "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
                "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N] "
-               "[--bins N]\n"
+               "[--bins N] [--spatial-splits F]\n"
                "       [--camera-order tiled|rows] [--shadow-order light|pixel]\n",
                why.c_str());
   std::exit(2);
@@ -121,6 +123,14 @@ Args parseArgs(int argc, char** argv) {
         usage("--max-leaf: expected 1 to " + std::to_string(curtain::gpu::BVH_MAX_LEAF_SIZE));
       }
       a.bvh.maxLeafSize = uint32_t(n);
+    } else if (s == "--spatial-splits") {
+      const std::string v = value();
+      char* end = nullptr;
+      a.bvh.spatialSplitBudget = std::strtof(v.c_str(), &end);
+      if (end == v.c_str() || *end || !(a.bvh.spatialSplitBudget >= 0.0f) ||
+          a.bvh.spatialSplitBudget > 16.0f) {
+        usage("--spatial-splits: expected 0 to 16 extra references per primitive, got '" + v + "'");
+      }
     } else if (s == "--bins") {
       const int n = std::atoi(value().c_str());
       if (n < 2 || n > 1024) usage("--bins: expected 2 to 1024");
@@ -156,6 +166,7 @@ double median(std::vector<double> v) {
 struct SceneStats {
   std::string name;
   size_t primitives = 0;
+  size_t references = 0;  // leaf references: more than primitives where spatial splits cut some
   double curtainBuild = 0, embreeBuild = 0, sah = 0;
   size_t nodes = 0;      // binary
   size_t wideNodes = 0;  // the 4-wide collapse the GPU traverses
@@ -227,6 +238,7 @@ int main(int argc, char** argv) {
     st.name = name;
     const BvhStats& bs = curtain.bvh().stats;
     st.primitives = bs.primitiveCount;
+    st.references = bs.referenceCount;
     st.curtainBuild = bs.buildSeconds;
     st.embreeBuild = embree.stats().buildSeconds;
     st.sah = bs.sahCost;
@@ -250,10 +262,11 @@ int main(int argc, char** argv) {
     st.embreeBytesPerPrim = (st.embreeReportedBytes + double(embree.stats().sharedBytes)) / prims;
     sceneStats.push_back(st);
     std::printf(
-        "\n%s: %zu primitives | Curtain BVH %.3f s, SAH %.2f, %zu nodes (%zu 4-wide), %.1f B/prim "
+        "\n%s: %zu primitives | Curtain BVH %.3f s, SAH %.2f, %zu references, %zu nodes (%zu "
+        "4-wide), %.1f B/prim "
         "| "
         "Embree %s BVH %.3f s, %.1f B/prim (reported %.2f MB + shared arrays)\n",
-        name.c_str(), st.primitives, st.curtainBuild, st.sah, st.nodes, st.wideNodes,
+        name.c_str(), st.primitives, st.curtainBuild, st.sah, st.references, st.nodes, st.wideNodes,
         st.curtainBytesPerPrim, embree.version().c_str(), st.embreeBuild, st.embreeBytesPerPrim,
         st.embreeReportedBytes / 1e6);
     std::printf("  %-9s %-7s %9s | %8s %8s %8s %8s | %6s | %s\n", "rays", "query", "count", "Curtain",
@@ -359,6 +372,7 @@ int main(int argc, char** argv) {
   for (const SceneStats& s : sceneStats) {
     js["scenes"].push_back({{"scene", s.name},
                             {"primitives", s.primitives},
+                            {"references", s.references},
                             {"curtain_build_s", s.curtainBuild},
                             {"embree_build_s", s.embreeBuild},
                             {"sah_cost", s.sah},

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <type_traits>
 
 namespace curtain {
 
@@ -22,130 +23,295 @@ void extendDisk(Bounds3& b, glm::vec3 c, glm::vec3 a, float r) {
   b.extend(c + e);
 }
 
+// A primitive reference being sorted into the tree: a whole primitive, or (after a spatial
+// split) the part of a triangle inside `bounds`.
 struct BuildPrim {
   Bounds3 bounds;
   glm::vec3 centroid;
   uint32_t ref;
 };
 
+Bounds3 intersectBounds(const Bounds3& a, const Bounds3& b) {
+  return Bounds3{glm::max(a.min, b.min), glm::min(a.max, b.max)};
+}
+
+// A float at or below (at or above) x: the bounds of clipped points are rounded outward.
+float floatDown(double x) {
+  float f = float(x);
+  return double(f) > x ? std::nextafter(f, -INFINITY) : f;
+}
+float floatUp(double x) {
+  float f = float(x);
+  return double(f) < x ? std::nextafter(f, INFINITY) : f;
+}
+
+// The cheapest plane between bins by the SAH: the left part holds the references entering in
+// bins < b, the right part those leaving in bins >= b (for object binning both are the bin's
+// count); `extraLimit` bounds the references a plane may add (spatial splits' budget).
+struct BinSweep {
+  float cost = INFINITY;
+  uint32_t split = 0;  // 0: no plane separates anything
+  Bounds3 left, right;
+};
+BinSweep sweepBins(const std::vector<Bounds3>& bounds, const std::vector<uint32_t>& entering,
+                   const std::vector<uint32_t>& leaving, uint32_t count, size_t extraLimit) {
+  const uint32_t bins = uint32_t(bounds.size());
+  std::vector<Bounds3> rightBounds(bins);
+  std::vector<uint32_t> rightCount(bins, 0);
+  Bounds3 acc;
+  uint32_t n = 0;
+  for (uint32_t b = bins - 1; b > 0; --b) {
+    acc.extend(bounds[b]);
+    n += leaving[b];
+    rightBounds[b] = acc;
+    rightCount[b] = n;
+  }
+  BinSweep best;
+  acc = Bounds3{};
+  n = 0;
+  for (uint32_t b = 1; b < bins; ++b) {
+    acc.extend(bounds[b - 1]);
+    n += entering[b - 1];
+    if (n == 0 || rightCount[b] == 0 || n + rightCount[b] - count > extraLimit) continue;
+    const float cost = halfArea(acc) * float(n) + halfArea(rightBounds[b]) * float(rightCount[b]);
+    if (cost < best.cost) best = BinSweep{cost, b, acc, rightBounds[b]};
+  }
+  return best;
+}
+
 class Builder {
  public:
-  Builder(std::vector<BuildPrim>& prims, const BvhBuildOptions& options, Bvh& out)
-      : prims_(prims), options_(options), out_(out) {}
+  Builder(const GpuGeometry& geometry, const BvhBuildOptions& options, Bvh& out)
+      : geometry_(geometry), options_(options), out_(out) {}
 
-  Status build() {
-    out_.nodes.reserve(2 * prims_.size() + 1);
+  Status build(std::vector<BuildPrim> prims) {
+    out_.nodes.reserve(2 * prims.size() + 1);
     out_.nodes.push_back({});
-    if (prims_.empty()) {
+    if (prims.empty()) {
       // An empty scene: one empty leaf whose inverted box no ray can enter.
       out_.nodes[0] = gpu::BvhNode{glm::vec3(1e30f), 0u, glm::vec3(-1e30f), 0u};
       return {};
     }
-    CURTAIN_TRY(buildNode(0, 0, uint32_t(prims_.size()), 0));
-    out_.primRefs.reserve(prims_.size());
-    for (const BuildPrim& p : prims_) out_.primRefs.push_back(p.ref);
-    return {};
+    Bounds3 root;
+    for (const BuildPrim& p : prims) root.extend(p.bounds);
+    rootArea_ = std::max(halfArea(root), 1e-30f);
+    splitsLeft_ = size_t(double(options_.spatialSplitBudget) * double(prims.size()));
+    out_.primRefs.reserve(prims.size() + splitsLeft_);
+    return buildNode(0, std::move(prims), 0);
   }
 
  private:
-  Status buildNode(uint32_t nodeIndex, uint32_t begin, uint32_t end, uint32_t depth) {
-    Bounds3 bounds, centroidBounds;
-    for (uint32_t i = begin; i < end; ++i) {
-      bounds.extend(prims_[i].bounds);
-      centroidBounds.extend(prims_[i].centroid);
-    }
-    out_.stats.maxDepth = std::max(out_.stats.maxDepth, depth);
-    const uint32_t count = end - begin;
-    auto makeLeaf = [&]() {
-      out_.nodes[nodeIndex] = gpu::BvhNode{bounds.min, begin, bounds.max, count};
-      return Status{};
-    };
-    if (count == 1) return makeLeaf();
+  // Only static triangles are cut: a sphere's or cone's box cut to a slab bounds the part inside
+  // it far more loosely than a clipped polygon, and each part still costs a whole test.
+  bool splittable(const BuildPrim& p) const {
+    return (p.ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_TRIANGLE &&
+           (geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK].flags >>
+            gpu::TRIANGLE_MOTION_SHIFT) == 0;
+  }
 
-    // Binned SAH over the axis of largest centroid extent.
-    glm::vec3 extent = centroidBounds.extent();
-    int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-    uint32_t mid = begin;
-    float bestCost = INFINITY;
-    if (extent[axis] > 0.0f) {
-      const uint32_t bins = options_.binCount;
-      std::vector<Bounds3> binBounds(bins);
-      std::vector<uint32_t> binCounts(bins, 0);
-      const float scale = float(bins) / extent[axis];
-      auto binOf = [&](const BuildPrim& p) {
-        int b = int((p.centroid[axis] - centroidBounds.min[axis]) * scale);
-        return uint32_t(std::clamp(b, 0, int(bins) - 1));
-      };
-      for (uint32_t i = begin; i < end; ++i) {
-        uint32_t b = binOf(prims_[i]);
-        binBounds[b].extend(prims_[i].bounds);
-        ++binCounts[b];
+  // The part of reference p between the planes lo and hi on `axis`, bounded conservatively: a
+  // static triangle is clipped (its polygon within the slab, computed in double and rounded
+  // outward), anything else keeps its box cut to the slab. Real is double for the references a
+  // split makes and float for the binning that only estimates their cost.
+  template <typename Real>
+  Bounds3 clip(const BuildPrim& p, int axis, float lo, float hi) const {
+    using Vec = glm::vec<3, Real>;
+    Bounds3 slab = p.bounds;
+    slab.min[axis] = std::max(slab.min[axis], lo);
+    slab.max[axis] = std::min(slab.max[axis], hi);
+    if (slab.empty() || !splittable(p)) return slab;
+    const gpu::Triangle& t = geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK];
+    const Vec v[3] = {Vec(t.v0), Vec(t.v1), Vec(t.v2)};
+    Vec mn(INFINITY), mx(-INFINITY);
+    for (int e = 0; e < 3; ++e) {
+      const Vec a = v[e], b = v[(e + 1) % 3];
+      if (a[axis] >= lo && a[axis] <= hi) {
+        mn = glm::min(mn, a);
+        mx = glm::max(mx, a);
       }
-      // Sweep from the right to get the cost of every right part, then from the left.
-      std::vector<float> rightArea(bins, 0.0f);
-      std::vector<uint32_t> rightCount(bins, 0);
-      Bounds3 acc;
-      uint32_t n = 0;
-      for (uint32_t b = bins - 1; b > 0; --b) {
-        acc.extend(binBounds[b]);
-        n += binCounts[b];
-        rightArea[b] = halfArea(acc);
-        rightCount[b] = n;
-      }
-      acc = Bounds3{};
-      n = 0;
-      uint32_t bestSplit = 0;
-      for (uint32_t b = 1; b < bins; ++b) {
-        acc.extend(binBounds[b - 1]);
-        n += binCounts[b - 1];
-        if (n == 0 || rightCount[b] == 0) continue;
-        float cost = halfArea(acc) * float(n) + rightArea[b] * float(rightCount[b]);
-        if (cost < bestCost) {
-          bestCost = cost;
-          bestSplit = b;
+      for (Real plane : {Real(lo), Real(hi)}) {
+        if ((a[axis] < plane && b[axis] > plane) || (a[axis] > plane && b[axis] < plane)) {
+          Vec q = a + (plane - a[axis]) / (b[axis] - a[axis]) * (b - a);
+          q[axis] = plane;
+          mn = glm::min(mn, q);
+          mx = glm::max(mx, q);
         }
       }
-      const float parentArea = halfArea(bounds);
-      const float leafCost = float(count);
-      const float splitCost = options_.traversalCost + bestCost / std::max(parentArea, 1e-30f);
-      if (bestSplit > 0 && (splitCost < leafCost || count > options_.maxLeafSize)) {
-        auto it = std::partition(prims_.begin() + begin, prims_.begin() + end,
-                                 [&](const BuildPrim& p) { return binOf(p) < bestSplit; });
-        mid = uint32_t(it - prims_.begin());
-      } else if (count <= options_.maxLeafSize) {
-        return makeLeaf();
-      }
-    } else if (count <= options_.maxLeafSize) {
-      return makeLeaf();
     }
-    if (mid == begin || mid == end) {
+    if (!(mn.x <= mx.x)) return Bounds3{};
+    Bounds3 c;
+    for (int i = 0; i < 3; ++i) {
+      if constexpr (std::is_same_v<Real, double>) {
+        c.min[i] = floatDown(mn[i]);
+        c.max[i] = floatUp(mx[i]);
+      } else {
+        c.min[i] = mn[i];
+        c.max[i] = mx[i];
+      }
+    }
+    return intersectBounds(c, slab);
+  }
+
+  Status makeLeaf(uint32_t nodeIndex, const Bounds3& bounds, const std::vector<BuildPrim>& prims) {
+    const uint32_t first = uint32_t(out_.primRefs.size());
+    for (const BuildPrim& p : prims) out_.primRefs.push_back(p.ref);
+    out_.nodes[nodeIndex] = gpu::BvhNode{bounds.min, first, bounds.max, uint32_t(prims.size())};
+    return {};
+  }
+
+  Status buildNode(uint32_t nodeIndex, std::vector<BuildPrim> prims, uint32_t depth) {
+    Bounds3 bounds, centroidBounds;
+    for (const BuildPrim& p : prims) {
+      bounds.extend(p.bounds);
+      centroidBounds.extend(p.centroid);
+    }
+    out_.stats.maxDepth = std::max(out_.stats.maxDepth, depth);
+    const uint32_t count = uint32_t(prims.size());
+    if (count == 1) return makeLeaf(nodeIndex, bounds, prims);
+
+    // Binned SAH on each axis (Wald 2007 bins only the widest; Embree, like pbrt, tries all
+    // three and keeps the cheapest split).
+    const glm::vec3 extent = centroidBounds.extent();
+    const uint32_t bins = options_.binCount;
+    auto binOf = [&](const BuildPrim& p, int axis) {
+      const float scale = float(bins) / extent[axis];
+      int b = int((p.centroid[axis] - centroidBounds.min[axis]) * scale);
+      return uint32_t(std::clamp(b, 0, int(bins) - 1));
+    };
+    float bestCost = INFINITY;
+    int bestAxis = -1;
+    uint32_t bestSplit = 0;
+    Bounds3 bestLeft, bestRight;
+    std::vector<Bounds3> binBounds(bins);
+    std::vector<uint32_t> binCounts(bins);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!(extent[axis] > 0.0f)) continue;
+      std::fill(binBounds.begin(), binBounds.end(), Bounds3{});
+      std::fill(binCounts.begin(), binCounts.end(), 0u);
+      for (const BuildPrim& p : prims) {
+        const uint32_t b = binOf(p, axis);
+        binBounds[b].extend(p.bounds);
+        ++binCounts[b];
+      }
+      const BinSweep sweep = sweepBins(binBounds, binCounts, binCounts, count, 0);
+      if (sweep.cost < bestCost) {
+        bestCost = sweep.cost;
+        bestAxis = axis;
+        bestSplit = sweep.split;
+        bestLeft = sweep.left;
+        bestRight = sweep.right;
+      }
+    }
+
+    // Spatial splits (Stich, Friedrich & Dietrich 2009, "Spatial Splits in Bounding Volume
+    // Hierarchies"): where the object split's children overlap, planes through the node's box
+    // that cut references in two, each part with its own clipped box. Tried only while the
+    // reference budget lasts and the overlap is a noticeable part of the scene (their alpha).
+    int spatialAxis = -1;
+    float spatialPlane = 0.0f;
+    const Bounds3 overlap = intersectBounds(bestLeft, bestRight);
+    if (splitsLeft_ > 0 && bestAxis >= 0 && !overlap.empty() &&
+        halfArea(overlap) > options_.spatialSplitOverlap * rootArea_) {
+      std::vector<Bounds3> sBounds(bins);
+      std::vector<uint32_t> entries(bins), exits(bins);
+      for (int axis = 0; axis < 3; ++axis) {
+        const float lo = bounds.min[axis], width = (bounds.max[axis] - lo) / float(bins);
+        if (!(width > 0.0f)) continue;
+        auto binAt = [&](float x) {
+          return uint32_t(std::clamp(int((x - lo) / width), 0, int(bins) - 1));
+        };
+        auto planeAt = [&](uint32_t b) { return lo + float(b) * width; };
+        std::fill(sBounds.begin(), sBounds.end(), Bounds3{});
+        std::fill(entries.begin(), entries.end(), 0u);
+        std::fill(exits.begin(), exits.end(), 0u);
+        for (const BuildPrim& p : prims) {
+          // An unsplittable reference goes whole to the side of its centroid.
+          const bool whole = !splittable(p);
+          const uint32_t b0 = binAt(whole ? p.centroid[axis] : p.bounds.min[axis]);
+          const uint32_t b1 = whole ? b0 : binAt(p.bounds.max[axis]);
+          ++entries[b0];
+          ++exits[b1];
+          if (b0 == b1) {
+            sBounds[b0].extend(p.bounds);
+            continue;
+          }
+          for (uint32_t b = b0; b <= b1; ++b) {
+            const float pl = b == b0 ? -INFINITY : planeAt(b);
+            const float ph = b == b1 ? INFINITY : planeAt(b + 1);
+            sBounds[b].extend(clip<float>(p, axis, pl, ph));
+          }
+        }
+        const BinSweep sweep = sweepBins(sBounds, entries, exits, count, splitsLeft_);
+        if (sweep.cost < bestCost) {
+          bestCost = sweep.cost;
+          spatialAxis = axis;
+          spatialPlane = planeAt(sweep.split);
+        }
+      }
+    }
+
+    const float splitCost = options_.traversalCost + bestCost / std::max(halfArea(bounds), 1e-30f);
+    const bool split = bestAxis >= 0 && (splitCost < float(count) || count > options_.maxLeafSize);
+    if (!split && count <= options_.maxLeafSize) return makeLeaf(nodeIndex, bounds, prims);
+
+    std::vector<BuildPrim> left, right;
+    if (split && spatialAxis >= 0) {
+      for (const BuildPrim& p : prims) {
+        if (!splittable(p)) {
+          (p.centroid[spatialAxis] < spatialPlane ? left : right).push_back(p);
+        } else if (p.bounds.max[spatialAxis] <= spatialPlane) {
+          left.push_back(p);
+        } else if (p.bounds.min[spatialAxis] >= spatialPlane) {
+          right.push_back(p);
+        } else {
+          const Bounds3 l = clip<double>(p, spatialAxis, -INFINITY, spatialPlane);
+          const Bounds3 r = clip<double>(p, spatialAxis, spatialPlane, INFINITY);
+          if (!l.empty()) left.push_back(BuildPrim{l, l.center(), p.ref});
+          if (!r.empty()) right.push_back(BuildPrim{r, r.center(), p.ref});
+        }
+      }
+      if (left.empty() || right.empty()) {
+        left.clear();
+        right.clear();
+      } else {
+        splitsLeft_ -= std::min(splitsLeft_, left.size() + right.size() - count);
+      }
+    }
+    if (left.empty() && split) {
+      for (const BuildPrim& p : prims) (binOf(p, bestAxis) < bestSplit ? left : right).push_back(p);
+    }
+    if (left.empty() || right.empty()) {
       // All centroids coincide (or binning could not separate them): split by index so that
       // the recursion always makes progress.
-      mid = begin + count / 2;
+      left.assign(prims.begin(), prims.begin() + count / 2);
+      right.assign(prims.begin() + count / 2, prims.end());
     }
+    prims = {};
     if (depth + 1 > options_.maxDepth) {
       return Error{"BVH: the tree needs more than " + std::to_string(options_.maxDepth) +
                    " levels (traversal stack size " + std::to_string(gpu::BVH_STACK_SIZE) +
                    "); the scene has too many primitives in one place"};
     }
-    uint32_t left = uint32_t(out_.nodes.size());
+    uint32_t leftNode = uint32_t(out_.nodes.size());
     out_.nodes.push_back({});
     out_.nodes.push_back({});
-    out_.nodes[nodeIndex] = gpu::BvhNode{bounds.min, left, bounds.max, 0u};
-    CURTAIN_TRY(buildNode(left, begin, mid, depth + 1));
-    CURTAIN_TRY(buildNode(left + 1, mid, end, depth + 1));
+    out_.nodes[nodeIndex] = gpu::BvhNode{bounds.min, leftNode, bounds.max, 0u};
+    CURTAIN_TRY(buildNode(leftNode, std::move(left), depth + 1));
+    CURTAIN_TRY(buildNode(leftNode + 1, std::move(right), depth + 1));
     return {};
   }
 
-  std::vector<BuildPrim>& prims_;
+  const GpuGeometry& geometry_;
   const BvhBuildOptions& options_;
   Bvh& out_;
+  float rootArea_ = 1.0f;
+  size_t splitsLeft_ = 0;  // references spatial splits may still add
 };
 
 void computeStats(Bvh& bvh, const BvhBuildOptions& options) {
   BvhStats& s = bvh.stats;
   s.nodeCount = bvh.nodes.size();
-  s.primitiveCount = bvh.primRefs.size();
+  s.referenceCount = bvh.primRefs.size();
   const auto area = [](const gpu::BvhNode& n) {
     return halfArea(Bounds3{n.boundsMin, n.boundsMax});
   };
@@ -165,7 +331,7 @@ void computeStats(Bvh& bvh, const BvhBuildOptions& options) {
   }
   if (s.leafCount == 0) s.minLeafSize = 0;
   s.sahCost = cost;
-  s.meanLeafSize = s.leafCount ? double(s.primitiveCount) / double(s.leafCount) : 0.0;
+  s.meanLeafSize = s.leafCount ? double(s.referenceCount) / double(s.leafCount) : 0.0;
 }
 
 }  // namespace
@@ -251,9 +417,13 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
                  std::to_string(0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT) + ", not " +
                  std::to_string(options.maxLeafSize)};
   }
+  if (!(options.spatialSplitBudget >= 0.0f && options.spatialSplitBudget <= 16.0f)) {
+    return Error{"BVH: the spatial split budget must be 0 to 16 extra references per primitive"};
+  }
   Bvh bvh;
-  Builder builder(prims, options, bvh);
-  CURTAIN_TRY(builder.build());
+  bvh.stats.primitiveCount = prims.size();
+  Builder builder(g, options, bvh);
+  CURTAIN_TRY(builder.build(std::move(prims)));
   if (bvh.nodes.size() > gpu::BVH_PACKED_FIRST_MASK ||
       bvh.primRefs.size() > gpu::BVH_PACKED_FIRST_MASK) {
     return Error{"BVH: " + std::to_string(bvh.nodes.size()) + " nodes or " +

@@ -13,7 +13,8 @@ namespace curtain {
 struct BvhStats {
   size_t nodeCount = 0;
   size_t leafCount = 0;
-  size_t primitiveCount = 0;  // references in leaves (degenerate triangles excluded)
+  size_t primitiveCount = 0;  // primitives in the tree (degenerate triangles excluded)
+  size_t referenceCount = 0;  // references in leaves: more than primitives after spatial splits
   uint32_t maxDepth = 0;      // root has depth 0
   double sahCost = 0.0;       // expected cost with C_traversal = 1, C_intersect = 1, per root area
   uint32_t minLeafSize = 0;
@@ -33,6 +34,10 @@ struct BvhBuildOptions {
   uint32_t maxLeafSize = gpu::BVH_MAX_LEAF_SIZE;
   float traversalCost = 1.0f;  // relative to one primitive test
   uint32_t maxDepth = gpu::BVH_MAX_DEPTH;
+  // Spatial splits: at most this many extra references per primitive (0: none), tried where
+  // the best object split's children overlap by more than this part of the root's area.
+  float spatialSplitBudget = 1.0f;
+  float spatialSplitOverlap = 1e-4f;
 };
 
 // Fails (never silently truncates) when the tree would be deeper than the traversal stack allows.

@@ -1,8 +1,10 @@
-// BVH invariants (design.md §4): every primitive exactly once, child bounds inside the parent,
-// primitive bounds inside their leaf, depth within the traversal stack, degenerate triangles left
-// out, and a clear error when a tree cannot fit the stack.
+// BVH invariants (design.md §4): every primitive referenced, spheres, cones and moving triangles
+// exactly once and inside their leaf, static triangles covered by the leaves of their parts
+// (spatial splits), child bounds inside the parent, depth within the traversal stack, degenerate
+// triangles left out, and a clear error when a tree cannot fit the stack.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -18,11 +20,40 @@ bool inside(const Bounds3& inner, glm::vec3 bmin, glm::vec3 bmax) {
   return glm::all(glm::greaterThanEqual(inner.min, bmin)) && glm::all(glm::lessThanEqual(inner.max, bmax));
 }
 
-void checkInvariants(const GpuGeometry& g, const Bvh& bvh) {
-  size_t expected = g.spheres.size() + g.cones.size();
+bool splittable(const GpuGeometry& g, uint32_t ref) {
+  return (ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_TRIANGLE &&
+         (g.triangles[ref & gpu::PRIM_INDEX_MASK].flags >> gpu::TRIANGLE_MOTION_SHIFT) == 0;
+}
+
+// Points of triangle t (vertices, edges and inside, exact in double) that some leaf holding one of
+// its references must contain: spatial splits may cut a triangle over several leaves, but together
+// they cover all of it.
+void checkCovered(const gpu::Triangle& t, const std::vector<const gpu::BvhNode*>& leaves,
+                  uint32_t index) {
+  const int n = 8;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; i + j <= n; ++j) {
+      const double a = double(i) / n, b = double(j) / n;
+      const glm::dvec3 p = glm::dvec3(t.v0) + a * (glm::dvec3(t.v1) - glm::dvec3(t.v0)) +
+                           b * (glm::dvec3(t.v2) - glm::dvec3(t.v0));
+      bool found = false;
+      for (const gpu::BvhNode* leaf : leaves) {
+        const glm::dvec3 slack = 1e-12 * (glm::abs(p) + 1.0);
+        found = found || glm::all(glm::greaterThanEqual(p + slack, glm::dvec3(leaf->boundsMin)) &&
+                                  glm::lessThanEqual(p - slack, glm::dvec3(leaf->boundsMax)));
+      }
+      ASSERT_TRUE(found) << "triangle " << index << " point (" << a << ", " << b
+                         << ") is in none of its " << leaves.size() << " leaves";
+    }
+  }
+}
+
+void checkInvariants(const GpuGeometry& g, const Bvh& bvh,
+                     float splitBudget = BvhBuildOptions{}.spatialSplitBudget) {
+  size_t expected = g.spheres.size() + g.cones.size() + g.heightfields.size();
   for (const gpu::Triangle& t : g.triangles) expected += !isDegenerate(t);
   std::vector<int> seen(bvh.primRefs.size(), 0);
-  std::set<uint32_t> refs;
+  std::map<uint32_t, std::vector<const gpu::BvhNode*>> leavesOf;
   uint32_t maxDepth = 0;
   // Walk from the root, checking containment and recording the leaf ranges.
   std::vector<std::pair<uint32_t, uint32_t>> stack{{0u, 0u}};
@@ -38,8 +69,16 @@ void checkInvariants(const GpuGeometry& g, const Bvh& bvh) {
       EXPECT_LE(n.primCount, gpu::BVH_MAX_LEAF_SIZE);
       for (uint32_t i = n.leftOrFirst; i < n.leftOrFirst + n.primCount; ++i) {
         ++seen[i];
-        refs.insert(bvh.primRefs[i]);
-        EXPECT_TRUE(inside(primitiveBounds(g, bvh.primRefs[i]), n.boundsMin, n.boundsMax));
+        const uint32_t ref = bvh.primRefs[i];
+        leavesOf[ref].push_back(&n);
+        const Bounds3 b = primitiveBounds(g, ref);
+        if (splittable(g, ref)) {
+          // A part of the triangle: the leaf's box meets the triangle's.
+          EXPECT_TRUE(glm::all(glm::lessThanEqual(n.boundsMin, b.max)) &&
+                      glm::all(glm::greaterThanEqual(n.boundsMax, b.min)));
+        } else {
+          EXPECT_TRUE(inside(b, n.boundsMin, n.boundsMax));
+        }
       }
       continue;
     }
@@ -51,9 +90,18 @@ void checkInvariants(const GpuGeometry& g, const Bvh& bvh) {
     }
   }
   EXPECT_EQ(visited, bvh.nodes.size()) << "every node reachable exactly once";
-  EXPECT_EQ(bvh.primRefs.size(), expected);
-  EXPECT_EQ(refs.size(), expected) << "each primitive exactly once";
-  for (int s : seen) EXPECT_EQ(s, 1);
+  for (int s : seen) EXPECT_EQ(s, 1) << "each reference in one leaf";
+  EXPECT_EQ(bvh.stats.primitiveCount, expected);
+  EXPECT_EQ(bvh.stats.referenceCount, bvh.primRefs.size());
+  EXPECT_EQ(leavesOf.size(), expected) << "each primitive referenced";
+  EXPECT_LE(double(bvh.primRefs.size()), double(expected) * (1.0 + splitBudget) + 1.0);
+  for (const auto& [ref, leaves] : leavesOf) {
+    if (!splittable(g, ref)) {
+      EXPECT_EQ(leaves.size(), 1u) << "primitive " << ref << " is not cut, so it is in one leaf";
+    } else {
+      checkCovered(g.triangles[ref & gpu::PRIM_INDEX_MASK], leaves, ref);
+    }
+  }
   EXPECT_LE(maxDepth, gpu::BVH_MAX_DEPTH);
   EXPECT_EQ(maxDepth, bvh.stats.maxDepth);
   EXPECT_LT(bvh.stats.maxDepth, gpu::BVH_STACK_SIZE);
@@ -167,6 +215,63 @@ TEST(Bvh, LeafSizeBeyondThePackedCountIsAnError) {
   for (const gpu::BvhNode& n : bvh->nodes) EXPECT_LE(n.primCount, 15u);
 }
 
+// Long, thin, parallel triangles on a diagonal: their boxes overlap almost entirely though the
+// triangles are apart, which no object split can separate and planes across them can (the case
+// spatial splits were made for).
+Scene diagonalSlivers(uint32_t count) {
+  Scene s;
+  s.materials.push_back(makeDiffuseMaterial(glm::vec3(0.5f), true));
+  Mesh m;
+  for (uint32_t i = 0; i < count; ++i) {
+    const float c = 0.05f * float(i);
+    for (glm::vec3 v :
+         {glm::vec3(0, c, 0), glm::vec3(10, 10 + c, 0), glm::vec3(10, 10 + c + 0.01f, 0.5f)}) {
+      m.positions.push_back(v);
+      m.indices.push_back(uint32_t(m.positions.size() - 1));
+    }
+  }
+  s.meshes.push_back(m);
+  s.instances.push_back({0, glm::mat4(1.0f)});
+  return s;
+}
+
+TEST(Bvh, SpatialSplitsCutOverlappingTrianglesWithinTheBudget) {
+  GpuGeometry g = flattenGeometry(diagonalSlivers(2000));
+  BvhBuildOptions none;
+  none.spatialSplitBudget = 0.0f;
+  auto plain = buildBinnedSahBvh(g, none);
+  ASSERT_TRUE(plain.ok());
+  checkInvariants(g, plain.value(), 0.0f);
+  EXPECT_EQ(plain->primRefs.size(), 2000u) << "no spatial splits without a budget";
+  for (float budget : {1.0f, 16.0f}) {
+    BvhBuildOptions o;
+    o.spatialSplitBudget = budget;
+    auto split = buildBinnedSahBvh(g, o);
+    ASSERT_TRUE(split.ok());
+    checkInvariants(g, split.value(), budget);
+    EXPECT_GT(split->primRefs.size(), 2000u);
+    // Every plane across the bundle cuts all of it, so the default budget of one extra reference
+    // per primitive buys one level of cuts; a large one separates the slivers.
+    EXPECT_LT(split->stats.sahCost, (budget > 1.0f ? 0.5 : 0.99) * plain->stats.sahCost)
+        << "budget " << budget;
+    std::printf(
+        "[bvh] 2000 diagonal slivers: SAH %.2f, budget %.2f: SAH %.2f with %zu references\n",
+        plain->stats.sahCost, budget, split->stats.sahCost, split->primRefs.size());
+  }
+}
+
+TEST(Bvh, SpatialSplitBudgetOutOfRangeIsAnError) {
+  GpuGeometry g = flattenGeometry(randomSoup(50, 0, 3));
+  for (float budget : {-1.0f, 17.0f, NAN}) {
+    BvhBuildOptions o;
+    o.spatialSplitBudget = budget;
+    auto bvh = buildBinnedSahBvh(g, o);
+    ASSERT_FALSE(bvh.ok()) << budget;
+    EXPECT_NE(bvh.error().message.find("spatial split budget"), std::string::npos)
+        << bvh.error().message;
+  }
+}
+
 TEST(Bvh, SharedScenesInvariants) {
   for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
                           "meshes/stanford-bunny/stanford-bunny.obj"}) {
@@ -178,9 +283,9 @@ TEST(Bvh, SharedScenesInvariants) {
     auto bvh = buildBinnedSahBvh(g);
     ASSERT_TRUE(bvh.ok()) << bvh.error().message;
     checkInvariants(g, bvh.value());
-    std::printf("[bvh] %-40s %zu prims: %zu nodes, depth %u, SAH %.2f, %.3f s\n", rel,
-                bvh->primRefs.size(), bvh->stats.nodeCount, bvh->stats.maxDepth, bvh->stats.sahCost,
-                bvh->stats.buildSeconds);
+    std::printf("[bvh] %-40s %zu prims, %zu references: %zu nodes, depth %u, SAH %.2f, %.3f s\n",
+                rel, bvh->stats.primitiveCount, bvh->primRefs.size(), bvh->stats.nodeCount,
+                bvh->stats.maxDepth, bvh->stats.sahCost, bvh->stats.buildSeconds);
   }
 }
 
