@@ -334,6 +334,62 @@ void computeStats(Bvh& bvh, const BvhBuildOptions& options) {
   s.meanLeafSize = s.leafCount ? double(s.referenceCount) / double(s.leafCount) : 0.0;
 }
 
+// Surface area of one primitive (a flat triangle's two sides; a cone's lateral surface). By
+// Cauchy's formula a random line that meets a box meets a convex body inside it with probability
+// area(body) / area(box).
+double primitiveArea(const GpuGeometry& g, uint32_t primRef) {
+  const uint32_t kind = primRef >> gpu::PRIM_KIND_SHIFT;
+  const uint32_t index = primRef & gpu::PRIM_INDEX_MASK;
+  if (kind == gpu::PRIM_TRIANGLE) {
+    const gpu::Triangle& t = g.triangles[index];
+    return glm::length(glm::cross(glm::dvec3(t.v1 - t.v0), glm::dvec3(t.v2 - t.v0)));
+  }
+  if (kind == gpu::PRIM_SPHERE)
+    return 4.0 * M_PI * double(g.spheres[index].radius) * g.spheres[index].radius;
+  if (kind == gpu::PRIM_CONE) {
+    const gpu::Cone& c = g.cones[index];
+    const double h = glm::length(glm::dvec3(c.apex - c.base)),
+                 dr = double(c.baseRadius) - c.apexRadius;
+    return M_PI * (double(c.baseRadius) + c.apexRadius) * std::sqrt(h * h + dr * dr);
+  }
+  return INFINITY;  // a height field: assume it stops every ray that enters its box
+}
+
+// Fills bvh.occlusionPriority bottom-up: for node N, the chance p(N) that a ray entering its box
+// hits something (in a leaf, 1 - the product of each reference's chance to be missed, area /
+// box area each; in an interior node, 1 - the chance to miss both children, each entered with
+// the ratio of box areas), and its expected cost C(N) for such a ray (the SAH recursion: a leaf
+// costs its tests, an interior node one step plus its children's costs weighted by the chance
+// of entering them); priority p / C. Treating the parts as independent is the approximation.
+void computeOcclusionPriority(const GpuGeometry& g, Bvh& bvh, float traversalCost) {
+  const size_t n = bvh.nodes.size();
+  std::vector<double> hit(n, 0.0), cost(n, 0.0);
+  bvh.occlusionPriority.assign(n, 0.0f);
+  auto boxArea = [&](uint32_t i) {
+    const gpu::BvhNode& node = bvh.nodes[i];
+    return std::max(double(halfArea(Bounds3{node.boundsMin, node.boundsMax})) * 2.0, 1e-300);
+  };
+  // Children are stored after their parent, so a reverse sweep sees them first.
+  for (size_t i = n; i-- > 0;) {
+    const gpu::BvhNode& node = bvh.nodes[i];
+    const double box = boxArea(uint32_t(i));
+    if (node.primCount > 0) {
+      double miss = 1.0;
+      for (uint32_t k = 0; k < node.primCount; ++k) {
+        miss *= 1.0 - std::min(1.0, primitiveArea(g, bvh.primRefs[node.leftOrFirst + k]) / box);
+      }
+      hit[i] = 1.0 - miss;
+      cost[i] = double(node.primCount);
+    } else if (node.boundsMin.x <= node.boundsMax.x) {
+      const uint32_t l = node.leftOrFirst, r = l + 1;
+      const double ql = std::min(1.0, boxArea(l) / box), qr = std::min(1.0, boxArea(r) / box);
+      hit[i] = 1.0 - (1.0 - ql * hit[l]) * (1.0 - qr * hit[r]);
+      cost[i] = traversalCost + ql * cost[l] + qr * cost[r];
+    }
+    bvh.occlusionPriority[i] = cost[i] > 0.0 ? float(hit[i] / cost[i]) : 0.0f;
+  }
+}
+
 }  // namespace
 
 Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
@@ -432,6 +488,7 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
                  std::to_string(gpu::BVH_PACKED_FIRST_MASK)};
   }
   computeStats(bvh, options);
+  computeOcclusionPriority(g, bvh, options.traversalCost);
   bvh.stats.buildSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return bvh;

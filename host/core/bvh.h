@@ -26,6 +26,11 @@ struct BvhStats {
 struct Bvh {
   std::vector<gpu::BvhNode> nodes;
   std::vector<uint32_t> primRefs;  // (kind << PRIM_KIND_SHIFT) | index, in leaf order
+  // Per node, for any-hit rays (Ize & Hansen 2011, "RTSAH Traversal Order for Occlusion Rays"):
+  // the chance that a ray entering the node's box hits something in it, per unit of its expected
+  // cost. Visiting the child with the higher value first minimises the expected cost of an
+  // occlusion query; core/bvh_wide.h orders a wide node's slots by it.
+  std::vector<float> occlusionPriority;
   BvhStats stats;
 };
 

@@ -42,7 +42,13 @@ Result<WideBvh> collapseToWide(const Bvh& bvh) {
       if (open == kids.end()) break;
       const uint32_t first = nodes[*open].leftOrFirst;
       *open = first;
-      kids.insert(open + 1, first + 1);  // keeps the binary tree's left-to-right order
+      kids.insert(open + 1, first + 1);
+    }
+    // Any-hit traversal enters the slots in order: the likeliest occluder per unit cost first.
+    if (bvh.occlusionPriority.size() == nodes.size()) {
+      std::stable_sort(kids.begin(), kids.end(), [&](uint32_t a, uint32_t b) {
+        return bvh.occlusionPriority[a] > bvh.occlusionPriority[b];
+      });
     }
     glm::uvec4 t[7];
     for (uint32_t k = 0; k < 4; ++k) {

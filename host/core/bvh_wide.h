@@ -1,6 +1,8 @@
 // The traversal's 4-wide BVH, collapsed from the binary SAH tree (core/bvh.h): each wide node holds
 // up to four children, found by opening the interior child of largest surface area until there
-// are four (or only leaves), the same collapse as Embree's BVH4 from a binary build.
+// are four (or only leaves), the same collapse as Embree's BVH4 from a binary build. The slots are
+// ordered by the binary nodes' occlusionPriority (core/bvh.h): the order any-hit traversal enters
+// them in.
 //
 // Layout (lib/bvh.glsl reads it through an RGBA32UI texel view, 7 texels per node, SoA so that
 // one fetch gives one coordinate of all four boxes): minX, minY, minZ, maxX, maxY, maxZ (float

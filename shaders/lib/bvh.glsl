@@ -105,8 +105,10 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
 }
 
 // True when anything lies on the ray within (0, tMax): stops at the first hit. Children are
-// visited in slot order (the binary tree's left to right; nearer-first measured 0.91x for any hit
-// on binary nodes, and no better since: bench/results.md).
+// visited in slot order, which the host sets by each subtree's chance of stopping a ray per unit of
+// its cost (Ize & Hansen 2011's RTSAH order, core/bvh.h occlusionPriority): 1.06-1.08x over the
+// binary tree's left-to-right order on the SPD any-hit rows, rings camera rays 3.5x. Nearer-first
+// measured 0.91x on binary nodes and about 0.96x on wide ones (bench/results.md).
 bool anyHit(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);

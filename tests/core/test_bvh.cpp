@@ -272,6 +272,35 @@ TEST(Bvh, SpatialSplitBudgetOutOfRangeIsAnError) {
   }
 }
 
+TEST(Bvh, OcclusionPriorityIsHitChancePerCost) {
+  // One right triangle in z = 0 over the box [0, 2] x [0, 1]: by Cauchy's formula a line through
+  // the (flat) box meets the triangle, half its area on each of two sides, with chance
+  // 2 * 1 / (2 * 2 * 1) = 0.5, and the leaf costs one test.
+  Scene s;
+  s.materials.push_back(makeDiffuseMaterial(glm::vec3(0.5f), true));
+  Mesh m;
+  m.positions = {{0, 0, 0}, {2, 0, 0}, {0, 1, 0}};
+  m.indices = {0, 1, 2};
+  s.meshes.push_back(m);
+  s.instances.push_back({0, glm::mat4(1.0f)});
+  GpuGeometry g = flattenGeometry(s);
+  auto bvh = buildBinnedSahBvh(g);
+  ASSERT_TRUE(bvh.ok());
+  ASSERT_EQ(bvh->nodes.size(), 1u);
+  ASSERT_EQ(bvh->occlusionPriority.size(), 1u);
+  EXPECT_NEAR(bvh->occlusionPriority[0], 0.5f, 1e-5f);
+
+  // Every node of a larger tree: a chance in [0, 1] over a cost of at least one step or test.
+  GpuGeometry soup = flattenGeometry(randomSoup(2000, 200, 11));
+  auto big = buildBinnedSahBvh(soup);
+  ASSERT_TRUE(big.ok());
+  ASSERT_EQ(big->occlusionPriority.size(), big->nodes.size());
+  for (float p : big->occlusionPriority) {
+    EXPECT_GE(p, 0.0f);
+    EXPECT_LE(p, 1.0f);
+  }
+}
+
 TEST(Bvh, SharedScenesInvariants) {
   for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
                           "meshes/stanford-bunny/stanford-bunny.obj"}) {

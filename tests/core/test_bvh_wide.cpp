@@ -36,13 +36,18 @@ void checkCollapse(const Bvh& bvh, const WideBvh& w) {
   EXPECT_LE(w.maxStackDepth, gpu::BVH_STACK_SIZE);
   // Binary leaves by their (first, count): each must appear once among the wide leaf words.
   std::map<std::pair<uint32_t, uint32_t>, Box> binaryLeaves;
-  for (const gpu::BvhNode& n : bvh.nodes) {
-    if (n.primCount > 0) binaryLeaves[{n.leftOrFirst, n.primCount}] = {n.boundsMin, n.boundsMax};
+  std::map<std::pair<uint32_t, uint32_t>, float> leafPriority;
+  for (size_t i = 0; i < bvh.nodes.size(); ++i) {
+    const gpu::BvhNode& n = bvh.nodes[i];
+    if (n.primCount == 0) continue;
+    binaryLeaves[{n.leftOrFirst, n.primCount}] = {n.boundsMin, n.boundsMax};
+    leafPriority[{n.leftOrFirst, n.primCount}] = bvh.occlusionPriority.at(i);
   }
   std::map<std::pair<uint32_t, uint32_t>, int> seen;
   std::vector<int> referenced(w.nodeCount, 0);
   for (uint32_t node = 0; node < w.nodeCount; ++node) {
     uint32_t used = 0, interior = 0;
+    float previousLeafPriority = INFINITY;  // any hit enters the slots in order: likeliest first
     for (uint32_t k = 0; k < 4; ++k) {
       const uint32_t word = childWord(w, node, k);
       if (word == gpu::BVH_WIDE_EMPTY) continue;
@@ -54,6 +59,8 @@ void checkCollapse(const Bvh& bvh, const WideBvh& w) {
         ASSERT_TRUE(binaryLeaves.count(key)) << "wide node " << node << " slot " << k;
         EXPECT_EQ(b.min, binaryLeaves[key].min);
         EXPECT_EQ(b.max, binaryLeaves[key].max);
+        EXPECT_LE(leafPriority[key], previousLeafPriority) << "wide node " << node << " slot " << k;
+        previousLeafPriority = leafPriority[key];
         ++seen[key];
         continue;
       }
