@@ -101,12 +101,48 @@ class Builder {
   }
 
  private:
-  // Only static triangles are cut: a sphere's or cone's box cut to a slab bounds the part inside
-  // it far more loosely than a clipped polygon, and each part still costs a whole test.
+  // Static triangles and cones are cut. A sphere's parts cost a whole test each and measured
+  // worse trees (balls-s4 SAH 3.07 -> 4.01); moving primitives sweep their boxes.
   bool splittable(const BuildPrim& p) const {
-    return (p.ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_TRIANGLE &&
-           (geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK].flags >>
-            gpu::TRIANGLE_MOTION_SHIFT) == 0;
+    const uint32_t kind = p.ref >> gpu::PRIM_KIND_SHIFT;
+    if (kind == gpu::PRIM_CONE) return true;
+    return kind == gpu::PRIM_TRIANGLE && (geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK].flags >>
+                                          gpu::TRIANGLE_MOTION_SHIFT) == 0;
+  }
+
+  // The box of the part of a cone (a frustum around the segment base-apex) between two planes on
+  // `axis`: a surface point lies within r * sqrt(1 - a_axis^2) of the axis point at the same
+  // parameter along that coordinate, so the part lies over the segment's parameters [t0, t1]
+  // whose axis points are within that of the slab; its box is that sub-frustum's, widened by the
+  // larger radius and padded as primitiveBounds pads.
+  Bounds3 clipCone(const gpu::Cone& c, int axis, float lo, float hi) const {
+    const glm::dvec3 b(c.base), d = glm::dvec3(c.apex) - b;
+    const double len = glm::length(d);
+    if (!(len > 0.0)) return Bounds3{};
+    const glm::dvec3 a = d / len;
+    const double r = std::max(c.baseRadius, c.apexRadius) * (1.0 + 1e-5);
+    const double reach =
+        r * std::sqrt(std::max(0.0, 1.0 - a[axis] * a[axis])) + 1e-6 * std::abs(b[axis]);
+    double t0 = 0.0, t1 = 1.0;
+    if (std::abs(d[axis]) > 0.0) {
+      double u0 = (double(lo) - reach - b[axis]) / d[axis],
+             u1 = (double(hi) + reach - b[axis]) / d[axis];
+      if (u0 > u1) std::swap(u0, u1);
+      t0 = std::max(t0, u0);
+      t1 = std::min(t1, u1);
+      if (t0 > t1) return Bounds3{};
+    }
+    Bounds3 box;
+    for (double t : {t0, t1}) {
+      const glm::dvec3 p = b + t * d;
+      for (int i = 0; i < 3; ++i) {
+        const double e =
+            r * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i])) * (1.0 + 1e-6) + 1e-6 * std::abs(p[i]);
+        box.min[i] = std::min(box.min[i], floatDown(p[i] - e));
+        box.max[i] = std::max(box.max[i], floatUp(p[i] + e));
+      }
+    }
+    return box;
   }
 
   // The part of reference p between the planes lo and hi on `axis`, bounded conservatively: a
@@ -120,6 +156,10 @@ class Builder {
     slab.min[axis] = std::max(slab.min[axis], lo);
     slab.max[axis] = std::min(slab.max[axis], hi);
     if (slab.empty() || !splittable(p)) return slab;
+    if ((p.ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_CONE) {
+      return intersectBounds(clipCone(geometry_.cones[p.ref & gpu::PRIM_INDEX_MASK], axis, lo, hi),
+                             slab);
+    }
     const gpu::Triangle& t = geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK];
     const Vec v[3] = {Vec(t.v0), Vec(t.v1), Vec(t.v2)};
     Vec mn(INFINITY), mx(-INFINITY);
@@ -438,6 +478,12 @@ Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
     glm::vec3 a = len > 0.0f ? axis / len : glm::vec3(0.0f, 1.0f, 0.0f);
     extendDisk(b, c.base, a, c.baseRadius * (1.0f + 1e-6f));
     extendDisk(b, c.apex, a, c.apexRadius * (1.0f + 1e-6f));
+    // c +- e rounds to the nearest float, which may fall inside the surface: pad by a few ulps of
+    // the coordinates, as for spheres (a padding of the radius alone is smaller than one ulp of
+    // a coordinate far from the origin).
+    const glm::vec3 pad = 1e-6f * glm::max(glm::abs(b.min), glm::abs(b.max));
+    b.min -= pad;
+    b.max += pad;
   } else if (kind == gpu::PRIM_HEIGHTFIELD) {
     // One leaf primitive per field: its walk is its own acceleration structure.
     const gpu::Heightfield& h = g.heightfields[index];

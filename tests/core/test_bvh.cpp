@@ -1,7 +1,7 @@
-// BVH invariants (design.md §4): every primitive referenced, spheres, cones and moving triangles
-// exactly once and inside their leaf, static triangles covered by the leaves of their parts
-// (spatial splits), child bounds inside the parent, depth within the traversal stack, degenerate
-// triangles left out, and a clear error when a tree cannot fit the stack.
+// BVH invariants (design.md §4): every primitive referenced, spheres, height fields and moving
+// triangles exactly once and inside their leaf, static triangles and cones covered by the leaves
+// of their parts (spatial splits), child bounds inside the parent, depth within the traversal
+// stack, degenerate triangles left out, and a clear error when a tree cannot fit the stack.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -21,30 +21,51 @@ bool inside(const Bounds3& inner, glm::vec3 bmin, glm::vec3 bmax) {
 }
 
 bool splittable(const GpuGeometry& g, uint32_t ref) {
-  return (ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_TRIANGLE &&
+  const uint32_t kind = ref >> gpu::PRIM_KIND_SHIFT;
+  if (kind == gpu::PRIM_CONE) return true;
+  return kind == gpu::PRIM_TRIANGLE &&
          (g.triangles[ref & gpu::PRIM_INDEX_MASK].flags >> gpu::TRIANGLE_MOTION_SHIFT) == 0;
 }
 
-// Points of triangle t (vertices, edges and inside, exact in double) that some leaf holding one of
-// its references must contain: spatial splits may cut a triangle over several leaves, but together
-// they cover all of it.
-void checkCovered(const gpu::Triangle& t, const std::vector<const gpu::BvhNode*>& leaves,
-                  uint32_t index) {
+// Spatial splits may cut a triangle or a cone over several leaves, but together those leaves
+// cover all of it: every point of a grid on its surface (exact in double) lies in one of them.
+void checkCovered(const GpuGeometry& g, uint32_t ref,
+                  const std::vector<const gpu::BvhNode*>& leaves) {
+  std::vector<glm::dvec3> points;
   const int n = 8;
-  for (int i = 0; i <= n; ++i) {
-    for (int j = 0; i + j <= n; ++j) {
-      const double a = double(i) / n, b = double(j) / n;
-      const glm::dvec3 p = glm::dvec3(t.v0) + a * (glm::dvec3(t.v1) - glm::dvec3(t.v0)) +
-                           b * (glm::dvec3(t.v2) - glm::dvec3(t.v0));
-      bool found = false;
-      for (const gpu::BvhNode* leaf : leaves) {
-        const glm::dvec3 slack = 1e-12 * (glm::abs(p) + 1.0);
-        found = found || glm::all(glm::greaterThanEqual(p + slack, glm::dvec3(leaf->boundsMin)) &&
-                                  glm::lessThanEqual(p - slack, glm::dvec3(leaf->boundsMax)));
+  if ((ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_TRIANGLE) {
+    const gpu::Triangle& t = g.triangles[ref & gpu::PRIM_INDEX_MASK];
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; i + j <= n; ++j) {
+        const double a = double(i) / n, b = double(j) / n;
+        points.push_back(glm::dvec3(t.v0) + a * (glm::dvec3(t.v1) - glm::dvec3(t.v0)) +
+                         b * (glm::dvec3(t.v2) - glm::dvec3(t.v0)));
       }
-      ASSERT_TRUE(found) << "triangle " << index << " point (" << a << ", " << b
-                         << ") is in none of its " << leaves.size() << " leaves";
     }
+  } else {
+    const gpu::Cone& c = g.cones[ref & gpu::PRIM_INDEX_MASK];
+    const glm::dvec3 base(c.base), axis = glm::dvec3(c.apex) - base;
+    const glm::dvec3 w = glm::normalize(axis);
+    const glm::dvec3 u = glm::normalize(
+        glm::cross(w, std::abs(w.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    const glm::dvec3 v = glm::cross(w, u);
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j < 4 * n; ++j) {
+        const double t = double(i) / n, phi = 6.283185307179586 * j / (4 * n);
+        const double r = (1.0 - t) * c.baseRadius + t * c.apexRadius;
+        points.push_back(base + t * axis + r * (std::cos(phi) * u + std::sin(phi) * v));
+      }
+    }
+  }
+  for (const glm::dvec3& p : points) {
+    bool found = false;
+    const glm::dvec3 slack = 1e-9 * (glm::abs(p) + 1.0);
+    for (const gpu::BvhNode* leaf : leaves) {
+      found = found || glm::all(glm::greaterThanEqual(p + slack, glm::dvec3(leaf->boundsMin)) &&
+                                glm::lessThanEqual(p - slack, glm::dvec3(leaf->boundsMax)));
+    }
+    ASSERT_TRUE(found) << "primitive " << ref << " point (" << p.x << ", " << p.y << ", " << p.z
+                       << ") is in none of its " << leaves.size() << " leaves";
   }
 }
 
@@ -99,7 +120,7 @@ void checkInvariants(const GpuGeometry& g, const Bvh& bvh,
     if (!splittable(g, ref)) {
       EXPECT_EQ(leaves.size(), 1u) << "primitive " << ref << " is not cut, so it is in one leaf";
     } else {
-      checkCovered(g.triangles[ref & gpu::PRIM_INDEX_MASK], leaves, ref);
+      checkCovered(g, ref, leaves);
     }
   }
   EXPECT_LE(maxDepth, gpu::BVH_MAX_DEPTH);
@@ -272,6 +293,29 @@ TEST(Bvh, SpatialSplitBudgetOutOfRangeIsAnError) {
   }
 }
 
+TEST(Bvh, SpatialSplitsCutTiltedCylinders) {
+  // Thin rods on a diagonal, side by side (the SPD rings are chains of such cylinders): their boxes
+  // overlap, the rods do not.
+  Scene s;
+  s.materials.push_back(makeDiffuseMaterial(glm::vec3(0.5f), true));
+  for (int i = 0; i < 400; ++i) {
+    const float c = 0.2f * float(i);
+    s.cones.push_back(ConeDesc{{0, c, 0}, 0.05f, {10, 10 + c, 3}, 0.05f, 0});
+  }
+  GpuGeometry g = flattenGeometry(s);
+  BvhBuildOptions none;
+  none.spatialSplitBudget = 0.0f;
+  auto plain = buildBinnedSahBvh(g, none);
+  auto split = buildBinnedSahBvh(g);
+  ASSERT_TRUE(plain.ok() && split.ok());
+  checkInvariants(g, plain.value(), 0.0f);
+  checkInvariants(g, split.value());
+  EXPECT_GT(split->primRefs.size(), 400u);
+  EXPECT_LT(split->stats.sahCost, 0.99 * plain->stats.sahCost);
+  std::printf("[bvh] 400 tilted rods: SAH %.2f, with spatial splits %.2f (%zu references)\n",
+              plain->stats.sahCost, split->stats.sahCost, split->primRefs.size());
+}
+
 TEST(Bvh, OcclusionPriorityIsHitChancePerCost) {
   // One right triangle in z = 0 over the box [0, 2] x [0, 1]: by Cauchy's formula a line through
   // the (flat) box meets the triangle, half its area on each of two sides, with chance
@@ -303,7 +347,7 @@ TEST(Bvh, OcclusionPriorityIsHitChancePerCost) {
 
 TEST(Bvh, SharedScenesInvariants) {
   for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
-                          "meshes/stanford-bunny/stanford-bunny.obj"}) {
+                          "spd/rings-s2.nff", "meshes/stanford-bunny/stanford-bunny.obj"}) {
     std::filesystem::path path = sharedScene(rel);
     if (!haveSharedScene(path)) continue;
     Result<Scene> s = loadScene(path);
