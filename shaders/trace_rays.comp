@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Ray batches through the renderer's own BVH traversal (lib/bvh.glsl)
-// in closest-hit (mode 0) or any-hit (mode 1) form: host/render/ray_batch_tracer.h runs it for the
+// in closest-hit (TRACE_MODE 0) or any-hit (TRACE_MODE 1) form: host/render/ray_batch_tracer.h runs it for the
 // GPU tests (against the CPU oracle and Embree) and tools/bench_trace (against Embree).
 #include "lib/common.glsl"
 #include "lib/bvh.glsl"
@@ -12,7 +12,11 @@ layout(local_size_x = LINEAR_GROUP_SIZE) in;
 // --variants 2 times two identical pipelines: the in-process method's own bias. A change under
 // test goes in as TRAVERSAL_VARIANT 1.
 layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
-layout(push_constant) uniform Params { uint rayCount; uint mode; } params;
+// Closest hit (0) or any hit (1), a specialisation constant and not a push constant: on lavapipe
+// an `if` is a lane mask, not a branch, so a kernel holding both forms runs one (masked, empty)
+// round of the other form's loops for every ray. One pipeline per form: 1.05x over 64 rows.
+layout(constant_id = 3) const uint TRACE_MODE = 0u;
+layout(push_constant) uniform Params { uint rayCount; } params;
 // TestRay as two RGBA32UI texels, (origin, tMin) and (direction, tMax): on lavapipe a texel fetch
 // is branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).
 layout(binding = BINDING_TEST_RAYS) uniform usamplerBuffer rayTexels;
@@ -24,7 +28,7 @@ void main() {
   vec4 a = uintBitsToFloat(texelFetch(rayTexels, int(2u * i)));
   vec4 b = uintBitsToFloat(texelFetch(rayTexels, int(2u * i + 1u)));
   TestRay r = TestRay(a.xyz, a.w, b.xyz, b.w);
-  if (params.mode == 0u) {
+  if (TRACE_MODE == 0u) {
     Hit h = closestHit(r.origin, r.direction, r.tMax);
     hits[i] = TestHit(h.t, h.primRef, h.b1, h.b2);
   } else {

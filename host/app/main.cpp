@@ -83,10 +83,11 @@ int runInfo(const CliOptions& o) {
               vec3Text(s.camera.target).c_str(), vec3Text(s.camera.up).c_str(),
               glm::degrees(s.camera.verticalFovRadians));
   std::printf("background %s, ambient %s\n", vec3Text(s.background).c_str(), vec3Text(s.ambient).c_str());
-  std::printf("bvh: %zu nodes (%zu leaves), depth %u, SAH cost %.2f, leaf size %u..%u (mean %.2f), "
-              "built in %.3f s\n",
-              b.nodeCount, b.leafCount, b.maxDepth, b.sahCost, b.minLeafSize, b.maxLeafSize,
-              b.meanLeafSize, b.buildSeconds);
+  std::printf(
+      "bvh: %zu nodes (%zu leaves), depth %u, SAH cost %.2f, leaf size %u..%u (mean %.2f), "
+      "%zu references to %zu primitives (spatial splits), built in %.3f s\n",
+      b.nodeCount, b.leafCount, b.maxDepth, b.sahCost, b.minLeafSize, b.maxLeafSize, b.meanLeafSize,
+      b.referenceCount, b.primitiveCount, b.buildSeconds);
   // The GPU traverses the tree's 4-wide collapse (core/bvh_wide.h).
   Result<WideBvh> wide = collapseToWide(bvh.value());
   if (wide.ok()) {

@@ -26,9 +26,10 @@ struct TraceTiming {
 class RayBatchTracer {
  public:
   // Flattens the scene, builds the BVH with `options` and uploads everything.
-  // `traversalVariants` kernels are made, variant v with trace_rays.comp's TRAVERSAL_VARIANT = v
-  // (0: the renderer's lib/bvh.glsl traversal), so tools/bench_trace can A/B traversal forms in
-  // one process, rep by rep, on a machine whose load varies.
+  // `traversalVariants` pairs of kernels are made (closest hit and any hit), variant v with
+  // trace_rays.comp's TRAVERSAL_VARIANT = v (0: the renderer's lib/bvh.glsl traversal), so
+  // tools/bench_trace can A/B traversal forms in one process, rep by rep, on a machine whose load
+  // varies.
   static Result<std::unique_ptr<RayBatchTracer>> create(vk::Context& ctx, const Scene& scene,
                                                         const BvhBuildOptions& options = {},
                                                         uint32_t traversalVariants = 1);
@@ -55,7 +56,7 @@ class RayBatchTracer {
   GpuGeometry geometry_;
   Bvh bvh_;
   GpuScene gpu_;
-  std::vector<std::unique_ptr<vk::Kernel>> kernels_;  // by traversal variant
+  std::vector<std::unique_ptr<vk::Kernel>> kernels_;  // [2 * traversal variant + TraceMode]
   vk::Buffer rays_, hits_;
   uint32_t rayCount_ = 0;
   VkQueryPool queries_ = VK_NULL_HANDLE;

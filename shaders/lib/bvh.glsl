@@ -121,14 +121,15 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
       vec4 d;
       uvec4 word;
       wideChildren(slab, packed, tMax, d, word);
-      // The lowest slot hit is entered, the others are pushed, higher slots first.
-      uint next = BVH_WIDE_EMPTY;
-      for (int k = 3; k >= 0; --k) {
-        if (d[k] != INFINITY) {
-          if (next != BVH_WIDE_EMPTY) stackNode[sp++] = next;
-          next = word[k];
-        }
-      }
+      // The lowest slot hit is entered, the others are pushed, higher slots first. Slot 0 is
+      // never pushed (when hit it is the lowest), so three push sites: on lavapipe each is a
+      // store loop over the lanes that runs every round, whoever pushes.
+      bvec4 hitSlot = notEqual(d, vec4(INFINITY));
+      uint next = hitSlot.x ? word.x : hitSlot.y ? word.y : hitSlot.z ? word.z : hitSlot.w ? word.w
+                                                                                      : BVH_WIDE_EMPTY;
+      if (hitSlot.w && any(hitSlot.xyz)) stackNode[sp++] = word.w;
+      if (hitSlot.z && any(hitSlot.xy)) stackNode[sp++] = word.z;
+      if (hitSlot.y && hitSlot.x) stackNode[sp++] = word.y;
       if (next == BVH_WIDE_EMPTY) {
         if (sp == 0u) return false;
         next = stackNode[--sp];

@@ -141,7 +141,7 @@ TEST(CliInfo, DefaultSceneReport) {
   RunResult r = runCurtain("info");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const char* key :
-       {"288 triangles", "2 spheres", "bvh:", "SAH cost", "4-wide nodes",
+       {"288 triangles", "2 spheres", "bvh:", "SAH cost", "references to", "4-wide nodes",
         "gpu buffers:", "features:", "left out:", "kernel variant: specialised", "refraction"}) {
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " in:\n" << r.output;
   }
