@@ -35,6 +35,10 @@ Bounds3 intersectBounds(const Bounds3& a, const Bounds3& b) {
   return Bounds3{glm::max(a.min, b.min), glm::min(a.max, b.max)};
 }
 
+// Empty on any axis (Bounds3::empty looks at x only, enough for boxes grown from points; an
+// intersection of two boxes can be inverted on y or z alone).
+bool emptyOnAnAxis(const Bounds3& b) { return glm::any(glm::greaterThan(b.min, b.max)); }
+
 // A float at or below (at or above) x: the bounds of clipped points are rounded outward.
 float floatDown(double x) {
   float f = float(x);
@@ -147,15 +151,16 @@ class Builder {
 
   // The part of reference p between the planes lo and hi on `axis`, bounded conservatively: a
   // static triangle is clipped (its polygon within the slab, computed in double and rounded
-  // outward), anything else keeps its box cut to the slab. Real is double for the references a
-  // split makes and float for the binning that only estimates their cost.
+  // outward), a cone bounded by clipCone; other kinds, never cut, keep their box cut to the slab.
+  // Real is double for the references a split makes and float for the binning that only estimates
+  // their cost.
   template <typename Real>
   Bounds3 clip(const BuildPrim& p, int axis, float lo, float hi) const {
     using Vec = glm::vec<3, Real>;
     Bounds3 slab = p.bounds;
     slab.min[axis] = std::max(slab.min[axis], lo);
     slab.max[axis] = std::min(slab.max[axis], hi);
-    if (slab.empty() || !splittable(p)) return slab;
+    if (emptyOnAnAxis(slab) || !splittable(p)) return slab;
     if ((p.ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_CONE) {
       return intersectBounds(clipCone(geometry_.cones[p.ref & gpu::PRIM_INDEX_MASK], axis, lo, hi),
                              slab);
@@ -306,8 +311,8 @@ class Builder {
         } else {
           const Bounds3 l = clip<double>(p, spatialAxis, -INFINITY, spatialPlane);
           const Bounds3 r = clip<double>(p, spatialAxis, spatialPlane, INFINITY);
-          if (!l.empty()) left.push_back(BuildPrim{l, l.center(), p.ref});
-          if (!r.empty()) right.push_back(BuildPrim{r, r.center(), p.ref});
+          if (!emptyOnAnAxis(l)) left.push_back(BuildPrim{l, l.center(), p.ref});
+          if (!emptyOnAnAxis(r)) right.push_back(BuildPrim{r, r.center(), p.ref});
         }
       }
       if (left.empty() || right.empty()) {
