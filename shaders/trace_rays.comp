@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Ray batches through the renderer's own BVH traversal (lib/bvh.glsl)
-// in closest-hit (TRACE_MODE 0) or any-hit (TRACE_MODE 1) form: host/render/ray_batch_tracer.h runs it for the
-// GPU tests (against the CPU oracle and Embree) and tools/bench_trace (against Embree).
+// Ray batches through the renderer's own BVH traversal (lib/bvh.glsl) in closest-hit (TRACE_MODE
+// 0) or any-hit (TRACE_MODE 1) form: host/render/ray_batch_tracer.h runs it for the GPU tests
+// (against the CPU oracle and Embree) and tools/bench_trace (against Embree).
 #include "lib/common.glsl"
 #include "lib/bvh.glsl"
 
@@ -14,7 +14,8 @@ layout(local_size_x = LINEAR_GROUP_SIZE) in;
 layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
 // Closest hit (0) or any hit (1), a specialisation constant and not a push constant: on lavapipe
 // an `if` is a lane mask, not a branch, so a kernel holding both forms runs one (masked, empty)
-// round of the other form's loops for every ray. One pipeline per form: 1.05x over 64 rows.
+// round of the other form's loops for every ray. One pipeline per form: 1.27x over 64 rows
+// (bench/results.md, session 5).
 layout(constant_id = 3) const uint TRACE_MODE = 0u;
 layout(push_constant) uniform Params { uint rayCount; } params;
 // TestRay as two RGBA32UI texels, (origin, tMin) and (direction, tMax): on lavapipe a texel fetch

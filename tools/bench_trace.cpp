@@ -28,6 +28,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -78,6 +79,17 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
   std::exit(2);
 }
 
+// The value of option `name` as a number in [lo, hi] (NaN and trailing characters refused).
+float numberIn(const std::string& name, const std::string& v, float lo, float hi,
+               const char* what) {
+  char* end = nullptr;
+  const float x = std::strtof(v.c_str(), &end);
+  if (end == v.c_str() || *end || !(x >= lo && x <= hi)) {
+    usage(name + ": expected " + what + ", got '" + v + "'");
+  }
+  return x;
+}
+
 Args parseArgs(int argc, char** argv) {
   Args a;
   for (int i = 1; i < argc; ++i) {
@@ -110,13 +122,8 @@ Args parseArgs(int argc, char** argv) {
     } else if (s == "--variants") {
       a.variants = uint32_t(std::max(1, std::atoi(value().c_str())));
     } else if (s == "--traversal-cost") {
-      const std::string v = value();
-      char* end = nullptr;
-      a.bvh.traversalCost = std::strtof(v.c_str(), &end);
-      if (end == v.c_str() || *end || !(a.bvh.traversalCost > 0.0f) ||
-          !std::isfinite(a.bvh.traversalCost)) {
-        usage("--traversal-cost: expected a positive number, got '" + v + "'");
-      }
+      a.bvh.traversalCost = numberIn(s, value(), std::numeric_limits<float>::denorm_min(),
+                                     std::numeric_limits<float>::max(), "a positive number");
     } else if (s == "--max-leaf") {
       const int n = std::atoi(value().c_str());
       if (n < 1 || n > int(curtain::gpu::BVH_MAX_LEAF_SIZE)) {
@@ -124,13 +131,8 @@ Args parseArgs(int argc, char** argv) {
       }
       a.bvh.maxLeafSize = uint32_t(n);
     } else if (s == "--spatial-splits") {
-      const std::string v = value();
-      char* end = nullptr;
-      a.bvh.spatialSplitBudget = std::strtof(v.c_str(), &end);
-      if (end == v.c_str() || *end || !(a.bvh.spatialSplitBudget >= 0.0f) ||
-          a.bvh.spatialSplitBudget > 16.0f) {
-        usage("--spatial-splits: expected 0 to 16 extra references per primitive, got '" + v + "'");
-      }
+      a.bvh.spatialSplitBudget =
+          numberIn(s, value(), 0.0f, 16.0f, "0 to 16 extra references per primitive");
     } else if (s == "--bins") {
       const int n = std::atoi(value().c_str());
       if (n < 2 || n > 1024) usage("--bins: expected 2 to 1024");
