@@ -27,5 +27,11 @@ CURTAIN_CONST(uint, BINDING_BLUE_NOISE_MASK, 18u);  // float[BLUE_NOISE_MASK_SIZ
 CURTAIN_CONST(uint, BINDING_HEIGHTFIELDS, 19u);       // Heightfield[]
 CURTAIN_CONST(uint, BINDING_HEIGHTFIELD_HEIGHTS, 20u);  // float[]: world heights of every field
 CURTAIN_CONST(uint, BINDING_HEIGHTFIELD_MINMAX, 21u);   // vec2[]: min-max quadtrees
+CURTAIN_CONST(uint, BINDING_ENVIRONMENT_TEXELS, 22u);   // environment map radiance (shared/environment.h)
+CURTAIN_CONST(uint, BINDING_ENVIRONMENT_CDF, 23u);      // its sampling distribution (shared/environment.h)
+CURTAIN_CONST(uint, BINDING_TEXTURE_INFOS, 24u);        // TextureInfo[] (shared/textures.h)
+CURTAIN_CONST(uint, BINDING_TEXELS, 25u);               // every texture level's texels (shared/textures.h)
+CURTAIN_CONST(uint, BINDING_MATERIAL_TEXTURES, 26u);    // MaterialTextures[], parallel to materials
+CURTAIN_CONST(uint, BINDING_VERTEX_ATTRIBUTES, 27u);    // per-triangle uvs, colours, tangents
 CURTAIN_END_SHARED
 #endif
