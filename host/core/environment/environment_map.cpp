@@ -1,0 +1,214 @@
+#include "environment_map.h"
+
+#include <stb_image.h>
+#include <tinyexr.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+namespace curtain {
+namespace {
+
+std::string sizeText(long long w, long long h) { return std::to_string(w) + " x " + std::to_string(h); }
+
+Status checkSize(const std::string& path, long long w, long long h) {
+  if (w <= 0 || h <= 0) return makeError(path, "the image has no texels (" + sizeText(w, h) + ")");
+  if (w > kEnvironmentMaxWidth || h > kEnvironmentMaxHeight) {
+    return makeError(path, "the image is " + sizeText(w, h) + " texels, larger than the limit " +
+                               sizeText(kEnvironmentMaxWidth, kEnvironmentMaxHeight));
+  }
+  return {};
+}
+
+std::string tinyexrReason(const char* err) {
+  std::string why = err ? err : "unknown tinyexr error";
+  if (err) FreeEXRErrorMessage(err);
+  return why;
+}
+
+// Copies `channels`-strided float RGB(A) into the map, refusing non-finite and too large
+// components and clamping negative ones to 0.
+Result<EnvironmentMap> fromFloats(const std::string& path, const float* data, int w, int h,
+                                  int channels) {
+  EnvironmentMap map;
+  map.width = uint32_t(w);
+  map.height = uint32_t(h);
+  map.texels.resize(size_t(w) * size_t(h));
+  for (size_t i = 0; i < map.texels.size(); ++i) {
+    glm::vec3 t(data[channels * i], data[channels * i + 1], data[channels * i + 2]);
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(t[c]) || t[c] > kEnvironmentMaxTexel) {
+        size_t x = i % size_t(w), y = i / size_t(w);
+        return makeError(path, "texel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                   ") has component " + std::to_string(t[c]) +
+                                   " (must be finite and at most 1e30)");
+      }
+      if (t[c] < 0.0f || std::signbit(t[c])) {
+        t[c] = 0.0f;
+        ++map.clampedNegativeComponents;
+      }
+    }
+    map.texels[i] = t;
+  }
+  return map;
+}
+
+Result<EnvironmentMap> loadHdr(const std::string& path) {
+  int w = 0, h = 0, n = 0;
+  if (!stbi_is_hdr(path.c_str())) {
+    return makeError(path, "not a Radiance HDR (RGBE) file");
+  }
+  if (!stbi_info(path.c_str(), &w, &h, &n)) {
+    return makeError(path, std::string("cannot read the Radiance HDR header: ") +
+                               stbi_failure_reason());
+  }
+  CURTAIN_TRY(checkSize(path, w, h));
+  float* data = stbi_loadf(path.c_str(), &w, &h, &n, 3);
+  if (!data) {
+    return makeError(path, std::string("cannot decode the Radiance HDR file: ") +
+                               stbi_failure_reason());
+  }
+  Result<EnvironmentMap> map = fromFloats(path, data, w, h, 3);
+  stbi_image_free(data);
+  return map;
+}
+
+Result<EnvironmentMap> loadExr(const std::string& path) {
+  EXRVersion version;
+  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) {
+    return makeError(path, "not an OpenEXR file (no valid version header)");
+  }
+  EXRHeader header;
+  InitEXRHeader(&header);
+  const char* err = nullptr;
+  if (ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    return makeError(path, "cannot read the OpenEXR header: " + tinyexrReason(err));
+  }
+  long long hw = (long long)header.data_window.max_x - header.data_window.min_x + 1;
+  long long hh = (long long)header.data_window.max_y - header.data_window.min_y + 1;
+  FreeEXRHeader(&header);
+  CURTAIN_TRY(checkSize(path, hw, hh));
+  float* data = nullptr;
+  int w = 0, h = 0;
+  if (LoadEXR(&data, &w, &h, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    return makeError(path, "cannot decode the OpenEXR file: " + tinyexrReason(err));
+  }
+  Status size = checkSize(path, w, h);
+  if (!size) {
+    std::free(data);
+    return size.error();
+  }
+  Result<EnvironmentMap> map = fromFloats(path, data, w, h, 4);
+  std::free(data);
+  return map;
+}
+
+// Builds a CDF over `weights` (each > 0 or all zero is not allowed here): out[0] = 0,
+// out[k] = sum_{j<k} w_j / total, out[n] = 1 exactly; accumulated in double, stored as float.
+void appendCdf(const std::vector<double>& weights, std::vector<float>& out) {
+  double total = 0.0;
+  for (double w : weights) total += w;
+  CURTAIN_CHECK(total > 0.0 && std::isfinite(total));
+  const size_t first = out.size();
+  double sum = 0.0;
+  out.push_back(0.0f);
+  for (size_t k = 0; k + 1 < weights.size(); ++k) {
+    sum += weights[k];
+    out.push_back(float(sum / total));
+  }
+  out.push_back(1.0f);
+  for (size_t k = first; k + 1 < out.size(); ++k) {
+    CURTAIN_CHECK_LT(out[k], out[k + 1]);  // the floor keeps every step above float resolution
+  }
+}
+
+// Placeholder buffers: Vulkan cannot bind an empty buffer.
+EnvironmentGpuData placeholder(uint32_t kind, glm::vec3 radiance) {
+  EnvironmentGpuData d;
+  d.params.kind = kind;
+  d.params.radiance = radiance;
+  d.texels = {glm::vec3(0.0f)};
+  d.cdf = {0.0f, 1.0f};
+  return d;
+}
+
+}  // namespace
+
+Result<EnvironmentMap> loadEnvironmentMap(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return makeError(path, "no such file");
+  if (std::filesystem::is_directory(path, ec)) return makeError(path, "is a folder, not a file");
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".hdr") return loadHdr(path);
+  if (ext == ".exr") return loadExr(path);
+  return makeError(path, "unsupported environment map extension '" + ext +
+                             "' (use .hdr or .exr)");
+}
+
+EnvironmentGpuData makeEnvironmentGpuData(const EnvironmentMap& map, glm::vec3 scale,
+                                          float rotationRadians) {
+  const uint32_t W = map.width, H = map.height;
+  CURTAIN_CHECK(W >= 1 && H >= 1 && W <= kEnvironmentMaxWidth && H <= kEnvironmentMaxHeight);
+  CURTAIN_CHECK_EQ(map.texels.size(), size_t(W) * H);
+  for (int c = 0; c < 3; ++c) CURTAIN_CHECK(std::isfinite(scale[c]) && scale[c] >= 0.0f);
+  CURTAIN_CHECK(std::isfinite(rotationRadians));
+
+  // Luminance of scale * texel; a map that is black everywhere is sampled as luminance 1.
+  std::vector<double> lum(map.texels.size());
+  double anyLight = 0.0;
+  for (size_t i = 0; i < lum.size(); ++i) {
+    const glm::vec3& t = map.texels[i];
+    CURTAIN_CHECK(t.r >= 0.0f && t.g >= 0.0f && t.b >= 0.0f);
+    lum[i] = environmentLuminance(glm::dvec3(scale) * glm::dvec3(t));
+    anyLight += lum[i];
+  }
+  if (!(anyLight > 0.0)) std::fill(lum.begin(), lum.end(), 1.0);
+
+  const double floor = double(gpu::ENV_PDF_FLOOR);
+  std::vector<double> rowWeight(H);
+  std::vector<float> conditional;
+  conditional.reserve(size_t(H) * (W + 1));
+  std::vector<double> texelWeight(W);
+  for (uint32_t y = 0; y < H; ++y) {
+    double rowSum = 0.0;
+    for (uint32_t x = 0; x < W; ++x) rowSum += lum[size_t(y) * W + x];
+    const double rowMean = rowSum / W;
+    for (uint32_t x = 0; x < W; ++x) {
+      texelWeight[x] = rowSum > 0.0 ? lum[size_t(y) * W + x] + floor * rowMean : 1.0;
+    }
+    appendCdf(texelWeight, conditional);
+    rowWeight[y] = std::sin(std::numbers::pi * (y + 0.5) / H) * rowSum;
+  }
+  double meanRow = 0.0;
+  for (double s : rowWeight) meanRow += s;
+  meanRow /= H;
+  for (double& s : rowWeight) s += floor * meanRow;
+
+  EnvironmentGpuData d;
+  d.params.kind = gpu::ENV_MAP;
+  d.params.width = W;
+  d.params.height = H;
+  d.params.rotationRadians = rotationRadians;
+  d.params.radiance = scale;
+  d.texels = map.texels;
+  d.cdf.reserve(H + 1 + conditional.size());
+  appendCdf(rowWeight, d.cdf);
+  d.cdf.insert(d.cdf.end(), conditional.begin(), conditional.end());
+  CURTAIN_CHECK_EQ(d.cdf.size(), size_t(H + 1) + size_t(H) * (W + 1));
+  return d;
+}
+
+EnvironmentGpuData makeConstantEnvironmentGpuData(glm::vec3 radiance) {
+  for (int c = 0; c < 3; ++c) CURTAIN_CHECK(std::isfinite(radiance[c]) && radiance[c] >= 0.0f);
+  return placeholder(gpu::ENV_CONSTANT, radiance);
+}
+
+EnvironmentGpuData makeNoEnvironmentGpuData() { return placeholder(gpu::ENV_NONE, glm::vec3(0.0f)); }
+
+}  // namespace curtain
