@@ -12,6 +12,7 @@
 
 #include "../../shaders/shared/config.h"
 #include "../../shaders/shared/gpu_types.h"
+#include "texture/texture.h"
 
 namespace curtain {
 
@@ -29,6 +30,10 @@ struct Mesh {
   // The visible face of an analytic area light (JSON "visible": true): it is seen, but the light
   // already lights the scene, so appendEmissiveTriangleLights does not make it triangle lights.
   bool lightSurface = false;
+  // Vertex attributes for textures (after the fields above, so positional initialisers stay valid).
+  std::vector<glm::vec2> uvs1;      // TEXCOORD_1: empty, or one per position
+  std::vector<glm::vec4> colors;    // COLOR_0 as linear RGBA: empty, or one per position
+  std::vector<glm::vec4> tangents;  // xyz tangent, w = +-1 handedness: empty, or one per position
 };
 
 // A mesh placed in the world. Motion blur (docs/distribution.md, "Motion") is keyframed as in
@@ -123,6 +128,10 @@ struct Scene {
   RenderSettings settings;
   std::vector<std::string> warnings;   // reported once by the front end (e.g. ignored extensions)
   std::vector<HeightfieldDesc> heightfields;  // after cones in primitive numbering
+  std::vector<Texture> textures;               // core/texture/texture.h
+  // Empty, or parallel to materials; materials past its end (added after a glTF include) have
+  // no textures.
+  std::vector<MaterialTextures> materialTextures;
 };
 
 // A material with every weight zero and the given diffuse colour, normalised or classic.

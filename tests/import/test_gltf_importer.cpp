@@ -287,8 +287,8 @@ TEST(GltfImporter, PunctualPointLightsWithPositionsAndColours) {
   bool white = false;
   for (const Light& l : scene.lights) white = white || l.intensity == glm::vec3(1.5f);
   EXPECT_TRUE(white);
-  EXPECT_TRUE(hasWarning(scene, "LightsPunctualLamp.gltf: ignoring 7 texture(s): materials use "
-                                "their constant factors only"));
+  // Its seven textures are read (tests/import/test_gltf_textures.cpp covers them).
+  EXPECT_EQ(scene.textures.size(), 7u);
 }
 
 // ---- Material extensions on the sample models --------------------------------------------------
@@ -317,8 +317,7 @@ TEST(GltfImporter, VolumeAttenuationBecomesAbsorption) {
   expectVec3(m.absorption, glm::vec3(-std::log(0.1f), -std::log(0.5f), -std::log(0.9f)));
   EXPECT_FLOAT_EQ(m.ior, 1.5f);
   expectVec3(m.transmission, glm::vec3(1.0f));
-  EXPECT_EQ(scene.warnings, (std::vector<std::string>{"AttenuationTest.glb: ignoring 3 texture(s): "
-                                                      "materials use their constant factors only"}));
+  EXPECT_TRUE(scene.warnings.empty());  // its textures are read now
 }
 
 TEST(GltfImporter, IorExtension) {
@@ -560,7 +559,7 @@ TEST(GltfImporter, CameraUnderRotatedParent) {
   EXPECT_FLOAT_EQ(scene.camera.verticalFovRadians, 0.5f);
 }
 
-TEST(GltfImporter, UnsupportedUsedExtensionAndTexturesWarnOnce) {
+TEST(GltfImporter, UnsupportedUsedExtensionWarnsAndTextureTransformIsRead) {
   json g = triangleGltf();
   g["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform"};
   g["images"] = {{{"uri", "missing.png"}}};
@@ -568,9 +567,9 @@ TEST(GltfImporter, UnsupportedUsedExtensionAndTexturesWarnOnce) {
   g["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
   Scene scene = loadOk(writeGltf("warn.gltf", g));
   EXPECT_TRUE(hasWarning(scene, "warn.gltf: ignoring extension KHR_materials_clearcoat"));
-  EXPECT_TRUE(hasWarning(scene, "warn.gltf: ignoring extension KHR_texture_transform"));
-  EXPECT_TRUE(hasWarning(scene, "warn.gltf: ignoring 1 texture(s): materials use their constant "
-                                "factors only"));
+  EXPECT_FALSE(hasWarning(scene, "warn.gltf: ignoring extension KHR_texture_transform"));
+  EXPECT_TRUE(hasWarning(scene, "warn.gltf: material 'Plain': baseColorTexture: image 0 "
+                                "'missing.png' has no data (not loaded); the texture is not applied"));
 }
 
 TEST(GltfImporter, AppendUnderTransformOffsetsMaterialsAndMeshes) {

@@ -15,6 +15,7 @@
 #include "gltf_animation.h"
 #include "gltf_material.h"
 #include "gltf_primitive.h"
+#include "gltf_textures.h"
 #include "scene_validation.h"
 
 namespace curtain {
@@ -22,13 +23,7 @@ namespace {
 
 bool isSupportedExtension(const std::string& name) {
   return name == "KHR_lights_punctual" || name == "EXT_mesh_gpu_instancing" ||
-         isSupportedGltfMaterialExtension(name);
-}
-
-// Textures are ignored, so images need not be decoded: this loader accepts every image unread.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
-  return true;
+         isSupportedGltfMaterialExtension(name) || isSupportedGltfTextureExtension(name);
 }
 
 std::string trimmed(const std::string& s) {
@@ -45,8 +40,9 @@ void addLines(std::vector<std::string>& out, const std::string& file, const std:
   }
 }
 
+// Images are decoded to RGBA8 by decodeGltfImage; those it cannot decode are listed in `failures`.
 Result<tinygltf::Model> readModel(const std::filesystem::path& path, const std::string& file,
-                                  std::vector<std::string>& warnings) {
+                                  std::vector<std::string>& warnings, GltfImageFailures& failures) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     return makeError(path.string(), std::filesystem::exists(path, ec) ? "not a regular file"
@@ -58,7 +54,7 @@ Result<tinygltf::Model> readModel(const std::filesystem::path& path, const std::
   if (!in.good() && !in.eof()) return makeError(path.string(), "cannot read file");
 
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(skipImage, nullptr);
+  loader.SetImageLoader(decodeGltfImage, &failures);
   tinygltf::Model model;
   std::string err, warn;
   const std::string baseDir = path.parent_path().string();
@@ -99,22 +95,25 @@ glm::vec3 colorOf(const std::vector<double>& c) {
 // One import of a parsed model into a scene.
 class GltfImport {
  public:
-  GltfImport(const tinygltf::Model& model, Scene& scene, std::string file, glm::dmat4 transform)
-      : model_(model), scene_(scene), file_(std::move(file)), transform_{transform},
+  GltfImport(const tinygltf::Model& model, const GltfImageFailures& failures, Scene& scene,
+             std::string file, glm::dmat4 transform)
+      : model_(model), failures_(failures), scene_(scene), file_(std::move(file)),
+        transform_{transform},
         meshCache_(model.meshes.size()), meshConverted_(model.meshes.size(), false),
         onPath_(model.nodes.size(), false) {}
 
   Status run() {
     CURTAIN_TRY(checkExtensions());
     materialOffset_ = static_cast<uint32_t>(scene_.materials.size());
+    // Scene::materialTextures stays parallel to the materials from here on.
+    scene_.materialTextures.resize(scene_.materials.size());
+    GltfTextureReader textures(model_, failures_, scene_, file_);
     for (size_t i = 0; i < model_.materials.size(); ++i) {
       const tinygltf::Material& m = model_.materials[i];
+      const std::string name = m.name.empty() ? "material " + std::to_string(i) : m.name;
       scene_.materials.push_back(convertGltfMaterial(m));
-      scene_.materialNames.push_back(m.name.empty() ? "material " + std::to_string(i) : m.name);
-    }
-    if (!model_.textures.empty()) {
-      scene_.warnings.push_back(file_ + ": ignoring " + std::to_string(model_.textures.size()) +
-                                " texture(s): materials use their constant factors only");
+      scene_.materialNames.push_back(name);
+      scene_.materialTextures.push_back(textures.read(m, name));
     }
     CURTAIN_TRY(prepareAnimation());
     Result<std::vector<int>> roots = rootNodes();
@@ -217,6 +216,7 @@ class GltfImport {
       defaultMaterial_ = static_cast<uint32_t>(scene_.materials.size());
       scene_.materials.push_back(defaultGltfMaterial());
       scene_.materialNames.push_back("glTF default material");
+      scene_.materialTextures.resize(scene_.materials.size());
     }
     return *defaultMaterial_;
   }
@@ -252,6 +252,8 @@ class GltfImport {
                                       std::to_string(model_.materials.size()) + " materials)");
         }
         mesh->material = materialOffset_ + static_cast<uint32_t>(prim.material);
+        checkTexCoords(scene_.materialTextures[mesh->material], mesh.value(),
+                       scene_.materialNames[mesh->material], where, scene_.warnings);
       } else {
         mesh->material = defaultMaterial();
       }
@@ -376,6 +378,7 @@ class GltfImport {
   }
 
   const tinygltf::Model& model_;
+  const GltfImageFailures& failures_;
   Scene& scene_;
   std::string file_;
   std::vector<glm::dmat4> transform_;  // one: the including scene's transform
@@ -401,9 +404,10 @@ Result<Scene> loadGltf(const std::filesystem::path& path) {
   Scene scene;
   scene.source = path.string();
   const std::string file = sourceDisplayName(scene.source);
-  Result<tinygltf::Model> model = readModel(path, file, scene.warnings);
+  GltfImageFailures failures;
+  Result<tinygltf::Model> model = readModel(path, file, scene.warnings, failures);
   if (!model) return model.error();
-  GltfImport import(model.value(), scene, file, glm::dmat4(1.0));
+  GltfImport import(model.value(), failures, scene, file, glm::dmat4(1.0));
   CURTAIN_TRY(import.run());
   if (size_t n = orthographicCameras(model.value()); n > 0) {
     scene.warnings.push_back(file + ": ignoring " + std::to_string(n) +
@@ -422,9 +426,10 @@ Result<Scene> loadGltf(const std::filesystem::path& path) {
 
 Status appendGltf(Scene& scene, const std::filesystem::path& path, const glm::mat4& transform) {
   const std::string file = sourceDisplayName(path.string());
-  Result<tinygltf::Model> model = readModel(path, file, scene.warnings);
+  GltfImageFailures failures;
+  Result<tinygltf::Model> model = readModel(path, file, scene.warnings, failures);
   if (!model) return model.error();
-  GltfImport import(model.value(), scene, file, glm::dmat4(transform));
+  GltfImport import(model.value(), failures, scene, file, glm::dmat4(transform));
   return import.run();
 }
 

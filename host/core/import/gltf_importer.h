@@ -7,7 +7,10 @@
 // _specular, _emissive_strength (gltf_material.h); KHR_lights_punctual; EXT_mesh_gpu_instancing;
 // the first perspective camera; node animations (gltf_animation.h), sampled over the shutter of
 // the scene's camera into motion keys (docs/distribution.md, "Motion"; with no shutter, the pose
-// at its open time). Textures are ignored (one warning).
+// at its open time). Textures (gltf_textures.h): images decoded to RGBA8, samplers, the texture
+// slots of every material with KHR_texture_transform into Scene::textures and
+// Scene::materialTextures (kept parallel to Scene::materials), and TEXCOORD_1, COLOR_0 and
+// TANGENT into the meshes.
 //
 // Geometry stays in object space: one Mesh per glTF primitive, shared by every node that uses its
 // mesh, and one MeshInstance per use carrying the node's world transform (so normals are in object

@@ -21,7 +21,9 @@ bool isTriangleMode(int mode);
 // keep one winding), fans p_i = {v_{i+1}, v_{i+2}, v_0}.
 std::vector<uint32_t> triangulate(const std::vector<uint32_t>& vertices, int mode);
 
-// POSITION, NORMAL and TEXCOORD_0 of the primitive and its triangle list. Indices are checked
+// POSITION, NORMAL, TEXCOORD_0, TEXCOORD_1, COLOR_0 (VEC3 or VEC4 of FLOAT or normalised
+// UNSIGNED_BYTE / UNSIGNED_SHORT; VEC3 gets alpha 1) and TANGENT of the primitive and its triangle
+// list; each optional attribute must have one element per position. Indices are checked
 // against the vertex count before triangulation, so a message names the position in the glTF
 // index accessor: "<where>: index 7 at position 12 is out of range (8 vertices)". `where` is like
 // "Box.gltf: mesh 'Cube' (0) primitive 0"; `file` prefixes accessor errors.
