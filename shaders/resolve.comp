@@ -5,8 +5,7 @@
 #include "lib/color.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
-// swapRedBlue: 1 for a B8G8R8A8 window swapchain, which takes this buffer by a plain copy.
-layout(push_constant) uniform ResolveParams { uint pixelCount; uint swapRedBlue; } params;
+layout(push_constant) uniform ResolveBlock { ResolvePush params; };
 layout(scalar, binding = BINDING_ACCUM) readonly buffer AccumBuffer { vec4 accum[]; };
 layout(scalar, binding = BINDING_OUTPUT) writeonly buffer OutputBuffer { uint outputPixels[]; };
 

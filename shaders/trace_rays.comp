@@ -17,7 +17,7 @@ layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
 // round of the other form's loops for every ray. One pipeline per form: 1.27x over 64 rows
 // (bench/results.md, session 5).
 layout(constant_id = 3) const uint TRACE_MODE = 0u;
-layout(push_constant) uniform Params { uint rayCount; } params;
+layout(push_constant) uniform TraceRaysBlock { TraceRaysPush params; };
 // TestRay as two RGBA32UI texels, (origin, tMin) and (direction, tMax): on lavapipe a texel fetch
 // is branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).
 layout(binding = BINDING_TEST_RAYS) uniform usamplerBuffer rayTexels;

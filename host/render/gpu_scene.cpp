@@ -72,23 +72,14 @@ Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, con
 
 }  // namespace
 
-std::vector<vk::KernelBinding> sceneTexelBindings() {
-  const VkDescriptorType T = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   // Texel strides in lib/scene_buffers.glsl: a 4-wide node 7 x 16 bytes (core/bvh_wide.h), Triangle
   // 3 x 16, Sphere 3 x 8, Cone 5 x 8 (sizes asserted in core/gpu_layout_checks.cpp).
-  return {{gpu::BINDING_NODES, T, VK_FORMAT_R32G32B32A32_UINT},
-          {gpu::BINDING_PRIM_REFS, T, VK_FORMAT_R32_UINT},
-          {gpu::BINDING_TRIANGLES, T, VK_FORMAT_R32G32B32A32_UINT},
-          {gpu::BINDING_SPHERES, T, VK_FORMAT_R32G32_UINT},
-          {gpu::BINDING_CONES, T, VK_FORMAT_R32G32_UINT}};
-}
-
-void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
-  kernel.bind(gpu::BINDING_NODES, g.bound(g.nodes));
-  kernel.bind(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs));
-  kernel.bind(gpu::BINDING_TRIANGLES, g.bound(g.triangles));
-  kernel.bind(gpu::BINDING_SPHERES, g.bound(g.spheres));
-  kernel.bind(gpu::BINDING_CONES, g.bound(g.cones));
+  kernel.bindTexels(gpu::BINDING_NODES, g.bound(g.nodes), VK_FORMAT_R32G32B32A32_UINT);
+  kernel.bindTexels(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs), VK_FORMAT_R32_UINT);
+  kernel.bindTexels(gpu::BINDING_TRIANGLES, g.bound(g.triangles), VK_FORMAT_R32G32B32A32_UINT);
+  kernel.bindTexels(gpu::BINDING_SPHERES, g.bound(g.spheres), VK_FORMAT_R32G32_UINT);
+  kernel.bindTexels(gpu::BINDING_CONES, g.bound(g.cones), VK_FORMAT_R32G32_UINT);
 }
 
 namespace {

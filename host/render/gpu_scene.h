@@ -32,7 +32,6 @@ struct GpuScene {
 // The geometry the traversal reads per step, bound as uniform texel buffers (integer views of the
 // same buffers; lib/scene_buffers.glsl says why): nodes, primitive references, triangles, spheres,
 // cones, with their view formats. Every kernel that includes lib/scene_buffers.glsl has these.
-std::vector<vk::KernelBinding> sceneTexelBindings();
 void bindSceneTexels(vk::Kernel& kernel, const GpuScene& scene);
 
 // Payload sizes of every scene buffer, computed without a device (for `curtain info`).

@@ -5,6 +5,7 @@
 
 #include "../../shaders/shared/bindings.h"
 #include "../../shaders/shared/features.h"
+#include "../../shaders/shared/push_constants.h"
 #include "embedded_shaders.h"
 #include "vk/check.h"
 
@@ -43,31 +44,16 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   if (!s.ok()) return s.error();
   t->gpu_ = std::move(s.value());
 
-  const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   const GpuScene& g = t->gpu_;
-  std::vector<vk::KernelBinding> bindings = {
-      {gpu::BINDING_TRIANGLE_NORMALS, S},
-      {gpu::BINDING_SPHERE_MOTION, S},
-      {gpu::BINDING_TRIANGLE_MOTION, S},
-      {gpu::BINDING_HEIGHTFIELDS, S},
-      {gpu::BINDING_HEIGHTFIELD_HEIGHTS, S},
-      {gpu::BINDING_HEIGHTFIELD_MINMAX, S},
-      {gpu::BINDING_TEST_HITS, S},
-      // Rays are read as two RGBA32UI texels each (bit-exact): on lavapipe a texel fetch is
-      // branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).
-      {gpu::BINDING_TEST_RAYS, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
-       VK_FORMAT_R32G32B32A32_UINT}};
-  for (const vk::KernelBinding& b : sceneTexelBindings()) bindings.push_back(b);
   for (uint32_t variant = 0; variant < std::max(1u, traversalVariants); ++variant) {
     for (TraceMode mode : {TraceMode::ClosestHit, TraceMode::AnyHit}) {
       auto kernel = std::make_unique<vk::Kernel>(
-          ctx, "trace_rays", curtain_shaders_find("trace_rays"), bindings,
+          ctx, "trace_rays", curtain_shaders_find("trace_rays"),
           // Specialisation constant 1, the feature mask: only the primitive kinds the scene has,
           // and no motion (test rays carry no time), so the traversal is the renderer's
           // specialised one. Constant 2 picks the traversal variant, 3 the query (one pipeline
           // each: trace_rays.comp says why).
-          std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), variant, uint32_t(mode)},
-          uint32_t(sizeof(uint32_t)));
+          std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), variant, uint32_t(mode)});
       bindSceneTexels(*kernel, g);
       kernel->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
       // Static rays only: the kernel's g_hasMotion stays false, these are never read.
@@ -115,7 +101,9 @@ Status RayBatchTracer::setRays(const std::vector<gpu::TestRay>& rays) {
     rays_ = std::move(r.value());
     hits_ = std::move(h.value());
     for (auto& kernel : kernels_) {
-      kernel->bind(gpu::BINDING_TEST_RAYS, rays_);
+      // Rays are read as two RGBA32UI texels each (bit-exact): on lavapipe a texel fetch is
+      // branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).
+      kernel->bindTexels(gpu::BINDING_TEST_RAYS, rays_, VK_FORMAT_R32G32B32A32_UINT);
       kernel->bind(gpu::BINDING_TEST_HITS, hits_);
     }
     rayCount_ = uint32_t(rays.size());
@@ -126,7 +114,7 @@ Status RayBatchTracer::setRays(const std::vector<gpu::TestRay>& rays) {
 
 TraceTiming RayBatchTracer::trace(TraceMode mode, uint32_t variant) {
   CURTAIN_CHECK(rayCount_ > 0 && 2 * variant + 1 < kernels_.size());
-  const uint32_t params[1] = {rayCount_};
+  const gpu::TraceRaysPush params{rayCount_};
   const uint32_t groups = (rayCount_ + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE;
   const auto start = std::chrono::steady_clock::now();
   ctx_.submitAndWait([&](VkCommandBuffer cmd) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "../../shaders/shared/push_constants.h"
 #include "camera_params.h"
 #include "core/sample_tables.h"
 #include "embedded_shaders.h"
@@ -91,32 +92,11 @@ Status Renderer::init() {
                    "display image"));
   sampleTableBuffer_.uploadVector(tables_.values);
 
-  using B = vk::KernelBinding;
-  const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  std::vector<B> traceBindings = {{gpu::BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-                                  {gpu::BINDING_TRIANGLE_NORMALS, S},
-                                  {gpu::BINDING_MATERIALS, S},
-                                  {gpu::BINDING_LIGHTS, S},
-                                  {gpu::BINDING_SAMPLE_TABLES, S},
-                                  {gpu::BINDING_BLUE_NOISE_MASK, S},
-                                  {gpu::BINDING_SPHERE_MOTION, S},
-                                  {gpu::BINDING_TRIANGLE_MOTION, S},
-                                  {gpu::BINDING_ACCUM, S},
-                                  {gpu::BINDING_ACCUM_ODD, S},
-                                  {gpu::BINDING_COUNTERS, S}};
-  for (uint32_t b : {gpu::BINDING_HEIGHTFIELDS, gpu::BINDING_HEIGHTFIELD_HEIGHTS,
-                     gpu::BINDING_HEIGHTFIELD_MINMAX}) {
-    traceBindings.push_back({b, S});
-  }
-  for (const B& b : sceneTexelBindings()) traceBindings.push_back(b);
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
-  // mask that selects the variant.
-  trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"), traceBindings,
+  // mask that selects the variant. Bindings and push constants come from the kernels' SPIR-V.
+  trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"),
                                         std::vector<uint32_t>{maxDepth + 1, features_.mask});
-  resolve_ = std::make_unique<vk::Kernel>(
-      ctx_, "resolve", curtain_shaders_find("resolve"),
-      std::vector<B>{{gpu::BINDING_ACCUM, S}, {gpu::BINDING_OUTPUT, S}}, std::vector<uint32_t>{},
-      uint32_t(2 * sizeof(uint32_t)));  // pixel count, swap red and blue
+  resolve_ = std::make_unique<vk::Kernel>(ctx_, "resolve", curtain_shaders_find("resolve"));
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
   bindSceneTexels(*trace_, gpu_);
   trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.bound(gpu_.triangleNormals));
@@ -230,7 +210,7 @@ LinearImage Renderer::linearImage() {
 
 void Renderer::recordResolve(VkCommandBuffer cmd, bool swapRedBlue) {
   const uint32_t pixels = options_.width * options_.height;
-  const uint32_t params[2] = {pixels, swapRedBlue ? 1u : 0u};
+  const gpu::ResolvePush params{pixels, swapRedBlue ? 1u : 0u};
   resolve_->dispatch(cmd, (pixels + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE, 1, 1,
                      params);
   vk::computeBarrier(cmd);

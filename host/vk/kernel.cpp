@@ -1,15 +1,20 @@
 #include "kernel.h"
 
+#include <algorithm>
+
 #include "check.h"
 
 namespace curtain::vk {
 
 Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-               std::vector<KernelBinding> bindings, std::vector<uint32_t> specialization,
-               uint32_t pushConstantBytes)
-    : ctx_(ctx), name_(std::move(name)), bindings_(std::move(bindings)),
-      pushConstantBytes_(pushConstantBytes) {
+               std::vector<uint32_t> specialization)
+    : ctx_(ctx), name_(std::move(name)) {
   CURTAIN_CHECK(!spirv.empty());
+  // The embedded kernels are validated at build time; a module this cannot read is a bug.
+  Result<KernelInterface> reflected = reflectKernel(name_, spirv);
+  if (!reflected.ok()) checkFailed(__FILE__, __LINE__, reflected.error().message);
+  interface_ = std::move(reflected.value());
+  bound_.assign(interface_.bindings.size(), false);
   VkDevice dev = ctx.device();
   VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   smci.codeSize = spirv.size() * sizeof(uint32_t);
@@ -17,23 +22,29 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
   VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &module_));
 
   std::vector<VkDescriptorSetLayoutBinding> lb;
-  uint32_t storageCount = 0, uniformCount = 0, texelCount = 0;
-  for (const KernelBinding& b : bindings_) {
-    lb.push_back({b.binding, b.type, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    (b.type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER         ? uniformCount
-     : b.type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER ? texelCount
-                                                         : storageCount)++;
+  std::vector<VkDescriptorPoolSize> sizes;
+  for (const ReflectedBinding& b : interface_.bindings) {
+    lb.push_back({b.binding, b.type, b.count, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    auto it = std::find_if(sizes.begin(), sizes.end(),
+                           [&](const VkDescriptorPoolSize& p) { return p.type == b.type; });
+    if (it == sizes.end()) {
+      sizes.push_back({b.type, b.count});
+    } else {
+      it->descriptorCount += b.count;
+    }
   }
   VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dslci.bindingCount = uint32_t(lb.size());
   dslci.pBindings = lb.data();
   VK_CHECK(vkCreateDescriptorSetLayout(dev, &dslci, nullptr, &setLayout_));
 
-  VkPushConstantRange pcr{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_};
+  const uint32_t pushBytes = interface_.pushConstantBytes;
+  CURTAIN_CHECK_LE(pushBytes, ctx.properties().limits.maxPushConstantsSize);
+  VkPushConstantRange pcr{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
   VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   plci.setLayoutCount = 1;
   plci.pSetLayouts = &setLayout_;
-  plci.pushConstantRangeCount = pushConstantBytes_ ? 1 : 0;
+  plci.pushConstantRangeCount = pushBytes ? 1 : 0;
   plci.pPushConstantRanges = &pcr;
   VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &layout_));
 
@@ -52,79 +63,126 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
   cpci.layout = layout_;
   VK_CHECK(vkCreateComputePipelines(dev, ctx.pipelineCache(), 1, &cpci, nullptr, &pipeline_));
 
-  std::vector<VkDescriptorPoolSize> sizes;
-  if (storageCount) sizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storageCount});
-  if (uniformCount) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniformCount});
-  if (texelCount) sizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, texelCount});
-  VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dpci.maxSets = 1;
-  dpci.poolSizeCount = uint32_t(sizes.size());
-  dpci.pPoolSizes = sizes.data();
-  VK_CHECK(vkCreateDescriptorPool(dev, &dpci, nullptr, &pool_));
-  VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  dsai.descriptorPool = pool_;
-  dsai.descriptorSetCount = 1;
-  dsai.pSetLayouts = &setLayout_;
-  VK_CHECK(vkAllocateDescriptorSets(dev, &dsai, &set_));
+  if (!sizes.empty()) {
+    VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    dpci.maxSets = 1;
+    dpci.poolSizeCount = uint32_t(sizes.size());
+    dpci.pPoolSizes = sizes.data();
+    VK_CHECK(vkCreateDescriptorPool(dev, &dpci, nullptr, &pool_));
+    VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    dsai.descriptorPool = pool_;
+    dsai.descriptorSetCount = 1;
+    dsai.pSetLayouts = &setLayout_;
+    VK_CHECK(vkAllocateDescriptorSets(dev, &dsai, &set_));
+  }
 }
 
 Kernel::~Kernel() {
   VkDevice dev = ctx_.device();
   for (auto& [binding, view] : views_) vkDestroyBufferView(dev, view, nullptr);
-  vkDestroyDescriptorPool(dev, pool_, nullptr);
+  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
   vkDestroyPipeline(dev, pipeline_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
   vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
   vkDestroyShaderModule(dev, module_, nullptr);
 }
 
+const ReflectedBinding& Kernel::declared(uint32_t binding, VkDescriptorType type) const {
+  for (size_t i = 0; i < interface_.bindings.size(); ++i) {
+    const ReflectedBinding& b = interface_.bindings[i];
+    if (b.binding != binding) continue;
+    if (b.type != type || b.count != 1) {
+      checkFailed(__FILE__, __LINE__,
+                  "kernel " + name_ + ": binding " + std::to_string(binding) + " ('" + b.name +
+                      "') is a " + descriptorTypeName(b.type) + ", bound as a " +
+                      descriptorTypeName(type));
+    }
+    return b;
+  }
+  checkFailed(__FILE__, __LINE__,
+              "kernel " + name_ + " declares no binding " + std::to_string(binding));
+}
+
 void Kernel::bind(uint32_t binding, const Buffer& buffer) {
-  const KernelBinding* kb = nullptr;
-  for (const KernelBinding& b : bindings_) {
+  const ReflectedBinding* kb = nullptr;
+  for (const ReflectedBinding& b : interface_.bindings) {
     if (b.binding == binding) kb = &b;
   }
-  CURTAIN_CHECK(kb != nullptr);
+  const VkDescriptorType type = kb && kb->type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                    ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                    : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  declared(binding, type);
   VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set_;
   w.dstBinding = binding;
   w.descriptorCount = 1;
-  w.descriptorType = kb->type;
+  w.descriptorType = type;
   w.pBufferInfo = &info;
-  VkBufferView view = VK_NULL_HANDLE;
-  if (kb->type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
-    CURTAIN_CHECK(kb->texelFormat != VK_FORMAT_UNDEFINED);
-    VkBufferViewCreateInfo vci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-    vci.buffer = buffer.handle();
-    vci.format = kb->texelFormat;
-    vci.offset = 0;
-    vci.range = VK_WHOLE_SIZE;
-    VK_CHECK(vkCreateBufferView(ctx_.device(), &vci, nullptr, &view));
-    w.pBufferInfo = nullptr;
-    w.pTexelBufferView = &view;
-  }
   vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
-  if (view != VK_NULL_HANDLE) {
-    // The descriptor no longer refers to the binding's previous view: replace it.
-    bool replaced = false;
-    for (auto& [b, v] : views_) {
-      if (b == binding) {
-        vkDestroyBufferView(ctx_.device(), v, nullptr);
-        v = view;
-        replaced = true;
-      }
-    }
-    if (!replaced) views_.emplace_back(binding, view);
+  for (size_t i = 0; i < interface_.bindings.size(); ++i) {
+    if (interface_.bindings[i].binding == binding) bound_[i] = true;
   }
 }
 
-void Kernel::dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z,
-                      const void* pushConstants) {
+void Kernel::bindTexels(uint32_t binding, const Buffer& buffer, VkFormat format) {
+  declared(binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER);
+  CURTAIN_CHECK(format != VK_FORMAT_UNDEFINED);
+  VkBufferViewCreateInfo vci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  vci.buffer = buffer.handle();
+  vci.format = format;
+  vci.offset = 0;
+  vci.range = VK_WHOLE_SIZE;
+  VkBufferView view = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBufferView(ctx_.device(), &vci, nullptr, &view));
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w.dstSet = set_;
+  w.dstBinding = binding;
+  w.descriptorCount = 1;
+  w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  w.pTexelBufferView = &view;
+  vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+  // The descriptor no longer refers to the binding's previous view: replace it.
+  bool replaced = false;
+  for (auto& [b, v] : views_) {
+    if (b == binding) {
+      vkDestroyBufferView(ctx_.device(), v, nullptr);
+      v = view;
+      replaced = true;
+    }
+  }
+  if (!replaced) views_.emplace_back(binding, view);
+  for (size_t i = 0; i < interface_.bindings.size(); ++i) {
+    if (interface_.bindings[i].binding == binding) bound_[i] = true;
+  }
+}
+
+void Kernel::dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z) {
+  record(cmd, x, y, z, nullptr, 0);
+}
+
+void Kernel::record(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z, const void* push,
+                    uint32_t pushBytes) {
+  if (pushBytes != interface_.pushConstantBytes) {
+    checkFailed(__FILE__, __LINE__,
+                "kernel " + name_ + ": dispatched with " + std::to_string(pushBytes) +
+                    " bytes of push constants, its shader's block has " +
+                    std::to_string(interface_.pushConstantBytes));
+  }
+  for (size_t i = 0; i < interface_.bindings.size(); ++i) {
+    if (!bound_[i]) {
+      const ReflectedBinding& b = interface_.bindings[i];
+      checkFailed(__FILE__, __LINE__,
+                  "kernel " + name_ + ": binding " + std::to_string(b.binding) + " ('" + b.name +
+                      "') dispatched unbound");
+    }
+  }
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
-  if (pushConstantBytes_) {
-    CURTAIN_CHECK(pushConstants != nullptr);
-    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes_, pushConstants);
+  if (set_) {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
+  }
+  if (pushBytes) {
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes, push);
   }
   vkCmdDispatch(cmd, x, y, z);
 }

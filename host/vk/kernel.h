@@ -1,6 +1,10 @@
-// A compute kernel: a pipeline made from embedded SPIR-V, its descriptor set layout (storage and
-// uniform buffers in set 0), one descriptor set, and specialisation constants (constant_id i takes
-// specialization[i]), which let the driver remove unused code paths (issue 5).
+// A compute kernel: a pipeline made from embedded SPIR-V, its descriptor set layout (set 0) and
+// push-constant range as the SPIR-V declares them (vk/spirv_reflect.h: the GLSL is the one place a
+// kernel's bindings are written), one descriptor set, and specialisation constants (constant_id i
+// takes specialization[i]), which let the driver remove unused code paths. Binding a buffer to a
+// slot the kernel does not declare, or as the wrong descriptor type, dispatching with a slot left
+// unbound, or with push constants of another size than the shader's block, is a bug in the caller
+// and stops the program with the kernel's and the slot's names.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -12,37 +16,43 @@
 #include <vector>
 
 #include "buffer.h"
+#include "spirv_reflect.h"
 
 namespace curtain::vk {
-
-struct KernelBinding {
-  uint32_t binding;
-  // VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _UNIFORM_TEXEL_BUFFER
-  VkDescriptorType type;
-  VkFormat texelFormat = VK_FORMAT_UNDEFINED;  // the view's format (texel buffers only)
-};
 
 class Kernel {
  public:
   Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-         std::vector<KernelBinding> bindings, std::vector<uint32_t> specialization = {},
-         uint32_t pushConstantBytes = 0);
+         std::vector<uint32_t> specialization = {});
   ~Kernel();
   Kernel(const Kernel&) = delete;
   Kernel& operator=(const Kernel&) = delete;
 
-  // Texel-buffer bindings get a view of the whole buffer in their KernelBinding's format (the
-  // buffer needs VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT); the kernel owns the view.
+  // A storage or uniform buffer, whole.
   void bind(uint32_t binding, const Buffer& buffer);
-  void dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y = 1, uint32_t z = 1,
-                const void* pushConstants = nullptr);
+  // A uniform texel buffer: a view of the whole buffer in `format` (the buffer needs
+  // VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT); the kernel owns the view.
+  void bindTexels(uint32_t binding, const Buffer& buffer, VkFormat format);
+  // A kernel without push constants.
+  void dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y = 1, uint32_t z = 1);
+  // With push constants: T is the host copy of the shader's push-constant block (a struct of
+  // shaders/shared), its size checked against the block's.
+  template <typename T>
+  void dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z, const T& pushConstants) {
+    record(cmd, x, y, z, &pushConstants, uint32_t(sizeof(T)));
+  }
   const std::string& name() const { return name_; }
+  const KernelInterface& interface() const { return interface_; }
 
  private:
+  const ReflectedBinding& declared(uint32_t binding, VkDescriptorType type) const;
+  void record(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z, const void* push,
+              uint32_t pushBytes);
+
   Context& ctx_;
   std::string name_;
-  std::vector<KernelBinding> bindings_;
-  uint32_t pushConstantBytes_;
+  KernelInterface interface_;
+  std::vector<bool> bound_;  // parallel to interface_.bindings
   VkShaderModule module_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;

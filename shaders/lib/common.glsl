@@ -6,6 +6,7 @@
 #include "shared/config.h"
 #include "shared/gpu_types.h"
 #include "shared/bindings.h"
+#include "shared/push_constants.h"
 
 const float INFINITY = 1.0 / 0.0;
 const float PI = 3.14159265358979323846;

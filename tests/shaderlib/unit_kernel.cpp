@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "../../shaders/shared/config.h"
+#include "../../shaders/shared/push_constants.h"
 #include "render/embedded_shaders.h"
 #include "support/test_support.h"
 #include "vk/kernel.h"
@@ -17,11 +18,16 @@ namespace curtain::test {
 std::vector<uint32_t> runUnitKernel(vk::Context& ctx, const char* kernel,
                                     const std::vector<uint32_t>& input, uint32_t inWords,
                                     uint32_t outWords, uint32_t mode) {
+  return runUnitKernel(ctx, kernel, input, inWords, outWords, mode, {});
+}
+
+std::vector<uint32_t> runUnitKernel(vk::Context& ctx, const char* kernel,
+                                    const std::vector<uint32_t>& input, uint32_t inWords,
+                                    uint32_t outWords, uint32_t mode,
+                                    const std::vector<UnitBuffer>& extra) {
   const uint32_t count = uint32_t(input.size() / inWords);
   EXPECT_EQ(size_t(count) * inWords, input.size());
-  const VkDescriptorType S = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  vk::Kernel k(ctx, kernel, curtain_test_shaders_find(kernel), {{0, S}, {1, S}}, {},
-               2 * sizeof(uint32_t));
+  vk::Kernel k(ctx, kernel, curtain_test_shaders_find(kernel));
   auto in = vk::Buffer::create(ctx, input.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                vk::MemoryKind::DeviceLocal, "unit test input");
   auto out = vk::Buffer::create(ctx, size_t(count) * outWords * 4,
@@ -32,7 +38,26 @@ std::vector<uint32_t> runUnitKernel(vk::Context& ctx, const char* kernel,
   in->uploadVector(input);
   k.bind(0, in.value());
   k.bind(1, out.value());
-  uint32_t params[2] = {count, mode};
+  std::vector<vk::Buffer> extraBuffers;
+  for (const UnitBuffer& e : extra) {
+    const bool texels = e.texelFormat != VK_FORMAT_UNDEFINED;
+    // An empty table still needs a buffer behind its descriptor.
+    const size_t words = std::max<size_t>(e.words.size(), 4);
+    auto b = vk::Buffer::create(ctx, words * 4,
+                                texels ? VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT
+                                       : VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                vk::MemoryKind::DeviceLocal, "unit test table");
+    EXPECT_TRUE(b.ok());
+    if (!b.ok()) return {};
+    if (!e.words.empty()) b->uploadVector(e.words);
+    if (texels) {
+      k.bindTexels(e.binding, b.value(), e.texelFormat);
+    } else {
+      k.bind(e.binding, b.value());
+    }
+    extraBuffers.push_back(std::move(b.value()));
+  }
+  const gpu::UnitTestPush params{count, mode};
   ctx.submitAndWait([&](VkCommandBuffer cmd) {
     k.dispatch(cmd, (count + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE, 1, 1, params);
     vk::computeBarrier(cmd);

@@ -17,10 +17,23 @@
 namespace curtain::test {
 
 // Records are `inWords` 32-bit words in and `outWords` out; binding 0 in, binding 1 out, push
-// constants {count, mode}. Returns count * outWords words.
+// constants gpu::UnitTestPush {count, mode}. Returns count * outWords words.
 std::vector<uint32_t> runUnitKernel(vk::Context& ctx, const char* kernel,
                                     const std::vector<uint32_t>& input, uint32_t inWords,
                                     uint32_t outWords, uint32_t mode = 0);
+
+// A table a kernel reads besides its records: a storage buffer, or a uniform texel buffer viewed
+// in texelFormat when that is set.
+struct UnitBuffer {
+  uint32_t binding;
+  std::vector<uint32_t> words;
+  VkFormat texelFormat = VK_FORMAT_UNDEFINED;
+};
+// The same with extra tables bound at their bindings.
+std::vector<uint32_t> runUnitKernel(vk::Context& ctx, const char* kernel,
+                                    const std::vector<uint32_t>& input, uint32_t inWords,
+                                    uint32_t outWords, uint32_t mode,
+                                    const std::vector<UnitBuffer>& extra);
 
 // Packs floats and vectors into a record (in order).
 struct RecordWriter {
