@@ -10,10 +10,9 @@
 #include <sstream>
 #include <thread>
 
-#include "core/default_scene.h"
+#include "app/command_common.h"
 #include "core/gpu_geometry.h"
 #include "core/sample_points.h"
-#include "core/scene_loader.h"
 #include "oracle/render_image.h"
 #include "render/convergence.h"
 #include "vk/context.h"
@@ -30,11 +29,6 @@ constexpr uint32_t kReferenceFactor = 16;
 // only while pixels x spp x primitives stays under this, about a minute on two cores (measured:
 // 8e6 in 1 s on soft_shadows.json, 32x24 at 64 spp).
 constexpr double kOracleBudget = 5e8;
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "curtain: error: %s\n", e.message.c_str());
-  return 1;
-}
 
 Status writeText(const fs::path& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
@@ -81,44 +75,25 @@ for line in open(sys.argv[2]):
         print(mean, flush=True)
 )";
 
-Scene loadOrDefault(const CliOptions& o, Status& status) {
-  if (!o.scene) return makeWhittedScene();
-  Result<Scene> s = loadScene(*o.scene);
-  if (!s.ok()) {
-    status = s.error();
-    return {};
-  }
-  for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
-  return std::move(s.value());
-}
-
 }  // namespace
 
 int runConverge(const CliOptions& o) {
-  Status loaded;
-  Scene scene = loadOrDefault(o, loaded);
+  Result<Scene> loaded = loadCommandScene(o);
   if (!loaded.ok()) return fail(loaded.error());
+  Scene& scene = loaded.value();
 
   ConvergenceOptions co;
-  co.render.width = o.width.value_or(scene.settings.width);
-  co.render.height = o.height.value_or(scene.settings.height);
-  co.render.maxDepth = o.maxDepth.value_or(scene.settings.maxDepth);
-  co.render.seed = o.seed.value_or(scene.settings.seed);
-  co.render.minContribution = scene.settings.minContribution;
+  Result<RenderOptions> render = renderOptionsFor(o, scene);
+  if (!render.ok()) return fail(render.error());
+  co.render = render.value();
   if (!o.samplers.empty()) co.samplers = o.samplers;
   co.maxSpp = o.maxSpp.value_or(256);
-  if (Status st = checkImageSize(co.render.width, co.render.height); !st.ok()) {
-    return fail(makeError("--size", st.error().message));
-  }
   const fs::path out = *o.outDir;
   std::error_code ec;
   fs::create_directories(out / "images", ec);
   if (ec) return fail(makeError(out.string(), "cannot create: " + ec.message()));
 
-  vk::ContextOptions vo;
-  vo.device = o.device;
-  vo.validation = o.validation;
-  auto ctx = vk::Context::create(vo);
+  auto ctx = vk::Context::create(deviceOptions(o));
   if (!ctx.ok()) return fail(ctx.error());
   std::fprintf(stderr, "curtain: device %s\n", ctx.value()->deviceName().c_str());
 
@@ -269,9 +244,7 @@ int runConverge(const CliOptions& o) {
     }
   }
   std::printf("wrote %s/{convergence.csv,convergence.svg,summary.md}\n", out.string().c_str());
-  const uint64_t messages = ctx.value()->validationMessageCount();
-  if (messages > 0) return fail(Error{std::to_string(messages) + " Vulkan validation messages (see above)"});
-  return 0;
+  return validationStatus(ctx.value()->validationMessageCount());
 }
 
 }  // namespace curtain

@@ -1,37 +1,23 @@
-// The `curtain` command line: render (headless, to PNG/EXR) and info.
+// The `curtain` command line: render (headless, to PNG/EXR), info, view (app/view_command.h) and
+// converge (app/converge_command.h).
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "app/cli_args.h"
+#include "app/command_common.h"
 #include "app/converge_command.h"
 #include "app/sampling_report.h"
 #include "app/view_command.h"
 #include "core/bvh_wide.h"
-#include "core/default_scene.h"
 #include "core/feature_set.h"
 #include "core/gpu_geometry.h"
-#include "core/scene_loader.h"
 #include "render/headless.h"
 #include "vk/context.h"
 
 namespace curtain {
 namespace {
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "curtain: error: %s\n", e.message.c_str());
-  return 1;
-}
-
-Result<Scene> sceneFor(const CliOptions& o) {
-  if (!o.scene) return makeWhittedScene();
-  Result<Scene> s = loadScene(*o.scene);
-  if (s.ok()) {
-    for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
-  }
-  return s;
-}
 
 std::string vec3Text(glm::vec3 v) {
   char buf[96];
@@ -53,7 +39,7 @@ const char* lightTypeName(uint32_t t) {
 }
 
 int runInfo(const CliOptions& o) {
-  Result<Scene> loaded = sceneFor(o);
+  Result<Scene> loaded = loadCommandScene(o);
   if (!loaded.ok()) return fail(loaded.error());
   const Scene& s = loaded.value();
   GpuGeometry g = flattenGeometry(s);
@@ -115,23 +101,14 @@ int runInfo(const CliOptions& o) {
 }
 
 int runRender(const CliOptions& o) {
-  Result<Scene> loaded = sceneFor(o);
+  Result<Scene> loaded = loadCommandScene(o);
   if (!loaded.ok()) return fail(loaded.error());
   Scene& scene = loaded.value();
-  RenderOptions ro;
-  ro.width = o.width.value_or(scene.settings.width);
-  ro.height = o.height.value_or(scene.settings.height);
-  ro.maxDepth = o.maxDepth.value_or(scene.settings.maxDepth);
-  ro.seed = o.seed.value_or(scene.settings.seed);
-  ro.minContribution = scene.settings.minContribution;
-  ro.sampler = o.sampler.value_or(ro.sampler);
-  ro.pixelFilter = o.pixelFilter.value_or(ro.pixelFilter);
-  if (Status st = checkImageSize(ro.width, ro.height); !st.ok()) return fail(makeError("--size", st.error().message));
+  Result<RenderOptions> options = renderOptionsFor(o, scene);
+  if (!options.ok()) return fail(options.error());
+  const RenderOptions& ro = options.value();
 
-  vk::ContextOptions co;
-  co.device = o.device;
-  co.validation = o.validation;
-  auto ctx = vk::Context::create(co);
+  auto ctx = vk::Context::create(deviceOptions(o));
   if (!ctx.ok()) return fail(ctx.error());
   if (!o.quiet) std::fprintf(stderr, "curtain: device %s\n", ctx.value()->deviceName().c_str());
   auto renderer = Renderer::create(*ctx.value(), scene, ro);
@@ -174,12 +151,8 @@ int runRender(const CliOptions& o) {
     if (!f) return fail(makeError(*o.stats, "cannot open for writing"));
     f << j.dump(2) << "\n";
   }
-  uint64_t messages = ctx.value()->validationMessageCount();
   renderer.value().reset();
-  if (messages > 0) {
-    return fail(Error{std::to_string(messages) + " Vulkan validation messages (see above)"});
-  }
-  return 0;
+  return validationStatus(ctx.value()->validationMessageCount());
 }
 
 }  // namespace

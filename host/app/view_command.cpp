@@ -7,8 +7,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/default_scene.h"
-#include "core/scene_loader.h"
+#include "app/command_common.h"
 #include "render/camera_controller.h"
 #include "render/renderer.h"
 #include "render/window_glfw.h"
@@ -30,11 +29,6 @@ constexpr uint32_t kMaxSamplesPerFrame = 256;
 constexpr float kScriptedFrameSeconds = 1.0f / 30.0f;
 // The half-buffer error estimate reads both accumulators back: refresh it at most this often.
 constexpr double kErrorRefreshSeconds = 0.5;
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "curtain: error: %s\n", e.message.c_str());
-  return 1;
-}
 
 class ViewSession : public ScriptHost {
  public:
@@ -89,12 +83,9 @@ std::string ViewSession::sceneStem() const {
 }
 
 Status ViewSession::open() {
-  ro_.width = o_.width.value_or(scene_.settings.width);
-  ro_.height = o_.height.value_or(scene_.settings.height);
-  ro_.maxDepth = o_.maxDepth.value_or(scene_.settings.maxDepth);
-  ro_.seed = o_.seed.value_or(scene_.settings.seed);
-  ro_.minContribution = scene_.settings.minContribution;
-  if (Status st = checkImageSize(ro_.width, ro_.height); !st.ok()) return makeError("--size", st.error().message);
+  Result<RenderOptions> options = renderOptionsFor(o_, scene_);
+  if (!options.ok()) return options.error();
+  ro_ = options.value();
   if (o_.script) {
     Result<std::vector<ScriptEvent>> events = loadWindowScript(*o_.script);
     if (!events.ok()) return events.error();
@@ -104,9 +95,7 @@ Status ViewSession::open() {
   if (!w.ok()) return w.error();
   window_ = std::move(w.value());
 
-  vk::ContextOptions co;
-  co.device = o_.device;
-  co.validation = o_.validation;
+  vk::ContextOptions co = deviceOptions(o_);
   co.instanceExtensions = GlfwWindow::requiredInstanceExtensions();
   co.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
   co.createSurface = [this](VkInstance instance) { return window_->createSurface(instance); };
@@ -308,9 +297,8 @@ Status ViewSession::run() {
 }  // namespace
 
 int runView(const CliOptions& o) {
-  Result<Scene> loaded = o.scene ? loadScene(*o.scene) : Result<Scene>(makeWhittedScene());
+  Result<Scene> loaded = loadCommandScene(o);
   if (!loaded.ok()) return fail(loaded.error());
-  for (const std::string& w : loaded->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
   uint64_t messages = 0;
   Status status;
   {
@@ -320,8 +308,7 @@ int runView(const CliOptions& o) {
     messages = session.shutDown();
   }
   if (!status.ok()) return fail(status.error());
-  if (messages > 0) return fail(Error{std::to_string(messages) + " Vulkan validation messages (see above)"});
-  return 0;
+  return validationStatus(messages);
 }
 
 }  // namespace curtain
