@@ -175,8 +175,11 @@ void main() {
   for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
   g_hasMotion = frame.hasMotion != 0u;
   g_shutter = vec2(frame.camera.shutterOpen, frame.camera.shutterClose);
-  vec3 sumAll = vec3(0.0), sumOdd = vec3(0.0);
-  uint oddCount = 0u;
+  // The accumulation contract: each sample is added to the pixel's running float sum in sample
+  // index order, so the sums do not depend on how the samples were split into dispatches (a
+  // render of N samples in one dispatch or in many gives the same bits).
+  uint idx = pixel.y * frame.imageSize.x + pixel.x;
+  vec4 sumAll = accum[idx], sumOdd = accumOdd[idx];
   for (uint s = 0u; s < frame.samplesPerDispatch; ++s) {
     uint sampleIndex = frame.sampleBase + s;
     vec2 sub = samplePoint(SAMPLE_DIM_PIXEL, 0u, 0u, pixel, sampleIndex);
@@ -199,16 +202,15 @@ void main() {
       countRays[COUNTER_CAMERA]++;
       l = traceRayTree(origin, dir, pixel, sampleIndex);
     }
-    sumAll += l;
+    sumAll += vec4(l, 1.0);
     // The "odd" half-buffer takes one sample of each pair (2k, 2k+1), which one chosen by a hash
     // of k. Not plain parity: in a (0,2)-sequence (PMJ02) each pair splits across the halves of
     // both axes in a pattern the index fixes, so the even and the odd samples converge to
     // different limits and their difference never shrinks (renderer.h, Renderer::estimateError).
-    if (((sampleIndex ^ pcgHash(sampleIndex >> 1u)) & 1u) != 0u) { sumOdd += l; ++oddCount; }
+    if (((sampleIndex ^ pcgHash(sampleIndex >> 1u)) & 1u) != 0u) sumOdd += vec4(l, 1.0);
   }
-  uint idx = pixel.y * frame.imageSize.x + pixel.x;
-  accum[idx] += vec4(sumAll, float(frame.samplesPerDispatch));
-  accumOdd[idx] += vec4(sumOdd, float(oddCount));
+  accum[idx] = sumAll;
+  accumOdd[idx] = sumOdd;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) {
     if (countRays[i] != 0u) atomicAdd(counters[i], countRays[i]);
   }
