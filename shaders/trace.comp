@@ -10,6 +10,7 @@
 #include "lib/optics.glsl"
 #include "lib/sampling.glsl"
 #include "lib/camera.glsl"
+#include "lib/environment.glsl"
 
 layout(local_size_x = TRACE_GROUP_X, local_size_y = TRACE_GROUP_Y) in;
 
@@ -74,6 +75,26 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     if (anyHit(shadowOrigin, sl, sd * reach)) continue;
     sum += e * phong(m, n, v, l);
   }
+  if (HAS_ENVIRONMENT) {
+    // One shadow ray toward the environment (docs/environment.md): a constant sky is sampled by
+    // cosine about the shading normal, a map by its own distribution. It lights the diffuse term
+    // only: the reflection ray, which sees the environment when it leaves, carries the rest.
+    vec2 u = samplePoint(lightDimension(bounce), bounce, frame.lightCount, pixel, sampleIndex);
+    vec3 l;
+    float pdf;
+    if (frame.environment.kind == ENV_CONSTANT) {
+      l = normalize(sampleCosineHemisphere(n, u));
+      pdf = max(dot(n, l), 0.0) / PI;
+    } else {
+      l = sampleEnvironment(frame.environment, u, pdf);
+    }
+    if (pdf > 0.0 && dot(n, l) > 0.0) {
+      countRays[COUNTER_SHADOW]++;
+      if (dot(nf, l) > 0.0 && !anyHit(spawnOrigin(s, l, nf), l, INFINITY)) {
+        sum += environmentRadiance(frame.environment, l) * (diffuseTerm(m, n, l) / pdf);
+      }
+    }
+  }
   return sum;
 }
 
@@ -87,7 +108,8 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     Hit hit = closestHit(ray.origin, ray.dir, INFINITY);
     if (ray.depth == 1u && hit.primRef != INVALID_INDEX) countRays[COUNTER_CAMERA_HITS]++;
     if (hit.primRef == INVALID_INDEX) {
-      radiance += ray.scale * frame.background;
+      vec3 sky = HAS_ENVIRONMENT ? environmentRadiance(frame.environment, ray.dir) : frame.background;
+      radiance += ray.scale * sky;
       continue;
     }
     vec3 scale = HAS_ABSORPTION ? ray.scale * exp(-ray.sigma * hit.t) : ray.scale;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "../../shaders/shared/config.h"
+#include "../../shaders/shared/push_constants.h"
 #include "app/sampling_report.h"
 
 namespace curtain {
@@ -15,6 +17,8 @@ std::string usageText() {
          "                 [--max-depth D] [--seed S] [--device NAME|INDEX] [--stats stats.json]\n"
          "                 [--sampler random|stratified|bluenoise] [--filter box|tent]\n"
          "                 [--target-error E] [--validation] [--quiet]\n"
+         "                 [--env FILE.hdr|FILE.exr|none] [--env-intensity K] [--env-rotation DEG]\n"
+         "                 [--exposure EV] [--tonemap clamp|pbr-neutral|aces|agx]\n"
          "  curtain converge [SCENE] --out DIR [--samplers random,stratified,bluenoise]\n"
          "                 [--max-spp N] [--reference ref.exr] [--size WxH] [--max-depth D]\n"
          "                 [--seed S] [--device NAME|INDEX] [--validation]\n"
@@ -23,7 +27,8 @@ std::string usageText() {
          "               [--validation]   (a window; F1 in it lists the keys)\n"
          "  curtain info [SCENE] [--device NAME|INDEX]\n"
          "SCENE is a .gltf/.glb, .json (Curtain), .nff or .obj file; without one, the built-in\n"
-         "Whitted scene. See scenes/FORMAT.md.\n";
+         "Whitted scene. See scenes/FORMAT.md. --env and its options apply to render, view and\n"
+         "converge; a scene with no light gets a white sky of radiance 1 (docs/environment.md).\n";
 }
 
 Result<uint32_t> parseUnsigned(const std::string& option, const std::string& text, uint32_t min,
@@ -47,6 +52,19 @@ Result<double> parsePositiveNumber(const std::string& option, const std::string&
   if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !(v > 0.0) ||
       !std::isfinite(v)) {
     return Error{option + ": expected a positive number, got '" + text + "'"};
+  }
+  return v;
+}
+
+Result<double> parseFiniteNumber(const std::string& option, const std::string& text, double min,
+                                 double max) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v) ||
+      v < min || v > max) {
+    return Error{option + ": expected a number between " + std::to_string(min) + " and " +
+                 std::to_string(max) + ", got '" + text + "'"};
   }
   return v;
 }
@@ -102,7 +120,7 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       o.spp = n.value();
     } else if (a == "--max-depth") {
       CURTAIN_VALUE(v)
-      auto n = parseUnsigned("--max-depth", v.value(), 1, 128);
+      auto n = parseUnsigned("--max-depth", v.value(), 1, gpu::MAX_RAY_DEPTH_LIMIT);
       if (!n.ok()) return n.error();
       o.maxDepth = n.value();
     } else if (a == "--seed") {
@@ -130,6 +148,31 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       auto e = parsePositiveNumber("--target-error", v.value());
       if (!e.ok()) return e.error();
       o.targetError = e.value();
+    } else if (a == "--exposure") {
+      CURTAIN_VALUE(v)
+      auto ev = parseFiniteNumber("--exposure", v.value(), -64.0, 64.0);
+      if (!ev.ok()) return ev.error();
+      o.exposureEv = ev.value();
+    } else if (a == "--tonemap") {
+      CURTAIN_VALUE(v)
+      const std::string& t = v.value();
+      if (t == "clamp") o.tonemap = gpu::TONEMAP_CLAMP;
+      else if (t == "pbr-neutral") o.tonemap = gpu::TONEMAP_PBR_NEUTRAL;
+      else if (t == "aces") o.tonemap = gpu::TONEMAP_ACES;
+      else if (t == "agx") o.tonemap = gpu::TONEMAP_AGX;
+      else return Error{"--tonemap: expected clamp, pbr-neutral, aces or agx, got '" + t + "'"};
+    } else if (a == "--env") {
+      CURTAIN_VALUE(v) o.environment = v.value();
+    } else if (a == "--env-intensity") {
+      CURTAIN_VALUE(v)
+      auto k = parseFiniteNumber("--env-intensity", v.value(), 0.0, 1e30);
+      if (!k.ok()) return k.error();
+      o.environmentIntensity = k.value();
+    } else if (a == "--env-rotation") {
+      CURTAIN_VALUE(v)
+      auto deg = parseFiniteNumber("--env-rotation", v.value(), -1e6, 1e6);
+      if (!deg.ok()) return deg.error();
+      o.environmentRotationDegrees = deg.value();
     } else if (a == "--out") {
       CURTAIN_VALUE(v) o.outDir = v.value();
     } else if (a == "--reference") {
@@ -176,6 +219,10 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
     return Error{"--out, --reference, --max-spp and --samplers are options of `curtain converge`"};
   }
   if (o.command == "converge" && !o.outDir) return Error{"converge: --out DIR is required"};
+  if ((o.command == "info" || o.command == "help" || o.command == "version") &&
+      (o.environment || o.environmentIntensity || o.environmentRotationDegrees)) {
+    return Error{"--env, --env-intensity and --env-rotation are options of render, view and converge"};
+  }
   if (o.command != "render" && (o.sampler || o.pixelFilter)) {
     return Error{"--sampler and --filter are options of `curtain render`"};
   }

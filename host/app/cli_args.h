@@ -34,6 +34,13 @@ struct CliOptions {
   std::optional<std::string> outDir, reference;
   std::vector<sampling::SamplerKind> samplers;
   std::optional<uint32_t> maxSpp;
+  // render, view, converge: light from outside (docs/environment.md). --env FILE (.hdr, .exr) or
+  // "none"; the intensity scales it (a constant sky or a map), the rotation turns it about +Y.
+  std::optional<std::string> environment;
+  std::optional<double> environmentIntensity, environmentRotationDegrees;
+  // render, view: the display transform of PNG and window images (EXR stays linear).
+  std::optional<double> exposureEv;
+  std::optional<uint32_t> tonemap;  // gpu::TONEMAP_*
 };
 
 Result<CliOptions> parseCommandLine(const std::vector<std::string>& args);
@@ -43,6 +50,9 @@ std::string usageText();
 Result<std::pair<uint32_t, uint32_t>> parseSize(const std::string& option, const std::string& text);
 Result<uint32_t> parseUnsigned(const std::string& option, const std::string& text, uint32_t min,
                                uint32_t max);
+// A finite number in [min, max].
+Result<double> parseFiniteNumber(const std::string& option, const std::string& text, double min,
+                                 double max);
 // A finite number > 0 ("0.001", "1e-3").
 Result<double> parsePositiveNumber(const std::string& option, const std::string& text);
 

@@ -13,10 +13,31 @@ int fail(const Error& e) {
 }
 
 Result<Scene> loadCommandScene(const CliOptions& o) {
-  if (!o.scene) return makeWhittedScene();
-  Result<Scene> s = loadScene(*o.scene);
-  if (s.ok()) {
-    for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
+  Result<Scene> s = o.scene ? loadScene(*o.scene) : Result<Scene>(makeWhittedScene());
+  if (!s.ok()) return s;
+  for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
+  Scene& scene = s.value();
+  EnvironmentDesc& env = scene.environment;
+  if (o.environment && *o.environment == "none") {
+    env = EnvironmentDesc{};
+  } else if (o.environment) {
+    Result<EnvironmentMap> map = loadEnvironmentMap(*o.environment);
+    if (!map.ok()) return makeError("--env", map.error().message);
+    env = EnvironmentDesc{};
+    env.kind = gpu::ENV_MAP;
+    env.source = *o.environment;
+    env.map = std::make_shared<const EnvironmentMap>(std::move(map.value()));
+  } else if (applyDefaultEnvironment(scene)) {
+    if (!o.quiet) {
+      std::fprintf(stderr,
+                   "curtain: note: %s has no lights; it is lit by a uniform white sky of radiance 1 "
+                   "(--env FILE to choose one, --env none to turn it off)\n",
+                   scene.source.c_str());
+    }
+  }
+  if (o.environmentIntensity) env.radiance = glm::vec3(float(*o.environmentIntensity));
+  if (o.environmentRotationDegrees) {
+    env.rotationRadians = float(glm::radians(*o.environmentRotationDegrees));
   }
   return s;
 }
@@ -30,6 +51,8 @@ Result<RenderOptions> renderOptionsFor(const CliOptions& o, const Scene& scene) 
   ro.minContribution = scene.settings.minContribution;
   ro.sampler = o.sampler.value_or(ro.sampler);
   ro.pixelFilter = o.pixelFilter.value_or(ro.pixelFilter);
+  ro.exposureEv = float(o.exposureEv.value_or(scene.settings.exposureEv));
+  ro.tonemap = o.tonemap.value_or(scene.settings.tonemap);
   if (Status st = checkImageSize(ro.width, ro.height); !st.ok()) {
     return makeError("--size", st.error().message);
   }

@@ -17,7 +17,9 @@ namespace curtain {
 // Prints "curtain: error: <message>" once and returns the process's exit status (1).
 int fail(const Error& e);
 
-// The scene named on the command line (its warnings printed), or the built-in default scene.
+// The scene named on the command line (its warnings printed), or the built-in default scene, with
+// the environment the command line asks for (--env FILE|none, --env-intensity, --env-rotation);
+// a scene with no light of any kind gets the default sky (applyDefaultEnvironment), with a note.
 [[nodiscard]] Result<Scene> loadCommandScene(const CliOptions& o);
 
 // The scene's settings overridden by the command line; the image size is checked (an Error

@@ -36,6 +36,7 @@ const char* featureName(uint32_t f) {
     case gpu::FEATURE_CAMERA_FISHEYE: return "fisheye-camera";
     case gpu::FEATURE_CAMERA_PANORAMA: return "panorama-camera";
     case gpu::FEATURE_CAMERA_DOME: return "dome-camera";
+    case gpu::FEATURE_ENVIRONMENT: return "environment";
     default: return "unknown";
   }
 }
@@ -101,9 +102,7 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   if (maxOf(scene.ambient) > 0.0f) m |= gpu::FEATURE_AMBIENT;
   if (scene.camera.lensRadius > 0.0f) m |= gpu::FEATURE_DEPTH_OF_FIELD;
   if (hasMotion(scene)) m |= gpu::FEATURE_MOTION_BLUR;
-  if (scene.camera.projection == gpu::CAMERA_THIN_LENS && scene.camera.lensRadius > 0.0f) {
-    m |= gpu::FEATURE_DEPTH_OF_FIELD;
-  }
+  if (scene.environment.kind != gpu::ENV_NONE) m |= gpu::FEATURE_ENVIRONMENT;
   if (scene.camera.projection == gpu::CAMERA_FISHEYE) m |= gpu::FEATURE_CAMERA_FISHEYE;
   if (scene.camera.projection == gpu::CAMERA_EQUIRECTANGULAR) m |= gpu::FEATURE_CAMERA_PANORAMA;
   if (scene.camera.projection == gpu::CAMERA_DOME) m |= gpu::FEATURE_CAMERA_DOME;

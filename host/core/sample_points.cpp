@@ -33,7 +33,8 @@ std::vector<uint32_t> neededDimensions(const FeatureSet& f) {
   if (f.has(gpu::FEATURE_DEPTH_OF_FIELD)) dims.push_back(gpu::SAMPLE_DIM_LENS);
   if (f.has(gpu::FEATURE_MOTION_BLUR)) dims.push_back(gpu::SAMPLE_DIM_TIME);
   const uint32_t bounces = std::min(f.maxUsefulDepth, gpu::SAMPLE_TABLE_BOUNCES);
-  if (f.has(gpu::FEATURE_AREA_LIGHTS)) {
+  // Area lights and the environment each take one point per bounce from the light tables.
+  if (f.has(gpu::FEATURE_AREA_LIGHTS) || f.has(gpu::FEATURE_ENVIRONMENT)) {
     for (uint32_t b = 0; b < bounces; ++b) dims.push_back(lightDimension(b));
   }
   // A glossy reflection is spawned at bounce b only when depth b + 2 is reachable.

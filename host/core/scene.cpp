@@ -105,4 +105,20 @@ size_t triangleCount(const Scene& scene) {
   return n;
 }
 
+bool hasNoLight(const Scene& scene) {
+  if (!scene.lights.empty() || scene.environment.kind != gpu::ENV_NONE) return false;
+  for (const Material& m : scene.materials) {
+    if (m.emission.r > 0.0f || m.emission.g > 0.0f || m.emission.b > 0.0f) return false;
+  }
+  return true;
+}
+
+bool applyDefaultEnvironment(Scene& scene) {
+  if (!hasNoLight(scene)) return false;
+  scene.environment = EnvironmentDesc{};
+  scene.environment.kind = gpu::ENV_CONSTANT;
+  scene.environment.radiance = glm::vec3(1.0f);
+  return true;
+}
+
 }  // namespace curtain

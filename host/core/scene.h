@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 
 #include "../../shaders/shared/config.h"
 #include "../../shaders/shared/gpu_types.h"
+#include "../../shaders/shared/push_constants.h"
+#include "environment/environment_map.h"
 #include "texture/texture.h"
 
 namespace curtain {
@@ -110,6 +113,22 @@ struct RenderSettings {
   uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;
   float minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;
   uint32_t seed = 1;
+  // PNG and window only (EXR and PFM stay linear): 2^exposureEv times the radiance, then the
+  // display transform gpu::TONEMAP_*. Whitted-era scenes keep a plain clamp; glTF files get
+  // Khronos PBR Neutral, the glTF Sample Viewer's default, so they look like their screenshots.
+  float exposureEv = 0.0f;
+  uint32_t tonemap = gpu::TONEMAP_CLAMP;
+};
+
+// Light from outside the scene (docs/environment.md): none, a constant sky, or an equirectangular
+// map (direction convention in shaders/shared/environment.h). It lights surfaces through shadow
+// rays and is what a ray that leaves the scene sees; with ENV_NONE such a ray sees `background`.
+struct EnvironmentDesc {
+  uint32_t kind = gpu::ENV_NONE;
+  glm::vec3 radiance{1.0f};   // ENV_CONSTANT: the radiance; ENV_MAP: a scale on every texel
+  float rotationRadians = 0;  // about +Y, counter-clockwise seen from above
+  std::string source;         // the map's file (ENV_MAP), for messages and `info`
+  std::shared_ptr<const EnvironmentMap> map;  // ENV_MAP only
 };
 
 struct Scene {
@@ -128,6 +147,7 @@ struct Scene {
   RenderSettings settings;
   std::vector<std::string> warnings;   // reported once by the front end (e.g. ignored extensions)
   std::vector<HeightfieldDesc> heightfields;  // after cones in primitive numbering
+  EnvironmentDesc environment;
   std::vector<Texture> textures;               // core/texture/texture.h
   // Empty, or parallel to materials; materials past its end (added after a glTF include) have
   // no textures.
@@ -160,6 +180,13 @@ void frameSceneBounds(Scene& scene);
 
 // True when something moves (a velocity or motion keys) and the shutter is open for a while.
 bool hasMotion(const Scene& scene);
+
+// True when nothing in the scene gives light: no light of any kind, no emissive material and no
+// environment. Such a scene gets the default sky (applyDefaultEnvironment).
+bool hasNoLight(const Scene& scene);
+// The documented default for a scene with no light: a uniform white environment of radiance 1.
+// Returns whether it was applied.
+bool applyDefaultEnvironment(Scene& scene);
 
 // Total triangle count over all instances.
 size_t triangleCount(const Scene& scene);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "area_lights.h"
 #include "intersect.h"
@@ -21,6 +22,21 @@ double maxComponent(const glm::dvec3& v) { return std::max(v.x, std::max(v.y, v.
 
 // docs/whitted.md, "Robust offsets".
 double spawnEpsilon(const glm::dvec3& p) { return 1e-9 * (1.0 + glm::length(p)); }
+
+Environment environmentOf(const EnvironmentDesc& e) {
+  if (e.kind == gpu::ENV_MAP && e.map) {
+    return Environment::fromMap(*e.map, glm::dvec3(e.radiance), e.rotationRadians);
+  }
+  if (e.kind == gpu::ENV_CONSTANT) return Environment::constant(glm::dvec3(e.radiance));
+  return Environment{};
+}
+
+// The diffuse part of docs/whitted.md's local term for light arriving along l: kd cos (classic)
+// or albedo cos / pi (normalised).
+glm::dvec3 diffusePart(const Material& m, double cosN) {
+  const double scale = (m.flags & gpu::MATERIAL_NORMALIZED) ? cosN / std::numbers::pi : cosN;
+  return glm::dvec3(m.diffuse) * scale;
+}
 
 }  // namespace
 
@@ -49,7 +65,8 @@ Oracle::Oracle(const Scene& scene)
       materials_(scene.materials),
       lights_(scene.lights),
       background_(scene.background),
-      ambient_(scene.ambient) {
+      ambient_(scene.ambient),
+      environment_(environmentOf(scene.environment)) {
   CURTAIN_CHECK_LE(world_.triangles.size(), size_t(gpu::PRIM_INDEX_MASK));
 }
 
@@ -176,6 +193,31 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance, sample.time)) continue;
     sum += ls.irradiance * phongTerms(m, n, ls.direction, view, cosN);
   }
+  if (environment_.kind() != gpu::ENV_NONE) {
+    // docs/environment.md: one direction per hit from the light table of this bounce, light index
+    // lightCount; cosine about n for a constant sky, the map's own distribution otherwise; the
+    // diffuse term only (the reflection ray sees the environment for the rest).
+    CURTAIN_CHECK(sample.tables != nullptr);
+    const glm::dvec2 u(samplePoint(*sample.tables, lightDimension(bounce), bounce,
+                                   uint32_t(lights_.size()), sample.x, sample.y, sample.sample));
+    glm::dvec3 l;
+    double pdf;
+    if (environment_.kind() == gpu::ENV_CONSTANT) {
+      l = glm::normalize(sampleCosineHemisphere(n, u));
+      pdf = std::max(glm::dot(n, l), 0.0) / std::numbers::pi;
+    } else {
+      const EnvironmentSample es = environment_.sample(u);
+      l = es.direction;
+      pdf = es.pdf;
+    }
+    const double cosN = glm::dot(n, l);
+    if (pdf > 0.0 && cosN > 0.0) {
+      ++stats.shadowRays;
+      if (glm::dot(nFace, l) > 0.0 && !occludedExcluding(Ray{p, l}, ex, kInfinity, sample.time)) {
+        sum += environment_.radiance(l) * diffusePart(m, cosN) / pdf;
+      }
+    }
+  }
   return sum;
 }
 
@@ -183,7 +225,9 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
                          const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
                          const SampleContext& sample, Stats& stats) const {
   Hit hit = closestHitExcluding(ray, ex, kInfinity, sample.time);
-  if (!hit.hit) return background_;  // a miss is not attenuated
+  if (!hit.hit) {  // a miss is not attenuated
+    return environment_.kind() == gpu::ENV_NONE ? background_ : environment_.radiance(ray.direction);
+  }
   if (depth == 1) ++stats.cameraHits;
 
   const Material& m = materials_[hit.material];

@@ -12,6 +12,7 @@
 #include "../core/error.h"
 #include "../core/sample_points.h"
 #include "../core/scene.h"
+#include "environment.h"
 #include "ray.h"
 #include "world.h"
 
@@ -93,6 +94,7 @@ class Oracle {
   std::vector<Light> lights_;
   glm::dvec3 background_;
   glm::dvec3 ambient_;
+  Environment environment_;  // ENV_NONE: misses see background_
 };
 
 }  // namespace curtain::oracle

@@ -32,6 +32,14 @@ void orthonormalBasis(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
   b = glm::dvec3(c, sign + n.y * n.y * a, -n.y);
 }
 
+glm::dvec3 sampleCosineHemisphere(const glm::dvec3& n, glm::dvec2 u) {
+  const glm::dvec2 d = concentricDisk(u);
+  const double height = std::sqrt(std::max(0.0, 1.0 - glm::dot(d, d)));
+  glm::dvec3 t, b;
+  orthonormalBasis(n, t, b);
+  return d.x * t + d.y * b + height * n;
+}
+
 double tentWarp(double u) {
   return 0.5 + (u < 0.5 ? std::sqrt(2.0 * u) - 1.0 : 1.0 - std::sqrt(2.0 - 2.0 * u));
 }

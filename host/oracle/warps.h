@@ -19,6 +19,10 @@ void orthonormalBasis(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b);
 // pixel around the pixel centre, u -> 0.5 + (u < 0.5 ? sqrt(2u) - 1 : 1 - sqrt(2 - 2u)).
 double tentWarp(double u);
 
+// Malley's method: a point of the concentric disk projected up onto the hemisphere about the unit
+// normal n, in the frame orthonormalBasis(n) gives; density cos(theta) / pi over solid angle.
+glm::dvec3 sampleCosineHemisphere(const glm::dvec3& n, glm::dvec2 u);
+
 // A unit direction from the normalised Phong lobe cos^g around unit axis r: cos(a) = u^(1/(g+1))
 // is the inverse CDF of the density (g + 1) / (2 pi) cos^g(a) over the solid angle
 // (Lafortune & Willems 1994, "Using the modified Phong reflectance model for physically based

@@ -13,6 +13,16 @@
 namespace curtain {
 
 namespace {
+
+// What the GPU reads of the scene's environment (shared/environment.h).
+EnvironmentGpuData environmentGpuData(const EnvironmentDesc& e) {
+  if (e.kind == gpu::ENV_MAP && e.map) {
+    return makeEnvironmentGpuData(*e.map, e.radiance, e.rotationRadians);
+  }
+  if (e.kind == gpu::ENV_CONSTANT) return makeConstantEnvironmentGpuData(e.radiance);
+  return makeNoEnvironmentGpuData();
+}
+
 // Largest image: 16384^2 pixels (Vulkan's common maxImageDimension2D) and 2^28 pixels in all,
 // which keeps the accumulators (2 x 16 bytes per pixel) under 8 GiB.
 constexpr uint32_t kMaxImageDimension = 16384;
@@ -91,6 +101,13 @@ Status Renderer::init() {
   CURTAIN_TRY(make(output_, pixels * sizeof(uint32_t), storage, vk::MemoryKind::HostVisible,
                    "display image"));
   sampleTableBuffer_.uploadVector(tables_.values);
+  const EnvironmentGpuData environment = environmentGpuData(scene_.environment);
+  CURTAIN_TRY(make(environmentTexels_, environment.texels.size() * sizeof(glm::vec3), storage,
+                   vk::MemoryKind::DeviceLocal, "environment map"));
+  environmentTexels_.uploadVector(environment.texels);
+  CURTAIN_TRY(make(environmentCdf_, environment.cdf.size() * sizeof(float), storage,
+                   vk::MemoryKind::DeviceLocal, "environment sampling distribution"));
+  environmentCdf_.uploadVector(environment.cdf);
 
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
   // mask that selects the variant. Bindings and push constants come from the kernels' SPIR-V.
@@ -112,6 +129,8 @@ Status Renderer::init() {
   trace_->bind(gpu::BINDING_ACCUM, accum_);
   trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
   trace_->bind(gpu::BINDING_COUNTERS, counters_);
+  trace_->bind(gpu::BINDING_ENVIRONMENT_TEXELS, environmentTexels_);
+  trace_->bind(gpu::BINDING_ENVIRONMENT_CDF, environmentCdf_);
   resolve_->bind(gpu::BINDING_ACCUM, accum_);
   resolve_->bind(gpu::BINDING_OUTPUT, output_);
 
@@ -124,6 +143,7 @@ Status Renderer::init() {
 
   frame_.imageSize = glm::uvec2(options_.width, options_.height);
   frame_.background = scene_.background;
+  frame_.environment = environment.params;
   frame_.ambient = scene_.ambient;
   frame_.maxDepth = maxDepth;
   frame_.minContribution = options_.minContribution;
@@ -210,7 +230,8 @@ LinearImage Renderer::linearImage() {
 
 void Renderer::recordResolve(VkCommandBuffer cmd, bool swapRedBlue) {
   const uint32_t pixels = options_.width * options_.height;
-  const gpu::ResolvePush params{pixels, swapRedBlue ? 1u : 0u};
+  const gpu::ResolvePush params{pixels, swapRedBlue ? 1u : 0u, std::exp2(options_.exposureEv),
+                                options_.tonemap};
   resolve_->dispatch(cmd, (pixels + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE, 1, 1,
                      params);
   vk::computeBarrier(cmd);

@@ -25,6 +25,9 @@ struct RenderOptions {
   uint32_t seed = 1;
   sampling::SamplerKind sampler = sampling::SamplerKind::Stratified;
   uint32_t pixelFilter = gpu::FILTER_BOX;
+  // The display image (PNG, window): 2^exposureEv times the radiance, then gpu::TONEMAP_*.
+  float exposureEv = 0.0f;
+  uint32_t tonemap = gpu::TONEMAP_CLAMP;
   // The SPD's ray statistics convention: one ray through each pixel corner, so a width x height
   // image covers a (width-1) x (height-1) film (513 x 513 rays for 512 x 512).
   bool cornerRays = false;
@@ -108,6 +111,7 @@ class Renderer {
   GpuScene gpu_;
   gpu::FrameParams frame_{};
   vk::Buffer frameBuffer_, sampleTableBuffer_, blueNoiseMask_, accum_, accumOdd_, counters_, output_;
+  vk::Buffer environmentTexels_, environmentCdf_;  // placeholders when the scene has no map
   std::unique_ptr<vk::Kernel> trace_, resolve_;
   VkQueryPool queries_ = VK_NULL_HANDLE;
   uint32_t samplesDone_ = 0;

@@ -214,6 +214,13 @@ bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 y, out vec3 toLight, 
   return true;
 }
 
+// The diffuse term alone, D * diffuse (classic: kd cos; normalised: albedo cos / pi).
+vec3 diffuseTerm(Material m, vec3 n, vec3 l) {
+  float nl = dot(n, l);
+  bool normalized = HAS_NORMALIZED_BRDF && (!HAS_CLASSIC_BRDF || (m.flags & MATERIAL_NORMALIZED) != 0u);
+  return normalized ? m.diffuse * (nl / PI) : m.diffuse * nl;
+}
+
 // Phong terms D * diffuse + S * specular for one light direction (classic or normalised).
 vec3 phong(Material m, vec3 n, vec3 v, vec3 l) {
   float nl = dot(n, l);

@@ -27,6 +27,16 @@ void orthonormalBasis(vec3 n, out vec3 t, out vec3 b) {
   b = vec3(c, s + n.y * n.y * a, -n.y);
 }
 
+// A cosine-weighted direction about the unit normal n (Malley's method: the concentric disk
+// lifted to the hemisphere); its solid-angle density is dot(n, dir) / pi.
+vec3 sampleCosineHemisphere(vec3 n, vec2 u) {
+  vec2 d = concentricDisk(u);
+  float z = sqrt(max(0.0, 1.0 - dot(d, d)));
+  vec3 t, b;
+  orthonormalBasis(n, t, b);
+  return d.x * t + d.y * b + z * n;
+}
+
 // A tent of radius one pixel around the pixel centre, per coordinate.
 float tentWarp(float u) { return 0.5 + (u < 0.5 ? sqrt(2.0 * u) - 1.0 : 1.0 - sqrt(2.0 - 2.0 * u)); }
 

@@ -4,6 +4,7 @@
 #ifndef CURTAIN_SHARED_GPU_TYPES_H
 #define CURTAIN_SHARED_GPU_TYPES_H
 #include "bridge.h"
+#include "environment.h"
 CURTAIN_BEGIN_SHARED
 
 // ---- Primitive references -------------------------------------------------------------------
@@ -201,6 +202,7 @@ struct FrameParams {
   uint cornerRays;        // 1: one ray through each pixel corner of a (width-1)x(height-1) film (SPD)
   uint pad2;
   uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
+  Environment environment;  // light from outside; ENV_NONE: a ray that leaves sees `background`
 };
 
 // Keyframed motion blur (docs/distribution.md, "Motion"; Embree's multi-segment time steps): a

@@ -6,10 +6,18 @@
 #include "bridge.h"
 CURTAIN_BEGIN_SHARED
 
+// Display transforms of lib/tonemap.glsl (PNG and the window only; EXR and PFM stay linear).
+CURTAIN_CONST(uint, TONEMAP_CLAMP, 0u);
+CURTAIN_CONST(uint, TONEMAP_PBR_NEUTRAL, 1u);
+CURTAIN_CONST(uint, TONEMAP_ACES, 2u);
+CURTAIN_CONST(uint, TONEMAP_AGX, 3u);
+
 // resolve.comp: accumulation to the display image.
 struct ResolvePush {
   uint pixelCount;
-  uint swapRedBlue;  // 1 for a B8G8R8A8 window swapchain, which takes the buffer by a plain copy
+  uint swapRedBlue;     // 1 for a B8G8R8A8 window swapchain, which takes the buffer by a plain copy
+  float exposureScale;  // 2^EV (--exposure EV)
+  uint tonemap;         // TONEMAP_*
 };
 
 // trace_rays.comp: one closest- or any-hit query per test ray.

@@ -402,6 +402,7 @@ size_t orthographicCameras(const tinygltf::Model& model) {
 
 Result<Scene> loadGltf(const std::filesystem::path& path) {
   Scene scene;
+  scene.settings.tonemap = gpu::TONEMAP_PBR_NEUTRAL;  // the glTF Sample Viewer's default
   scene.source = path.string();
   const std::string file = sourceDisplayName(scene.source);
   GltfImageFailures failures;
