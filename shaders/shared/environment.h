@@ -17,23 +17,29 @@
 // a / (2 pi)). This is Mitsuba 3's to_world = rotate([0, 1, 0], a in degrees).
 //
 // Sampling distribution (piecewise constant over the texels in (u, v); pbrt-v4's image infinite
-// light is the model: a marginal over rows, then a conditional per row). With
-// Y(x, y) = Rec. 709 luminance 0.2126 R + 0.7152 G + 0.0722 B of radiance * texel (x, y), and
+// light is the model: a marginal over rows, then a conditional per row). Y(x, y) is the average
+// over texel (x, y)'s cell of the bilinear look-up's Rec. 709 luminance 0.2126 R + 0.7152 G +
+// 0.0722 B of radiance * texel: per axis 3/4 the texel's own luminance plus 1/8 of each
+// neighbour's (u wrapping, v clamped), because the radiance is bilinear: a texel beside a bright
+// one shows up to half of its neighbour's radiance, and weighting it by its own luminance alone
+// made importance sampling worse than uniform sampling for a small sun (tests/oracle). With
 // sin(theta_y) = sin(pi (y + 0.5) / H) at the row centre:
 //   row y:  S_y = sin(theta_y) * sum_x Y(x, y);  marginal weight S_y + ENV_PDF_FLOOR * mean_y S_y
 //   texel:  conditional weight in row y  Y(x, y) + ENV_PDF_FLOOR * mean_x Y(x, y)
 //           (a row whose luminance is all 0: every texel weight 1).
 // A map that is black everywhere is sampled as if its luminance were 1 everywhere. The floor
-// keeps every texel's probability > 0, for two reasons: bilinear radiance leaks into a texel of
-// luminance 0 from its neighbours (a zero probability there would make light sampling miss it),
-// and a texel far dimmer than its row would otherwise get a CDF step below float resolution.
-// With the floor each conditional step is at least ENV_PDF_FLOOR / ((1 + ENV_PDF_FLOOR) W), for
-// W <= 16384 more than 15 ulps of 1.0f, so every stored step is > 0. It costs at most
-// ENV_PDF_FLOOR / (1 + ENV_PDF_FLOOR) ~ 1.5% of the samples per row and of the rows.
+// keeps every texel's probability > 0 (so light sampling alone never misses light, whatever the
+// map) and every CDF step above float resolution: a texel far dimmer than its row would otherwise
+// get a step that rounds to 0. With it each conditional step is at least
+// ENV_PDF_FLOOR / ((1 + ENV_PDF_FLOOR) W), for W <= 16384 more than 15 ulps of 1.0f, so every
+// stored step is > 0. It costs at most ENV_PDF_FLOOR / (1 + ENV_PDF_FLOOR) ~ 1.5% of the samples
+// per row and of the rows.
 // Densities: pdf_uv(x, y) = W H pMarginal(y) pConditional(x | y), and over the solid angle
 //   pdf_omega = pdf_uv / (2 pi^2 sin(theta)),  theta = pi v of the direction itself.
-// At a pole (sin(theta) = 0) the density is unbounded: pdf returns 0 there and a sample that lands
-// exactly on a pole has pdf 0 (the caller drops a sample of pdf 0). ENV_CONSTANT is sampled
+// At a pole the density is unbounded: where sin(theta) < ENV_MIN_SIN_THETA pdf returns 0 and a
+// sample that lands there has pdf 0 (the caller drops a sample of pdf 0); elsewhere the density is
+// at most W H / (2 pi^2 ENV_MIN_SIN_THETA) < 1e37, finite in float (weigh MIS as a ratio,
+// 1 / (1 + (q / p)^2), not p^2 / (p^2 + q^2), which can overflow). ENV_CONSTANT is sampled
 // uniformly over the sphere, pdf 1 / (4 pi); ENV_NONE gives radiance 0 and samples of pdf 0.
 #ifndef CURTAIN_SHARED_ENVIRONMENT_H
 #define CURTAIN_SHARED_ENVIRONMENT_H
@@ -44,13 +50,15 @@ CURTAIN_CONST(uint, ENV_NONE, 0u);      // no light from outside: radiance 0
 CURTAIN_CONST(uint, ENV_CONSTANT, 1u);  // radiance in every direction
 CURTAIN_CONST(uint, ENV_MAP, 2u);       // radiance * the map's bilinear texel look-up
 CURTAIN_CONST(float, ENV_PDF_FLOOR, 0.015625f);  // 2^-6: see the sampling distribution above
+CURTAIN_CONST(float, ENV_MIN_SIN_THETA, 1e-30f);  // closer to a pole the pdf is 0 (see above)
 
 // 32 bytes, 16-byte friendly (it is embedded in the frame's uniform block).
 struct Environment {
   uint kind;              // ENV_*
   uint width;             // W: texels per row (ENV_MAP), else 0
   uint height;            // H: rows (ENV_MAP), else 0
-  float rotationRadians;  // about +Y, right-handed (counter-clockwise seen from above)
+  float rotationRadians;  // about +Y, right-handed (counter-clockwise seen from above), in
+                          // [-pi, pi] (makeEnvironmentGpuData reduces it)
   vec3 radiance;          // ENV_CONSTANT: radiance; ENV_MAP: per-channel scale on every texel
   float pad0;
 };

@@ -8,6 +8,7 @@
 #include <stb_image_write.h>
 #include <tinyexr.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -213,6 +214,21 @@ void expectDocumentedWeights(const EnvironmentMap& m, glm::dvec3 scale) {
     total += lum[i];
   }
   if (total == 0.0) lum.assign(lum.size(), 1.0);
+  // The cell average of the bilinear luminance: weights 9/16 (itself), 3/32 (the four beside),
+  // 1/64 (the four corners), u wrapping, v clamped.
+  std::vector<double> avg(W * H, 0.0);
+  for (uint32_t y = 0; y < H; ++y) {
+    for (uint32_t x = 0; x < W; ++x) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          int yy = std::clamp(int(y) + dy, 0, int(H) - 1), xx = (int(x) + dx + int(W)) % int(W);
+          double k = (dx == 0 ? 0.75 : 0.125) * (dy == 0 ? 0.75 : 0.125);
+          avg[y * W + x] += k * lum[yy * W + xx];
+        }
+      }
+    }
+  }
+  lum = avg;
   std::vector<double> rows(H);
   double worst = 0.0, smallestStep = 1.0;
   for (uint32_t y = 0; y < H; ++y) {

@@ -127,6 +127,27 @@ void appendCdf(const std::vector<double>& weights, std::vector<float>& out) {
   }
 }
 
+// The average over each texel's cell of the bilinear interpolant of `lum` (u wrapping, v clamped):
+// per axis 1/8 of each neighbour and 3/4 of the texel itself.
+std::vector<double> texelAverages(const std::vector<double>& lum, uint32_t W, uint32_t H) {
+  const double k[3] = {0.125, 0.75, 0.125};
+  std::vector<double> out(lum.size(), 0.0);
+  for (uint32_t y = 0; y < H; ++y) {
+    for (uint32_t x = 0; x < W; ++x) {
+      double sum = 0.0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const uint32_t yy = uint32_t(std::clamp(int64_t(y) + dy, int64_t(0), int64_t(H) - 1));
+        for (int dx = -1; dx <= 1; ++dx) {
+          const uint32_t xx = (x + W + uint32_t(dx + 1) - 1u) % W;
+          sum += k[dy + 1] * k[dx + 1] * lum[size_t(yy) * W + xx];
+        }
+      }
+      out[size_t(y) * W + x] = sum;
+    }
+  }
+  return out;
+}
+
 // Placeholder buffers: Vulkan cannot bind an empty buffer.
 EnvironmentGpuData placeholder(uint32_t kind, glm::vec3 radiance) {
   EnvironmentGpuData d;
@@ -169,6 +190,7 @@ EnvironmentGpuData makeEnvironmentGpuData(const EnvironmentMap& map, glm::vec3 s
     anyLight += lum[i];
   }
   if (!(anyLight > 0.0)) std::fill(lum.begin(), lum.end(), 1.0);
+  lum = texelAverages(lum, W, H);
 
   const double floor = double(gpu::ENV_PDF_FLOOR);
   std::vector<double> rowWeight(H);
@@ -194,7 +216,8 @@ EnvironmentGpuData makeEnvironmentGpuData(const EnvironmentMap& map, glm::vec3 s
   d.params.kind = gpu::ENV_MAP;
   d.params.width = W;
   d.params.height = H;
-  d.params.rotationRadians = rotationRadians;
+  // Reduced to [-pi, pi] so that the shader's u + rotation / (2 pi) keeps float precision.
+  d.params.rotationRadians = float(std::remainder(double(rotationRadians), 2.0 * std::numbers::pi));
   d.params.radiance = scale;
   d.texels = map.texels;
   d.cdf.reserve(H + 1 + conditional.size());

@@ -51,7 +51,8 @@ struct EnvironmentGpuData {
 
 // ENV_MAP: the map's texels (unscaled; the shader multiplies by `scale`) and its sampling CDFs,
 // built in double from the luminance of scale * texel and stored as float, each CDF from exactly
-// 0 to exactly 1 and strictly increasing (CURTAIN_CHECK). Contract (CURTAIN_CHECK): a map of
+// 0 to exactly 1 and strictly increasing (CURTAIN_CHECK); the rotation is stored reduced to
+// [-pi, pi] (the same turn). Contract (CURTAIN_CHECK): a map of
 // 1..kEnvironmentMax* texels whose components are finite and >= 0, and `scale` finite, >= 0.
 EnvironmentGpuData makeEnvironmentGpuData(const EnvironmentMap& map, glm::vec3 scale,
                                           float rotationRadians);
