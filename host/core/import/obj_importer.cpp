@@ -1,8 +1,11 @@
 #include "obj_importer.h"
 
+#include "obj_textures.h"
+
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 #include <unordered_map>
 
@@ -116,6 +119,17 @@ void addWarningLines(const std::string& text, const std::string& file, std::vect
   }
 }
 
+// The first mtllib of the OBJ, for messages (the OBJ's own name when it has none).
+std::string mtlFileName(const std::filesystem::path& obj) {
+  std::ifstream in(obj);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string keyword, name;
+    if (words >> keyword >> name && keyword == "mtllib") return name;
+  }
+  return obj.filename().string();
+}
+
 }  // namespace
 
 Result<Scene> loadObj(const std::filesystem::path& path) {
@@ -139,9 +153,12 @@ Result<Scene> loadObj(const std::filesystem::path& path) {
   scene.source = file;
   addWarningLines(reader.Warning(), file, scene.warnings);
   const std::vector<tinyobj::material_t>& mtls = reader.GetMaterials();
+  const std::string mtlName = mtlFileName(path);
   for (const tinyobj::material_t& mtl : mtls) {
     scene.materials.push_back(convertMaterial(mtl, scene.warnings, file));
     scene.materialNames.push_back(mtl.name);
+    scene.materialTextures.push_back(
+        readObjMaterialTextures(mtl, path.parent_path(), mtlName, scene));
   }
   uint32_t defaultMaterial = 0xFFFFFFFFu;  // for faces without (or with an unknown) usemtl
 
@@ -159,6 +176,7 @@ Result<Scene> loadObj(const std::filesystem::path& path) {
           defaultMaterial = uint32_t(scene.materials.size());
           scene.materials.push_back(makeDiffuseMaterial(glm::vec3(0.8f), true));
           scene.materialNames.push_back("obj default");
+          scene.materialTextures.emplace_back();
         }
         sceneMaterial = defaultMaterial;
       }
