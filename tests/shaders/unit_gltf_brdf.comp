@@ -10,7 +10,7 @@
 #include "lib/gltf_brdf.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
-layout(push_constant) uniform Params { uint count; uint mode; } params;
+layout(push_constant) uniform UnitTestBlock { UnitTestPush params; };
 layout(std430, binding = 0) readonly buffer InBuffer { uint inWords[]; };
 layout(std430, binding = 1) writeonly buffer OutBuffer { uint outWords[]; };
 float inF(uint i) { return uintBitsToFloat(inWords[i]); }
