@@ -72,7 +72,9 @@ vec4 sampleTexture(uint texture, vec2 uv, float lod, bool srgb) {
   bool linear = (info.flags & TEXTURE_MIN_LINEAR) != 0u;
   uint mip = (info.flags >> TEXTURE_MIPMAP_SHIFT) & TEXTURE_MIPMAP_MASK;
   uint last = info.levels - 1u;
-  if (mip == TEXTURE_MIPMAP_NONE || last == 0u) return sampleTextureLevel(texture, 0u, uv, linear, srgb);
+  if (mip == TEXTURE_MIPMAP_NONE || last == 0u) {
+    return sampleTextureLevel(texture, 0u, uv, linear, srgb);
+  }
   float l = min(lod, float(last));
   if (mip == TEXTURE_MIPMAP_NEAREST) {
     return sampleTextureLevel(texture, min(uint(floor(l + 0.5)), last), uv, linear, srgb);

@@ -77,10 +77,13 @@ double distanceToInteger(double x) { return std::abs(x - std::round(x)); }
 // texel (on a level the sample reads) or the nearest mipmap level.
 bool nearDiscontinuity(const gpu::TextureInfo& info, glm::dvec2 uv, double lod) {
   const bool magnify = !(lod > 0.0);
-  const bool linear = (info.flags & (magnify ? gpu::TEXTURE_MAG_LINEAR : gpu::TEXTURE_MIN_LINEAR)) != 0;
+  const uint32_t filterBit = magnify ? gpu::TEXTURE_MAG_LINEAR : gpu::TEXTURE_MIN_LINEAR;
+  const bool linear = (info.flags & filterBit) != 0;
   const uint32_t mip = (info.flags >> gpu::TEXTURE_MIPMAP_SHIFT) & gpu::TEXTURE_MIPMAP_MASK;
   const double l = std::min(std::max(lod, 0.0), double(info.levels - 1));
-  if (!magnify && mip == gpu::TEXTURE_MIPMAP_NEAREST && distanceToInteger(l + 0.5) < 1e-4) return true;
+  if (!magnify && mip == gpu::TEXTURE_MIPMAP_NEAREST && distanceToInteger(l + 0.5) < 1e-4) {
+    return true;
+  }
   if (linear) return false;
   for (uint32_t k = 0; k < info.levels; ++k) {
     const double w = std::max(1u, info.width >> k), h = std::max(1u, info.height >> k);
