@@ -56,7 +56,10 @@ struct GltfSurface {
 // would only make fireflies (the same cut as pbrt-v4's "effectively smooth").
 const float GLTF_SMOOTH_ALPHA = 1e-3;
 
-float gltfAlpha(GltfSurface s) { return clamp(s.roughness, 0.0, 1.0) * clamp(s.roughness, 0.0, 1.0); }
+float gltfAlpha(GltfSurface s) {
+  float r = clamp(s.roughness, 0.0, 1.0);
+  return r * r;
+}
 bool gltfIsSmooth(GltfSurface s) { return gltfAlpha(s) < GLTF_SMOOTH_ALPHA; }
 
 // F0 of the dielectric lobe: min(((ior-1)/(ior+1))^2 specularColor, 1).

@@ -280,7 +280,8 @@ TEST(GltfBrdf, PdfIntegratesToTheFractionAboveTheSurface) {
       }
       double frac = double(above) / count;
       double se = std::sqrt(std::max(frac * (1 - frac), 1.0 / count) / count);
-      std::printf("[gltf] int pdf dl roughness %.1f n.v %.1f: %.5f, fraction above %.5f (+- %.5f)\n",
+      std::printf("[gltf] int pdf dl roughness %.1f n.v %.1f: %.5f, fraction above %.5f "
+                  "(+- %.5f)\n",
                   r, nv, integral, frac, se);
       EXPECT_NEAR(integral, frac, 4.0 * se + 2e-4);  // 4 s.e. + the quadrature's error
     }
@@ -309,7 +310,9 @@ TEST(GltfBrdf, SampleWeightIsBrdfCosOverPdf) {
     double p = gltfSpecularPdf(m, n, v, s.direction);
     worst = std::max(worst, std::abs(p - s.pdf) / s.pdf);
     for (int k = 0; k < 3; ++k) {
-      if (expect[k] > 1e-200) worst = std::max(worst, std::abs(s.weight[k] - expect[k]) / expect[k]);
+      if (expect[k] > 1e-200) {
+        worst = std::max(worst, std::abs(s.weight[k] - expect[k]) / expect[k]);
+      }
     }
     ++compared;
   }

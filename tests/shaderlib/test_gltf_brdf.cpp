@@ -9,11 +9,11 @@
 // Conditioning. The float half vector h = normalize(v + l) is off by ~eps / |v + l|, and D moves
 // by up to ~2 / alpha per radian of h near its peak, so f and the pdf are judged in units of
 // eps (1 + 2 / (alpha |v + l|) + 1 / n.l + 1 / n.v) (the float cosines are off by ~eps absolute;
-// the diffuse part without the 2 / alpha). A sampled direction goes through the stretched frame and the
-// reflection 2 (v.h) h - v, whose conditioning has no simple closed form (the frame turns freely
-// at normal incidence, the lift onto the hemisphere cancels at the disk's rim): the direction,
-// weight and pdf are judged in units of eps times the oracle's own change when its inputs move
-// by one rounding (sampleSensitivity), plus the value itself.
+// the diffuse part without the 2 / alpha). A sampled direction goes through the stretched frame
+// and the reflection 2 (v.h) h - v, whose conditioning has no simple closed form (the frame turns
+// freely at normal incidence, the lift onto the hemisphere cancels at the disk's rim): the
+// direction, weight and pdf are judged in units of eps times the oracle's own change when its
+// inputs move by one rounding (sampleSensitivity), plus the value itself.
 // Bounds are set from the measured figures with a margin written beside each.
 #include <gtest/gtest.h>
 
@@ -124,7 +124,9 @@ std::vector<uint32_t> pack(const std::vector<Case>& cases) {
   return in;
 }
 
-double out(const std::vector<uint32_t>& o, size_t i, int k) { return asFloat(o[kOutWords * i + k]); }
+double out(const std::vector<uint32_t>& o, size_t i, int k) {
+  return asFloat(o[kOutWords * i + k]);
+}
 bool finite8(const std::vector<uint32_t>& o, size_t i) {
   for (int k = 0; k < 8; ++k) {
     if (!std::isfinite(out(o, i, k))) return false;
@@ -250,7 +252,8 @@ TEST_F(ShaderLibGltfBrdf, EvaluationAndPdf) {
   for (FunctionFigures* fig : {&diffuse, &specular, &pdf}) fig->inputs = n;
   char note[160];
   std::snprintf(note, sizeof note, "%zu non-finite outputs; %zu probabilities outside [0,1]; "
-                "units eps (1 + 2/(alpha |v+l|) + 1/n.l + 1/n.v) relative", nonFinite, badProbability);
+                "units eps (1 + 2/(alpha |v+l|) + 1/n.l + 1/n.v) relative", nonFinite,
+                badProbability);
   specular.note = note;
   EXPECT_EQ(nonFinite, 0u);
   EXPECT_EQ(badProbability, 0u);
@@ -348,7 +351,8 @@ TEST_F(ShaderLibGltfBrdf, SampledDirectionWeightAndPdf) {
   for (FunctionFigures* fig : {&dir, &weight, &pdf}) fig->inputs = n;
   char note[200];
   std::snprintf(note, sizeof note, "%zu delta (smooth) samples; %zu delta decisions differ (at "
-                "the cut); %zu non-finite; direction: absolute; units eps (value + the oracle's change per eps of input)", deltas,
+                "the cut); %zu non-finite; direction: absolute; units eps (value + the oracle's "
+                "change per eps of input)", deltas,
                 deltaMismatch, nonFinite);
   dir.note = note;
   weight.note = "sides of the surface decided within the direction's error are the disagreements";
