@@ -171,6 +171,8 @@ EnvironmentSample Environment::sample(const glm::dvec2& u) const {
   const uint32_t x = invertCdf(&conditionalCdf_[size_t(y) * (width_ + 1)], width_, u.x, fx);
   const glm::dvec2 uv((x + fx) / width_, (y + fy) / height_);
   s.direction = environmentDirection(uv, rotation_);
+  s.uv = uv;
+  s.texel = {x, y};
   const double sinTheta = sinPiV(uv.y);
   if (sinTheta >= double(gpu::ENV_MIN_SIN_THETA)) {
     s.pdf = texelProbability(x, y) * width_ * height_ / (2.0 * kPi * kPi * sinTheta);

@@ -17,6 +17,8 @@ struct EnvironmentSample {
   glm::dvec3 direction{0.0};  // unit, world space, pointing away from the scene
   double pdf = 0.0;           // solid-angle density of `direction`; 0: no sample (at a pole)
   glm::dvec3 radiance{0.0};   // radiance arriving from `direction`
+  glm::dvec2 uv{0.0};         // ENV_MAP: the map's (u, v) the sample was placed at
+  glm::uvec2 texel{0u};       // ENV_MAP: the texel the CDF inversion chose
 };
 
 // The map's (u, v) of world direction d (any length > 0) under the rotation; u in [0, 1),

@@ -38,7 +38,7 @@
 //   pdf_omega = pdf_uv / (2 pi^2 sin(theta)),  theta = pi v of the direction itself.
 // At a pole the density is unbounded: where sin(theta) < ENV_MIN_SIN_THETA pdf returns 0 and a
 // sample that lands there has pdf 0 (the caller drops a sample of pdf 0); elsewhere the density is
-// at most W H / (2 pi^2 ENV_MIN_SIN_THETA) < 1e37, finite in float (weigh MIS as a ratio,
+// at most W H / (2 pi^2 ENV_MIN_SIN_THETA) < 7e21, finite in float (weigh MIS as a ratio,
 // 1 / (1 + (q / p)^2), not p^2 / (p^2 + q^2), which can overflow). ENV_CONSTANT is sampled
 // uniformly over the sphere, pdf 1 / (4 pi); ENV_NONE gives radiance 0 and samples of pdf 0.
 #ifndef CURTAIN_SHARED_ENVIRONMENT_H
@@ -50,7 +50,9 @@ CURTAIN_CONST(uint, ENV_NONE, 0u);      // no light from outside: radiance 0
 CURTAIN_CONST(uint, ENV_CONSTANT, 1u);  // radiance in every direction
 CURTAIN_CONST(uint, ENV_MAP, 2u);       // radiance * the map's bilinear texel look-up
 CURTAIN_CONST(float, ENV_PDF_FLOOR, 0.015625f);  // 2^-6: see the sampling distribution above
-CURTAIN_CONST(float, ENV_MIN_SIN_THETA, 1e-30f);  // closer to a pole the pdf is 0 (see above)
+// Closer to a pole the pdf is 0 (see above). Above 1e-19, where |d.xz| starts to underflow in
+// float (its components' squares leave the normal range), so that both sides see the same sin.
+CURTAIN_CONST(float, ENV_MIN_SIN_THETA, 1e-15f);
 
 // 32 bytes, 16-byte friendly (it is embedded in the frame's uniform block).
 struct Environment {

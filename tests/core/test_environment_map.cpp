@@ -69,8 +69,10 @@ TEST(EnvironmentMap, LoadsRadianceHdrRowZeroFirst) {
 TEST(EnvironmentMap, LoadsRadianceHdrWithinRgbePrecision) {
   // RGBE keeps 8 mantissa bits of the largest component: every component within 2^-7 of it.
   const int w = 4, h = 2;
-  std::vector<float> rgb = {0.1f, 0.7f, 3.3f, 1e3f, 2e3f, 1.0f, 0.0f, 0.0f, 0.0f, 1e-3f, 0.5f, 0.25f,
-                            5.0f, 5.0f, 5.0f, 0.3f, 0.2f, 0.1f, 7.7f, 0.0f, 1e-2f, 2.0f, 1.0f, 4.0f};
+  std::vector<float> rgb = {0.1f, 0.7f, 3.3f, 1e3f, 2e3f, 1.0f,  // texels (0, 0), (1, 0)
+                            0.0f, 0.0f, 0.0f, 1e-3f, 0.5f, 0.25f,
+                            5.0f, 5.0f, 5.0f, 0.3f, 0.2f, 0.1f,
+                            7.7f, 0.0f, 1e-2f, 2.0f, 1.0f, 4.0f};
   std::string path = (outputDir("environment_map") / "values.HDR").string();  // upper case too
   ASSERT_TRUE(stbi_write_hdr(path.c_str(), w, h, 3, rgb.data()));
   auto map = loadEnvironmentMap(path);
@@ -85,7 +87,8 @@ TEST(EnvironmentMap, LoadsRadianceHdrWithinRgbePrecision) {
 
 TEST(EnvironmentMap, LoadsExrExactlyRowZeroFirst) {
   const int w = 3, h = 2;
-  std::vector<float> rgb = {1, 2, 3, 4, 5, 6, 0.5f, 1e-4f, 100, 7, 8, 9, 0.1f, 0.2f, 0.3f, 1e5f, 0, 2};
+  std::vector<float> rgb = {1, 2, 3, 4,    5,    6,    0.5f, 1e-4f, 100,  // row 0
+                            7, 8, 9, 0.1f, 0.2f, 0.3f, 1e5f, 0,     2};   // row 1
   std::string path = writeExrFile("exact.exr", w, h, rgb);
   auto map = loadEnvironmentMap(path);
   ASSERT_TRUE(map.ok()) << map.error().message;
@@ -155,7 +158,8 @@ TEST(EnvironmentMap, CorruptFilesNameTheFile) {
 
 TEST(EnvironmentMap, OversizedMapIsRefusedBeforeDecoding) {
   std::string path = writeExrFile("wide.exr", 16385, 1, std::vector<float>(3 * 16385, 1.0f));
-  expectError(loadEnvironmentMap(path), path, "16385 x 1 texels, larger than the limit 16384 x 8192");
+  expectError(loadEnvironmentMap(path), path,
+              "16385 x 1 texels, larger than the limit 16384 x 8192");
 }
 
 // ---- GPU flattening -----------------------------------------------------------------------

@@ -255,7 +255,8 @@ TEST(EnvironmentOracle, ChiSquareOfTheSamplerAgainstThePdf) {
           if (b <= a) continue;
           for (uint32_t x = 0; x < W; ++x) {
             for (int wrap = -1; wrap <= 1; ++wrap) {  // the bin's u range may cross u = 1
-              double c = std::max(u0, double(x) / W + wrap), d = std::min(u1, double(x + 1) / W + wrap);
+              double c = std::max(u0, double(x) / W + wrap);
+              double d = std::min(u1, double(x + 1) / W + wrap);
               if (d <= c) continue;
               double vc = 0.5 * (a + b);
               dvec3 dir = environmentDirection({0.5 * (c + d) - wrap, vc}, rot);

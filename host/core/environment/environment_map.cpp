@@ -14,7 +14,9 @@
 namespace curtain {
 namespace {
 
-std::string sizeText(long long w, long long h) { return std::to_string(w) + " x " + std::to_string(h); }
+std::string sizeText(long long w, long long h) {
+  return std::to_string(w) + " x " + std::to_string(h);
+}
 
 Status checkSize(const std::string& path, long long w, long long h) {
   if (w <= 0 || h <= 0) return makeError(path, "the image has no texels (" + sizeText(w, h) + ")");
@@ -232,6 +234,8 @@ EnvironmentGpuData makeConstantEnvironmentGpuData(glm::vec3 radiance) {
   return placeholder(gpu::ENV_CONSTANT, radiance);
 }
 
-EnvironmentGpuData makeNoEnvironmentGpuData() { return placeholder(gpu::ENV_NONE, glm::vec3(0.0f)); }
+EnvironmentGpuData makeNoEnvironmentGpuData() {
+  return placeholder(gpu::ENV_NONE, glm::vec3(0.0f));
+}
 
 }  // namespace curtain
