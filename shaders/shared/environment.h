@@ -14,16 +14,17 @@
 // Rotation: rotationRadians = a turns the map about +Y by a, right-handed (counter-clockwise seen
 // from above, looking down -Y): what the unrotated map shows in direction d0 appears in world
 // direction R_y(a) d0, so a world direction d is looked up at R_y(-a) d (u increases by
-// a / (2 pi)). This is Mitsuba 3's to_world = rotate([0, 1, 0], a in degrees).
+// a / (2 pi)). By Mitsuba 3's right-handed rotate this is its to_world = rotate([0, 1, 0], a in
+// degrees) (from its definition; not yet cross-checked by a render).
 //
 // Sampling distribution (piecewise constant over the texels in (u, v); pbrt-v4's image infinite
 // light is the model: a marginal over rows, then a conditional per row). Y(x, y) is the average
 // over texel (x, y)'s cell of the bilinear look-up's Rec. 709 luminance 0.2126 R + 0.7152 G +
 // 0.0722 B of radiance * texel: per axis 3/4 the texel's own luminance plus 1/8 of each
-// neighbour's (u wrapping, v clamped), because the radiance is bilinear: a texel beside a bright
-// one shows up to half of its neighbour's radiance, and weighting it by its own luminance alone
-// made importance sampling worse than uniform sampling for a small sun (tests/oracle). With
-// sin(theta_y) = sin(pi (y + 0.5) / H) at the row centre:
+// neighbour's (u wrapping, v clamped). The radiance is bilinear, so a texel beside a small bright
+// one shows up to half of its radiance; weighted by its own luminance alone it would be sampled
+// rarely, and for a one-texel sun light sampling would be noisier than uniform sampling
+// (tests/oracle/test_environment_oracle.cpp measures both). With sin(theta_y) = sin(pi (y + 0.5) / H) at the row centre:
 //   row y:  S_y = sin(theta_y) * sum_x Y(x, y);  marginal weight S_y + ENV_PDF_FLOOR * mean_y S_y
 //   texel:  conditional weight in row y  Y(x, y) + ENV_PDF_FLOOR * mean_x Y(x, y)
 //           (a row whose luminance is all 0: every texel weight 1).
@@ -65,7 +66,8 @@ struct Environment {
   float pad0;
 };
 
-// Buffer contents (both always bound; ENV_NONE and ENV_CONSTANT bind one placeholder element):
+// Buffer contents (both always bound; for ENV_NONE and ENV_CONSTANT placeholders: one zero
+// texel and the CDF {0, 1}):
 // BINDING_ENVIRONMENT_TEXELS  vec3[W * H]: the map's linear RGB radiance, unscaled, row-major,
 //                             texel (x, y) at [y * W + x], row 0 the top (v = 0, +Y).
 // BINDING_ENVIRONMENT_CDF     float[(H + 1) + H * (W + 1)]: the marginal CDF over rows
