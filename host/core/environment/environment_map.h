@@ -49,8 +49,9 @@ struct EnvironmentGpuData {
   std::vector<float> cdf;         // BINDING_ENVIRONMENT_CDF: (H+1) + H (W+1) (placeholder: {0, 1})
 };
 
-// ENV_MAP: the map's texels (unscaled; the shader multiplies by `scale`) and its sampling CDFs,
-// built in double from the luminance of scale * texel and stored as float, each CDF from exactly
+// ENV_MAP: the map's texels (unscaled; the shader multiplies by `scale`) and its sampling CDFs
+// (shared/environment.h: floored, sin(theta)-weighted cell averages of the bilinear luminance of
+// scale * texel), built in double and stored as float, each CDF from exactly
 // 0 to exactly 1 and strictly increasing (CURTAIN_CHECK); the rotation is stored reduced to
 // [-pi, pi] (the same turn). Contract (CURTAIN_CHECK): a map of
 // 1..kEnvironmentMax* texels whose components are finite and >= 0, and `scale` finite, >= 0.
