@@ -75,7 +75,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     if (anyHit(shadowOrigin, sl, sd * reach)) continue;
     sum += e * phong(m, n, v, l);
   }
-  if (HAS_ENVIRONMENT) {
+  if (HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE) {
     // One shadow ray toward the environment (docs/environment.md): a constant sky is sampled by
     // cosine about the shading normal, a map by its own distribution. It lights the diffuse term
     // only: the reflection ray, which sees the environment when it leaves, carries the rest.
@@ -108,7 +108,9 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     Hit hit = closestHit(ray.origin, ray.dir, INFINITY);
     if (ray.depth == 1u && hit.primRef != INVALID_INDEX) countRays[COUNTER_CAMERA_HITS]++;
     if (hit.primRef == INVALID_INDEX) {
-      vec3 sky = HAS_ENVIRONMENT ? environmentRadiance(frame.environment, ray.dir) : frame.background;
+      // The full variant also runs scenes without an environment: the kind decides at run time.
+      bool env = HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE;
+      vec3 sky = env ? environmentRadiance(frame.environment, ray.dir) : frame.background;
       radiance += ray.scale * sky;
       continue;
     }
