@@ -17,6 +17,14 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
   if (!s.ok()) return s;
   for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
   Scene& scene = s.value();
+  if (!scene.textures.empty()) {
+    // Read by the importer, not yet sampled by the trace kernel: say so rather than render a
+    // textured model with its factors alone and no word.
+    std::fprintf(stderr,
+                 "curtain: warning: %s: ignoring %zu texture(s) when rendering: the kernel uses the "
+                 "materials' factors only (textures are not sampled yet)\n",
+                 scene.source.c_str(), scene.textures.size());
+  }
   EnvironmentDesc& env = scene.environment;
   if (o.environment && *o.environment == "none") {
     env = EnvironmentDesc{};
