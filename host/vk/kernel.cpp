@@ -87,46 +87,43 @@ Kernel::~Kernel() {
   vkDestroyShaderModule(dev, module_, nullptr);
 }
 
-const ReflectedBinding& Kernel::declared(uint32_t binding, VkDescriptorType type) const {
+size_t Kernel::slot(uint32_t binding) const {
   for (size_t i = 0; i < interface_.bindings.size(); ++i) {
-    const ReflectedBinding& b = interface_.bindings[i];
-    if (b.binding != binding) continue;
-    if (b.type != type || b.count != 1) {
-      checkFailed(__FILE__, __LINE__,
-                  "kernel " + name_ + ": binding " + std::to_string(binding) + " ('" + b.name +
-                      "') is a " + descriptorTypeName(b.type) + ", bound as a " +
-                      descriptorTypeName(type));
-    }
-    return b;
+    if (interface_.bindings[i].binding == binding) return i;
   }
   checkFailed(__FILE__, __LINE__,
               "kernel " + name_ + " declares no binding " + std::to_string(binding));
 }
 
-void Kernel::bind(uint32_t binding, const Buffer& buffer) {
-  const ReflectedBinding* kb = nullptr;
-  for (const ReflectedBinding& b : interface_.bindings) {
-    if (b.binding == binding) kb = &b;
+void Kernel::write(uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* info,
+                   const VkBufferView* view) {
+  const size_t i = slot(binding);
+  const ReflectedBinding& b = interface_.bindings[i];
+  if (b.type != type || b.count != 1) {
+    checkFailed(__FILE__, __LINE__,
+                "kernel " + name_ + ": binding " + std::to_string(binding) + " ('" + b.name +
+                    "') is a " + descriptorTypeName(b.type) + ", bound as a " +
+                    descriptorTypeName(type));
   }
-  const VkDescriptorType type = kb && kb->type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                    ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                    : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  declared(binding, type);
-  VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set_;
   w.dstBinding = binding;
   w.descriptorCount = 1;
   w.descriptorType = type;
-  w.pBufferInfo = &info;
+  w.pBufferInfo = info;
+  w.pTexelBufferView = view;
   vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
-  for (size_t i = 0; i < interface_.bindings.size(); ++i) {
-    if (interface_.bindings[i].binding == binding) bound_[i] = true;
-  }
+  bound_[i] = true;
+}
+
+void Kernel::bind(uint32_t binding, const Buffer& buffer) {
+  const bool uniform = interface_.bindings[slot(binding)].type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  const VkDescriptorBufferInfo info{buffer.handle(), 0, VK_WHOLE_SIZE};
+  write(binding, uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+        &info, nullptr);
 }
 
 void Kernel::bindTexels(uint32_t binding, const Buffer& buffer, VkFormat format) {
-  declared(binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER);
   CURTAIN_CHECK(format != VK_FORMAT_UNDEFINED);
   VkBufferViewCreateInfo vci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
   vci.buffer = buffer.handle();
@@ -135,13 +132,7 @@ void Kernel::bindTexels(uint32_t binding, const Buffer& buffer, VkFormat format)
   vci.range = VK_WHOLE_SIZE;
   VkBufferView view = VK_NULL_HANDLE;
   VK_CHECK(vkCreateBufferView(ctx_.device(), &vci, nullptr, &view));
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set_;
-  w.dstBinding = binding;
-  w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-  w.pTexelBufferView = &view;
-  vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+  write(binding, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, nullptr, &view);
   // The descriptor no longer refers to the binding's previous view: replace it.
   bool replaced = false;
   for (auto& [b, v] : views_) {
@@ -152,9 +143,6 @@ void Kernel::bindTexels(uint32_t binding, const Buffer& buffer, VkFormat format)
     }
   }
   if (!replaced) views_.emplace_back(binding, view);
-  for (size_t i = 0; i < interface_.bindings.size(); ++i) {
-    if (interface_.bindings[i].binding == binding) bound_[i] = true;
-  }
 }
 
 void Kernel::dispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z) {

@@ -45,7 +45,11 @@ class Kernel {
   const KernelInterface& interface() const { return interface_; }
 
  private:
-  const ReflectedBinding& declared(uint32_t binding, VkDescriptorType type) const;
+  // The index of `binding` in interface_.bindings (a binding the shader lacks stops the program).
+  size_t slot(uint32_t binding) const;
+  // Points the descriptor at a buffer or a texel view, after checking its declared type.
+  void write(uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* info,
+             const VkBufferView* view);
   void record(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z, const void* push,
               uint32_t pushBytes);
 
