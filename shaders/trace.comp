@@ -73,7 +73,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
       }
     }
     if (anyHit(shadowOrigin, sl, sd * reach)) continue;
-    sum += e * phong(m, n, v, l);
+    sum += e * reflectedLight(m, n, v, l);
   }
   if (HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE) {
     // One shadow ray toward the environment (docs/environment.md): a constant sky is sampled by
@@ -91,7 +91,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     if (pdf > 0.0 && dot(n, l) > 0.0) {
       countRays[COUNTER_SHADOW]++;
       if (dot(nf, l) > 0.0 && !anyHit(spawnOrigin(s, l, nf), l, INFINITY)) {
-        sum += environmentRadiance(frame.environment, l) * (diffuseTerm(m, n, l) / pdf);
+        sum += environmentRadiance(frame.environment, l) * (diffuseTerm(m, n, v, l) / pdf);
       }
     }
   }
@@ -136,7 +136,20 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 wR, wT;
     vec3 refracted = ray.dir;
     bool canRefract = HAS_REFRACTION && (thin || refractDir(ray.dir, n, eta, refracted));
-    if (HAS_FRESNEL && (m.flags & MATERIAL_FRESNEL_DIELECTRIC) != 0u) {
+    vec3 reflected = reflectDir(ray.dir, n);
+    if (isGltfMaterial(m)) {
+      // The specular lobe by its visible normals (a mirror when smooth), and the transmitted
+      // share of the base, tinted by the base colour (KHR_materials_transmission), along the
+      // smooth refraction.
+      GltfSurface g = gltfSurfaceOf(m);
+      vec2 u = HAS_GLOSSY && !gltfIsSmooth(g)
+                   ? samplePoint(glossDimension(bounce), bounce, 0u, pixel, sampleIndex)
+                   : vec2(0.5);
+      GltfSpecularSample spec = gltfSampleSpecular(g, n, v, u);
+      reflected = spec.direction;
+      wR = spec.weight;
+      wT = m.diffuse * gltfTransmissionShare(g, cosI);
+    } else if (HAS_FRESNEL && (m.flags & MATERIAL_FRESNEL_DIELECTRIC) != 0u) {
       float f = fresnelDielectric(cosI, eta);
       wR = m.reflection * f;
       wT = m.transmission * (1.0 - f);
@@ -149,8 +162,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
       if (!canRefract && HAS_REFRACTION) { wR += wT; wT = vec3(0.0); }
     }
     if (!canRefract) wT = vec3(0.0);
-    vec3 reflected = reflectDir(ray.dir, n);
-    if (HAS_GLOSSY && m.roughness > 0.0) {
+    if (HAS_GLOSSY && m.roughness > 0.0 && !isGltfMaterial(m)) {
       // Glossy reflection: one direction from the normalised Phong lobe around the mirror one.
       float alpha = max(m.roughness * m.roughness, 1e-4);
       float g = max(2.0 / (alpha * alpha) - 2.0, 0.0);

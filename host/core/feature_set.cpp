@@ -37,6 +37,7 @@ const char* featureName(uint32_t f) {
     case gpu::FEATURE_CAMERA_PANORAMA: return "panorama-camera";
     case gpu::FEATURE_CAMERA_DOME: return "dome-camera";
     case gpu::FEATURE_ENVIRONMENT: return "environment";
+    case gpu::FEATURE_GLTF_BRDF: return "gltf-brdf";
     default: return "unknown";
   }
 }
@@ -89,6 +90,8 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
     m |= (mat.flags & gpu::MATERIAL_NORMALIZED) ? gpu::FEATURE_NORMALIZED_BRDF : gpu::FEATURE_CLASSIC_BRDF;
     // Any rough material: the kernel samples the lobe whenever roughness > 0 and it reflects.
     if (mat.roughness > 0.0f) m |= gpu::FEATURE_GLOSSY;
+    // Every glTF material reflects (Fresnel at least), with its own BRDF.
+    if (mat.flags & gpu::MATERIAL_GLTF) m |= gpu::FEATURE_GLTF_BRDF | gpu::FEATURE_REFLECTION;
   }
   for (const Light& l : scene.lights) {
     if (l.type == gpu::LIGHT_POINT) m |= gpu::FEATURE_POINT_LIGHTS;

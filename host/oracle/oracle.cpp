@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "area_lights.h"
+#include "gltf_brdf.h"
 #include "intersect.h"
 #include "lighting.h"
 #include "optics.h"
@@ -31,9 +32,32 @@ Environment environmentOf(const EnvironmentDesc& e) {
   return Environment{};
 }
 
-// The diffuse part of docs/whitted.md's local term for light arriving along l: kd cos (classic)
-// or albedo cos / pi (normalised).
-glm::dvec3 diffusePart(const Material& m, double cosN) {
+bool isGltf(const Material& m) { return (m.flags & gpu::MATERIAL_GLTF) != 0; }
+
+// A MATERIAL_GLTF material's parameters (shaders/shared/gpu_types.h).
+GltfMaterialPoint gltfPointOf(const Material& m) {
+  GltfMaterialPoint g;
+  g.baseColor = glm::dvec3(m.diffuse);
+  g.metallic = m.metallic;
+  g.roughness = m.roughness;
+  g.ior = m.ior;
+  g.specularWeight = m.specularWeight;
+  g.specularColor = glm::dvec3(m.specular);
+  g.transmission = m.transmission.x;
+  return g;
+}
+
+// f cos of the whole local term for light from l (whitted.md step 4, or the glTF BRDF).
+glm::dvec3 localReflection(const Material& m, const glm::dvec3& n, const glm::dvec3& l,
+                           const glm::dvec3& v, double cosN) {
+  if (isGltf(m)) return gltfBrdf(gltfPointOf(m), n, v, l).total() * cosN;
+  return phongTerms(m, n, l, v, cosN);
+}
+
+// The diffuse part alone: kd cos (classic), albedo cos / pi (normalised), the glTF base lobe.
+glm::dvec3 diffusePart(const Material& m, const glm::dvec3& n, const glm::dvec3& l,
+                       const glm::dvec3& v, double cosN) {
+  if (isGltf(m)) return gltfBrdf(gltfPointOf(m), n, v, l).diffuse * cosN;
   const double scale = (m.flags & gpu::MATERIAL_NORMALIZED) ? cosN / std::numbers::pi : cosN;
   return glm::dvec3(m.diffuse) * scale;
 }
@@ -191,7 +215,7 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     // by the facet itself: the GPU's shadow ray, offset along Nf, crosses that facet at once.
     if (glm::dot(nFace, ls.direction) <= 0.0) continue;
     if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance, sample.time)) continue;
-    sum += ls.irradiance * phongTerms(m, n, ls.direction, view, cosN);
+    sum += ls.irradiance * localReflection(m, n, ls.direction, view, cosN);
   }
   if (environment_.kind() != gpu::ENV_NONE) {
     // docs/environment.md: one direction per hit from the light table of this bounce, light index
@@ -214,7 +238,7 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     if (pdf > 0.0 && cosN > 0.0) {
       ++stats.shadowRays;
       if (glm::dot(nFace, l) > 0.0 && !occludedExcluding(Ray{p, l}, ex, kInfinity, sample.time)) {
-        sum += environment_.radiance(l) * diffusePart(m, cosN) / pdf;
+        sum += environment_.radiance(l) * diffusePart(m, n, l, view, cosN) / pdf;
       }
     }
   }
@@ -250,7 +274,25 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
     // A secondary direction on the wrong side of the geometric surface (possible with shading
     // normals) is not traced: it would only re-enter the facet it leaves (docs/whitted.md).
     glm::dvec3 reflected = glm::normalize(reflect(ray.direction, frame.n));
-    if (m.roughness > 0.0f && worthTracing(w.reflection)) {
+    if (isGltf(m)) {
+      // The glTF BRDF's specular lobe from its visible normals (the gloss table of this bounce;
+      // a mirror when smooth), and the transmitted share of the base tinted by the base colour
+      // along Snell's direction (docs/whitted.md's refraction, KHR_materials_transmission).
+      const GltfMaterialPoint g = gltfPointOf(m);
+      glm::dvec2 u(0.5);
+      if (!gltfIsSmooth(g)) {
+        CURTAIN_CHECK(sample.tables != nullptr);
+        u = glm::dvec2(samplePoint(*sample.tables, glossDimension(bounce), bounce, 0, sample.x,
+                                   sample.y, sample.sample));
+      }
+      const GltfSpecularSample spec = gltfSampleSpecular(g, frame.n, -ray.direction, u);
+      reflected = spec.direction;
+      w.reflection = spec.weight;
+      const double cosI = std::max(0.0, glm::dot(-ray.direction, frame.n));
+      w.transmission = w.refractedDirection
+                           ? glm::dvec3(m.diffuse) * (gltfBaseShare(g, cosI) * g.transmission)
+                           : glm::dvec3(0.0);
+    } else if (m.roughness > 0.0f && worthTracing(w.reflection)) {
       // Glossy: one direction from the Phong lobe around the mirror direction, with the gloss
       // table of this bounce; the lobe is sampled exactly, so the weight stays the mirror's
       // (docs/distribution.md, "Glossy reflection").

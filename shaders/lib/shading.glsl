@@ -6,6 +6,7 @@
 #include "lib/offset.glsl"
 #include "lib/features.glsl"
 #include "lib/warps.glsl"
+#include "lib/gltf_brdf.glsl"
 
 struct SurfaceHit {
   vec3 position;
@@ -214,8 +215,18 @@ bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 y, out vec3 toLight, 
   return true;
 }
 
-// The diffuse term alone, D * diffuse (classic: kd cos; normalised: albedo cos / pi).
-vec3 diffuseTerm(Material m, vec3 n, vec3 l) {
+bool isGltfMaterial(Material m) { return HAS_GLTF_BRDF && (m.flags & MATERIAL_GLTF) != 0u; }
+
+// A MATERIAL_GLTF material's parameters as lib/gltf_brdf.glsl takes them (gpu_types.h).
+GltfSurface gltfSurfaceOf(Material m) {
+  return GltfSurface(m.diffuse, m.metallic, m.roughness, m.ior, m.specularWeight, m.specular,
+                     m.transmission.x);
+}
+
+// The diffuse term alone, D * diffuse (classic: kd cos; normalised: albedo cos / pi; glTF: the
+// base part's reflected lobe).
+vec3 diffuseTerm(Material m, vec3 n, vec3 v, vec3 l) {
+  if (isGltfMaterial(m)) return gltfDiffuseCos(gltfSurfaceOf(m), n, v, l);
   float nl = dot(n, l);
   bool normalized = HAS_NORMALIZED_BRDF && (!HAS_CLASSIC_BRDF || (m.flags & MATERIAL_NORMALIZED) != 0u);
   return normalized ? m.diffuse * (nl / PI) : m.diffuse * nl;
@@ -233,4 +244,9 @@ vec3 phong(Material m, vec3 n, vec3 v, vec3 l) {
   }
   return m.diffuse * nl + m.specular * s;
 }
+// f cos for light arriving along l at a surface seen from v, in the material's own model.
+vec3 reflectedLight(Material m, vec3 n, vec3 v, vec3 l) {
+  return isGltfMaterial(m) ? gltfBrdfCos(gltfSurfaceOf(m), n, v, l) : phong(m, n, v, l);
+}
+
 #endif

@@ -93,11 +93,15 @@ struct Heightfield {
 };
 
 // ---- Materials ------------------------------------------------------------------------------
-// One material model covers classic Whitted (NFF, Curtain JSON) and glTF metallic-roughness:
+// Two material models share the struct. Classic Whitted (NFF, Curtain JSON, OBJ):
 //   L = emission + ambient*diffuse + sum_lights V * (diffuse term + specular term)
 //     + R * L_reflected + T * L_refracted
 // where R and T are the constant weights `reflection` and `transmission`, unless a flag makes
 // them depend on the angle (exact dielectric Fresnel, or Schlick for conductors).
+// MATERIAL_GLTF: the glTF 2.0 metallic-roughness BRDF (shaders/lib/gltf_brdf.glsl), where
+// diffuse is the base colour, metallic and roughness are the factors, specular is
+// KHR_materials_specular's colour and specularWeight its factor, transmission.x the
+// KHR_materials_transmission factor; reflection and phongExponent are not read.
 struct Material {
   vec3 diffuse;        // kd (albedo when MATERIAL_NORMALIZED)
   float phongExponent; // shininess p of the cos^p highlight
@@ -108,9 +112,9 @@ struct Material {
   vec3 transmission;   // kt: refraction weight
   uint flags;          // MATERIAL_* below
   vec3 absorption;     // Beer-Lambert sigma_a per unit length inside the volume
-  float pad0;
+  float metallic;      // MATERIAL_GLTF: metallicFactor (a continuous mix); else 0
   vec3 emission;       // emitted radiance
-  float pad1;
+  float specularWeight;  // MATERIAL_GLTF: KHR_materials_specular specularFactor; else 0
 };
 // R = reflection * F and T = transmission * (1 - F) with the exact dielectric Fresnel F(ior).
 CURTAIN_CONST(uint, MATERIAL_FRESNEL_DIELECTRIC, 1u);
@@ -120,6 +124,8 @@ CURTAIN_CONST(uint, MATERIAL_SCHLICK_CONDUCTOR, 2u);
 CURTAIN_CONST(uint, MATERIAL_THIN_WALLED, 4u);
 // Energy-normalised BRDFs: diffuse/pi and (p+2)/(2 pi) cos^p. Without it, classic Whitted terms.
 CURTAIN_CONST(uint, MATERIAL_NORMALIZED, 8u);
+// The glTF 2.0 BRDF (see above); always with MATERIAL_NORMALIZED, never with the two Fresnel flags.
+CURTAIN_CONST(uint, MATERIAL_GLTF, 16u);
 
 // ---- Lights ---------------------------------------------------------------------------------
 CURTAIN_CONST(uint, LIGHT_POINT, 0u);

@@ -89,7 +89,7 @@ TEST(GltfImporter, BoxMeshNormalsMaterialAndNodeMatrix) {
   EXPECT_EQ(scene.materialNames[0], "Red");
   EXPECT_EQ(mesh.material, 0u);
   expectVec3(scene.materials[0].diffuse, glm::vec3(0.8f, 0.0f, 0.0f));
-  EXPECT_EQ(scene.materials[0].flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_FRESNEL_DIELECTRIC);
+  EXPECT_EQ(scene.materials[0].flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
   EXPECT_FALSE(scene.hasCamera);  // no camera in the file: framed, and flagged as framed
   EXPECT_EQ(scene.background, glm::vec3(0.0f));
   EXPECT_TRUE(scene.warnings.empty());
@@ -137,11 +137,10 @@ TEST(GltfImporter, NonIndexedTriangleGetsSequentialIndicesAndDefaultMaterial) {
   ASSERT_EQ(scene.materials.size(), 1u);
   EXPECT_EQ(scene.materialNames[0], "glTF default material");
   const Material& m = scene.materials[0];
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_SCHLICK_CONDUCTOR);
-  expectVec3(m.reflection, glm::vec3(1.0f));
-  expectVec3(m.diffuse, glm::vec3(0.0f));
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
+  expectVec3(m.diffuse, glm::vec3(1.0f));  // the base colour
+  EXPECT_FLOAT_EQ(m.metallic, 1.0f);
   EXPECT_FLOAT_EQ(m.roughness, 1.0f);
-  EXPECT_FLOAT_EQ(m.phongExponent, 1.0f);
 }
 
 TEST(GltfImporter, IndexedTriangle) {
@@ -242,12 +241,13 @@ TEST(GltfImporter, LargeModelWithSharedIndexAccessors) {
   EXPECT_EQ(scene.materialNames.back(), "glTF default material");
   // mat_1: base colour 0.6038, metallic 0, roughness 1/6.
   const Material& m = materialNamed(scene, "mat_1");
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_FRESNEL_DIELECTRIC);
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
   expectVec3(m.diffuse, glm::vec3(0.603827f));
+  EXPECT_FLOAT_EQ(m.metallic, 0.0f);
   EXPECT_NEAR(m.roughness, 1.0f / 6.0f, kTol);
-  EXPECT_NEAR(m.phongExponent, phongExponentFromRoughness(1.0f / 6.0f), 1e-2f);
-  expectVec3(m.reflection, glm::vec3(1.0f));
-  expectVec3(m.specular, glm::vec3(0.04f));  // F0 of ior 1.5
+  EXPECT_FLOAT_EQ(m.ior, 1.5f);
+  expectVec3(m.specular, glm::vec3(1.0f));  // KHR_materials_specular's default colour
+  EXPECT_FLOAT_EQ(m.specularWeight, 1.0f);
 }
 
 // ---- Cameras and lights on the sample models ---------------------------------------------------
@@ -299,10 +299,9 @@ TEST(GltfImporter, TransmissionWithoutVolumeIsThinWalled) {
   Scene scene = loadOk(path);
   const Material& m = materialNamed(scene, "YellowTrans");
   const glm::vec3 c(0.8468738198f, 0.8713662624f, 0.0930590331f);
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_FRESNEL_DIELECTRIC |
-                         gpu::MATERIAL_THIN_WALLED);
-  expectVec3(m.transmission, c);
-  expectVec3(m.diffuse, glm::vec3(0.0f));  // (1 - t) = 0
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF | gpu::MATERIAL_THIN_WALLED);
+  expectVec3(m.transmission, glm::vec3(1.0f));
+  expectVec3(m.diffuse, c);  // the base colour, which tints the transmitted light
   EXPECT_TRUE(scene.hasCamera);
   EXPECT_TRUE(hasWarning(scene, "TransmissionTest.glb: ignoring extension KHR_xmp"));
 }
@@ -313,7 +312,7 @@ TEST(GltfImporter, VolumeAttenuationBecomesAbsorption) {
   Scene scene = loadOk(path);
   const Material& m = materialNamed(scene, "R2_ThicknessFac_1.5");
   // attenuationColor (0.1, 0.5, 0.9) at distance 1: sigma = -ln(colour).
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_FRESNEL_DIELECTRIC);
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
   expectVec3(m.absorption, glm::vec3(-std::log(0.1f), -std::log(0.5f), -std::log(0.9f)));
   EXPECT_FLOAT_EQ(m.ior, 1.5f);
   expectVec3(m.transmission, glm::vec3(1.0f));
@@ -327,19 +326,18 @@ TEST(GltfImporter, IorExtension) {
   EXPECT_FLOAT_EQ(materialNamed(scene, "Mat_IOR_1.33").ior, 1.33f);
   EXPECT_FLOAT_EQ(materialNamed(scene, "Mat_IOR_2.42").ior, 2.42f);
   // These materials leave metallicFactor at its default 1 and put the real metalness in a
-  // metallicRoughnessTexture, which is ignored: they import as conductors.
-  EXPECT_EQ(materialNamed(scene, "Mat_IOR_1.0").flags,
-            gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_SCHLICK_CONDUCTOR);
+  // metallicRoughnessTexture (not yet sampled by the kernel).
+  EXPECT_FLOAT_EQ(materialNamed(scene, "Mat_IOR_1.0").metallic, 1.0f);
 }
 
 TEST(GltfImporter, SpecularExtensionScalesReflection) {
   auto path = sharedScene("gltf/SpecularTest/glTF-Binary/SpecularTest.glb");
   CURTAIN_REQUIRE_SHARED_SCENE(path);
   Scene scene = loadOk(path);
-  expectVec3(materialNamed(scene, "M1.1_specFac").reflection, glm::vec3(0.0f));
+  EXPECT_FLOAT_EQ(materialNamed(scene, "M1.1_specFac").specularWeight, 0.0f);
   const Material& m = materialNamed(scene, "M1.3_specFac");
-  expectVec3(m.reflection, glm::vec3(0.212231f));
-  expectVec3(m.specular, glm::vec3(0.212231f * 0.04f));
+  EXPECT_FLOAT_EQ(m.specularWeight, 0.212231f);
+  expectVec3(m.specular, glm::vec3(1.0f));
 }
 
 TEST(GltfImporter, EmissiveStrengthMultipliesEmissiveFactor) {
@@ -379,31 +377,34 @@ TEST(GltfMaterial, DielectricWithEveryExtension) {
   Scene scene = loadOk(writeGltf("m.gltf", g));
   ASSERT_EQ(scene.materials.size(), 1u);
   const Material& m = scene.materials[0];
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_FRESNEL_DIELECTRIC);
-  expectVec3(m.diffuse, glm::vec3(0.5f, 0.25f, 1.0f) * 0.8f * 0.6f);  // c (1 - m) (1 - t)
-  expectVec3(m.reflection, glm::vec3(0.5f, 0.25f, 0.1f));              // s sc
-  expectVec3(m.specular, glm::vec3(0.5f, 0.25f, 0.1f) / 9.0f);          // s sc F0(2) = 1/9
-  expectVec3(m.transmission, glm::vec3(0.2f, 0.1f, 0.4f));              // c t
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
+  expectVec3(m.diffuse, glm::vec3(0.5f, 0.25f, 1.0f));  // the base colour
+  EXPECT_FLOAT_EQ(m.metallic, 0.2f);
+  expectVec3(m.specular, glm::vec3(1.0f, 0.5f, 0.2f));  // specularColorFactor
+  EXPECT_FLOAT_EQ(m.specularWeight, 0.5f);
+  expectVec3(m.transmission, glm::vec3(0.4f));
   expectVec3(m.absorption, glm::vec3(std::log(2.0f) / 2.0f, 0.0f, std::log(4.0f) / 2.0f));
   expectVec3(m.emission, glm::vec3(2.0f, 4.0f, 6.0f));
   EXPECT_FLOAT_EQ(m.ior, 2.0f);
   EXPECT_FLOAT_EQ(m.roughness, 0.5f);
-  EXPECT_FLOAT_EQ(m.phongExponent, 30.0f);  // alpha 0.25: 2 / 0.0625 - 2
   EXPECT_TRUE(scene.warnings.empty());
 }
 
-TEST(GltfMaterial, MetalIsSchlickConductor) {
+TEST(GltfMaterial, MetallicIsAContinuousMixClampedToItsRange) {
   tinygltf::Material gm;
   gm.pbrMetallicRoughness.baseColorFactor = {0.9, 0.6, 0.3, 1.0};
-  gm.pbrMetallicRoughness.metallicFactor = 0.5;  // binarised at 0.5
+  gm.pbrMetallicRoughness.metallicFactor = 0.5;  // not binarised
   gm.pbrMetallicRoughness.roughnessFactor = 0.0;
   Material m = convertGltfMaterial(gm);
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_SCHLICK_CONDUCTOR);
-  expectVec3(m.reflection, glm::vec3(0.9f, 0.6f, 0.3f));
-  expectVec3(m.specular, glm::vec3(0.9f, 0.6f, 0.3f));
-  expectVec3(m.diffuse, glm::vec3(0.45f, 0.3f, 0.15f));
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
+  expectVec3(m.diffuse, glm::vec3(0.9f, 0.6f, 0.3f));
+  EXPECT_FLOAT_EQ(m.metallic, 0.5f);
+  EXPECT_FLOAT_EQ(m.roughness, 0.0f);
   expectVec3(m.transmission, glm::vec3(0.0f));
-  EXPECT_FLOAT_EQ(m.phongExponent, 10000.0f);
+  gm.pbrMetallicRoughness.metallicFactor = 1.5;
+  gm.pbrMetallicRoughness.roughnessFactor = -2.0;
+  EXPECT_FLOAT_EQ(convertGltfMaterial(gm).metallic, 1.0f);
+  EXPECT_FLOAT_EQ(convertGltfMaterial(gm).roughness, 0.0f);
 }
 
 TEST(GltfMaterial, ThinWalledWhenVolumeHasNoThickness) {
@@ -431,7 +432,7 @@ TEST(GltfMaterial, VolumeWithoutAttenuationDistanceRefractsWithoutAbsorption) {
       {"thicknessFactor", tinygltf::Value(0.5)}, {"attenuationColor", tinygltf::Value(tinygltf::Value::Array{
           tinygltf::Value(0.5), tinygltf::Value(0.5), tinygltf::Value(0.5)})}});
   Material m = convertGltfMaterial(gm);
-  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_FRESNEL_DIELECTRIC);
+  EXPECT_EQ(m.flags, gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF);
   expectVec3(m.absorption, glm::vec3(0.0f));  // attenuationDistance defaults to infinity
   expectVec3(m.transmission, glm::vec3(1.0f));
 }

@@ -63,27 +63,18 @@ struct GltfFactors {
 // The mapping itself (see convertGltfMaterial).
 Material mapFactors(const GltfFactors& f) {
   Material m{};
-  const glm::vec3 c = f.baseColor;
-  const float metal = std::clamp(f.metallic, 0.0f, 1.0f);
   const float t = std::clamp(f.transmission, 0.0f, 1.0f);
-  m.flags = gpu::MATERIAL_NORMALIZED;
-  m.diffuse = c * (1.0f - metal) * (1.0f - t);
-  m.emission = f.emission;
+  m.flags = gpu::MATERIAL_NORMALIZED | gpu::MATERIAL_GLTF;
+  m.diffuse = f.baseColor;
+  m.metallic = std::clamp(f.metallic, 0.0f, 1.0f);
+  m.roughness = std::clamp(f.roughness, 0.0f, 1.0f);
   m.ior = f.ior;
-  m.roughness = f.roughness;
+  m.specular = f.specularColor;
+  m.specularWeight = std::clamp(f.specular, 0.0f, 1.0f);
+  m.transmission = glm::vec3(t);
+  m.emission = f.emission;
+  // Read by the classic model only; kept meaningful for `curtain info`.
   m.phongExponent = phongExponentFromRoughness(f.roughness);
-  if (metal >= 0.5f) {
-    m.flags |= gpu::MATERIAL_SCHLICK_CONDUCTOR;
-    m.reflection = c;  // F0 of the conductor
-    m.specular = c;
-    return m;
-  }
-  m.flags |= gpu::MATERIAL_FRESNEL_DIELECTRIC;
-  const glm::vec3 s = f.specular * f.specularColor;
-  const float f0 = ((f.ior - 1.0f) / (f.ior + 1.0f)) * ((f.ior - 1.0f) / (f.ior + 1.0f));
-  m.reflection = s;
-  m.specular = s * f0;
-  m.transmission = c * t;
   if (t > 0.0f) {
     if (!f.hasVolume || f.thickness == 0.0f) {
       // KHR_materials_volume: "thicknessFactor 0 means the material is thin-walled".
@@ -115,20 +106,17 @@ float phongExponentFromRoughness(float roughness) {
   return std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 10000.0f);
 }
 
-// Mapping of glTF metallic-roughness onto gpu::Material, with base colour c, metallic m,
-// roughness r, transmission t (KHR_materials_transmission), ior (KHR_materials_ior, 1.5 by
-// default), specular s and specular colour sc (KHR_materials_specular):
-//   flags        always MATERIAL_NORMALIZED (glTF BRDFs are energy-normalised)
-//   diffuse      c (1 - m) (1 - t)
-//   m >= 0.5     MATERIAL_SCHLICK_CONDUCTOR, reflection = c (F0), specular = c
-//   m <  0.5     MATERIAL_FRESNEL_DIELECTRIC, reflection = s sc, transmission = c t,
-//                specular = s sc F0(ior) with F0 = ((ior - 1) / (ior + 1))^2
+// glTF metallic-roughness onto gpu::Material's MATERIAL_GLTF model (gpu_types.h), with base
+// colour c, metallic m, roughness r, transmission t (KHR_materials_transmission), ior
+// (KHR_materials_ior, 1.5 by default), specular s and specular colour sc (KHR_materials_specular):
+//   flags        MATERIAL_NORMALIZED | MATERIAL_GLTF
+//   diffuse      c;  metallic m;  roughness r;  ior;  specular sc;  specularWeight s
+//   transmission (t, t, t)
 //   t > 0        without KHR_materials_volume or with thicknessFactor 0: MATERIAL_THIN_WALLED;
 //                else refracting, absorption = -ln(attenuationColor) / attenuationDistance
 //                (0 when the distance is infinite, the extension's default)
 //   emission     emissiveFactor * emissiveStrength (KHR_materials_emissive_strength)
-//   roughness    r; phongExponent = phongExponentFromRoughness(r)
-// Metals are binarised at 0.5 because the Whitted model has one Fresnel rule per material.
+// The factors are clamped to their ranges ([0, 1]; ior >= 1).
 Material convertGltfMaterial(const tinygltf::Material& material) {
   GltfFactors f;
   const tinygltf::PbrMetallicRoughness& pbr = material.pbrMetallicRoughness;
