@@ -11,6 +11,7 @@
 #include "lib/sampling.glsl"
 #include "lib/camera.glsl"
 #include "lib/environment.glsl"
+#include "lib/surface_textures.glsl"
 
 layout(local_size_x = TRACE_GROUP_X, local_size_y = TRACE_GROUP_Y) in;
 
@@ -29,6 +30,7 @@ struct PendingRay {
   vec3 scale;   // weight times the Beer-Lambert transmittance of the segments before this ray
   vec3 sigma;   // absorption of the medium this ray travels in
   uint depth;   // 1 for camera rays
+  float path;   // distance travelled from the camera to this ray's origin (ray cones)
 };
 
 uint countRays[COUNTER_COUNT];
@@ -101,7 +103,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
 vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
   PendingRay stack[RAY_STACK_CAPACITY];
   uint sp = 0u;
-  stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u);
+  stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u, 0.0);
   vec3 radiance = vec3(0.0);
   while (sp > 0u) {
     PendingRay ray = stack[--sp];
@@ -117,6 +119,12 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 scale = HAS_ABSORPTION ? ray.scale * exp(-ray.sigma * hit.t) : ray.scale;
     SurfaceHit s = surfaceAt(ray.origin, ray.dir, hit);
     Material m = materials[s.material];
+    if (HAS_TEXTURES && (hit.primRef >> PRIM_KIND_SHIFT) == PRIM_TRIANGLE && isGltfMaterial(m)) {
+      // The cone keeps the camera's per-pixel spread through every bounce (docs/textures.md).
+      m = texturedMaterial(m, s.material, hit.primRef & PRIM_INDEX_MASK, hit.b1, hit.b2,
+                           frame.pixelSpreadAngle * (ray.path + hit.t), ray.dir,
+                           s.geometricNormal);
+    }
     bool entering = dot(ray.dir, s.geometricNormal) < 0.0;
     vec3 n = entering ? s.shadingNormal : -s.shadingNormal;
     vec3 nf = entering ? s.geometricNormal : -s.geometricNormal;
@@ -179,7 +187,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
       if (sp < RAY_STACK_CAPACITY) {
         vec3 sigmaT = (!HAS_ABSORPTION || thin) ? ray.sigma : (entering ? m.absorption : vec3(0.0));
         stack[sp++] = PendingRay(spawnOrigin(s, refracted, -nf), refracted, weightT, scale * wT,
-                                 sigmaT, ray.depth + 1u);
+                                 sigmaT, ray.depth + 1u, ray.path + hit.t);
         countRays[COUNTER_REFRACTED]++;
       } else {
         countRays[COUNTER_STACK_OVERFLOW]++;
@@ -189,7 +197,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     if (maxComponent(weightR) >= frame.minContribution && maxComponent(weightR) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
         stack[sp++] = PendingRay(spawnOrigin(s, reflected, nf), reflected, weightR, scale * wR,
-                                 ray.sigma, ray.depth + 1u);
+                                 ray.sigma, ray.depth + 1u, ray.path + hit.t);
         countRays[COUNTER_REFLECTED]++;
       } else {
         countRays[COUNTER_STACK_OVERFLOW]++;

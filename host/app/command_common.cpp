@@ -17,13 +17,19 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
   if (!s.ok()) return s;
   for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
   Scene& scene = s.value();
-  if (!scene.textures.empty()) {
-    // Read by the importer, not yet sampled by the trace kernel: say so rather than render a
-    // textured model with its factors alone and no word.
+  // What the importer reads but the kernel does not use yet: said once rather than rendered
+  // without a word (docs/textures.md).
+  size_t normalMaps = 0, occlusionMaps = 0, alphaMaterials = 0;
+  for (const MaterialTextures& mt : scene.materialTextures) {
+    normalMaps += mt.normal.present();
+    occlusionMaps += mt.occlusion.present();
+    alphaMaterials += mt.alphaMode != gpu::ALPHA_MODE_OPAQUE;
+  }
+  if (normalMaps + occlusionMaps + alphaMaterials > 0) {
     std::fprintf(stderr,
-                 "curtain: warning: %s: ignoring %zu texture(s) when rendering: the kernel uses the "
-                 "materials' factors only (textures are not sampled yet)\n",
-                 scene.source.c_str(), scene.textures.size());
+                 "curtain: warning: %s: ignoring %zu normal texture(s), %zu occlusion texture(s) "
+                 "and the alpha mode of %zu material(s): not rendered yet\n",
+                 scene.source.c_str(), normalMaps, occlusionMaps, alphaMaterials);
   }
   EnvironmentDesc& env = scene.environment;
   if (o.environment && *o.environment == "none") {

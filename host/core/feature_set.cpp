@@ -1,5 +1,7 @@
 #include "feature_set.h"
 
+#include "gpu_geometry.h"
+
 #include <algorithm>
 #include <cstdio>
 
@@ -38,6 +40,7 @@ const char* featureName(uint32_t f) {
     case gpu::FEATURE_CAMERA_DOME: return "dome-camera";
     case gpu::FEATURE_ENVIRONMENT: return "environment";
     case gpu::FEATURE_GLTF_BRDF: return "gltf-brdf";
+    case gpu::FEATURE_TEXTURES: return "textures";
     default: return "unknown";
   }
 }
@@ -106,6 +109,7 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   if (scene.camera.lensRadius > 0.0f) m |= gpu::FEATURE_DEPTH_OF_FIELD;
   if (hasMotion(scene)) m |= gpu::FEATURE_MOTION_BLUR;
   if (scene.environment.kind != gpu::ENV_NONE) m |= gpu::FEATURE_ENVIRONMENT;
+  if (usesSurfaceAttributes(scene)) m |= gpu::FEATURE_TEXTURES;
   if (scene.camera.projection == gpu::CAMERA_FISHEYE) m |= gpu::FEATURE_CAMERA_FISHEYE;
   if (scene.camera.projection == gpu::CAMERA_EQUIRECTANGULAR) m |= gpu::FEATURE_CAMERA_PANORAMA;
   if (scene.camera.projection == gpu::CAMERA_DOME) m |= gpu::FEATURE_CAMERA_DOME;

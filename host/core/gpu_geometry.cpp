@@ -16,7 +16,8 @@ glm::vec3 transformPoint(const glm::dmat4& m, const glm::vec3& p) {
 
 // One instance's triangles at key 0, and for a moving instance its keys 1..K as displacements
 // from key 0 (gpu_types.h, "Keyframed motion blur").
-void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormals, GpuGeometry& g) {
+void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormals,
+                    bool attributes, GpuGeometry& g) {
   const Mesh& mesh = scene.meshes[inst.mesh];
   const std::vector<glm::dmat4> keys = instanceMotionKeys(scene.camera, inst);
   const uint32_t segments = static_cast<uint32_t>(keys.size() - 1);
@@ -52,6 +53,15 @@ void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormal
       }
     }
     g.triangles.push_back(t);
+    if (attributes) {
+      gpu::TriangleAttributes a{};
+      for (int k = 0; k < 3; ++k) {
+        a.uv0[k] = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[idx[k]];
+        a.uv1[k] = mesh.uvs1.empty() ? glm::vec2(0.0f) : mesh.uvs1[idx[k]];
+        a.color[k] = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[idx[k]];
+      }
+      g.triangleAttributes.push_back(a);
+    }
   }
 }
 
@@ -81,7 +91,10 @@ GpuGeometry flattenGeometry(const Scene& scene) {
   bool anyNormals = false;
   for (const MeshInstance& inst : scene.instances) anyNormals |= !scene.meshes[inst.mesh].normals.empty();
   g.triangles.reserve(triangleCount(scene));
-  for (const MeshInstance& inst : scene.instances) appendInstance(scene, inst, anyNormals, g);
+  const bool attributes = usesSurfaceAttributes(scene);
+  for (const MeshInstance& inst : scene.instances) {
+    appendInstance(scene, inst, anyNormals, attributes, g);
+  }
   for (const SphereDesc& s : scene.spheres) appendSphere(scene, s, g);
   for (const ConeDesc& c : scene.cones) {
     g.cones.push_back(gpu::Cone{c.base, c.baseRadius, c.apex, c.apexRadius, c.material, 0u});
@@ -90,6 +103,14 @@ GpuGeometry flattenGeometry(const Scene& scene) {
     appendGpuHeightfield(h, g.heightfields, g.heightfieldHeights, g.heightfieldMinMax);
   }
   return g;
+}
+
+bool usesSurfaceAttributes(const Scene& scene) {
+  if (!scene.textures.empty()) return true;
+  for (const MeshInstance& inst : scene.instances) {
+    if (!scene.meshes[inst.mesh].colors.empty()) return true;
+  }
+  return false;
 }
 
 bool isDegenerate(const gpu::Triangle& t) {

@@ -11,6 +11,8 @@ namespace curtain {
 struct GpuGeometry {
   std::vector<gpu::Triangle> triangles;
   std::vector<gpu::TriangleNormals> triangleNormals;  // empty unless some mesh has normals
+  // Empty unless usesSurfaceAttributes(scene): parallel to triangles.
+  std::vector<gpu::TriangleAttributes> triangleAttributes;
   std::vector<gpu::Sphere> spheres;
   std::vector<gpu::Cone> cones;
   // Motion keys 1..K of the moving triangles and spheres (gpu_types.h, "Keyframed motion blur"),
@@ -27,6 +29,9 @@ struct GpuGeometry {
 };
 
 GpuGeometry flattenGeometry(const Scene& scene);
+
+// Whether the scene has textures or vertex colours, so that triangles carry TriangleAttributes.
+bool usesSurfaceAttributes(const Scene& scene);
 
 // Twice the area is zero (or not finite): such a triangle is kept for numbering but never hit.
 bool isDegenerate(const gpu::Triangle& t);

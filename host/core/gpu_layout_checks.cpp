@@ -50,6 +50,7 @@ static_assert(offsetof(CameraParams, focusDistance) == 64);
 static_assert(offsetof(CameraParams, fisheyeFov) == 76);
 static_assert(sizeof(FrameParams) == 240);
 static_assert(offsetof(FrameParams, environment) == 208);
+static_assert(offsetof(FrameParams, pixelSpreadAngle) == 156);
 static_assert(offsetof(FrameParams, tableOffsets) == 160);
 static_assert(sizeof(SphereMotion) == 16);
 static_assert(offsetof(SphereMotion, radius) == 12);

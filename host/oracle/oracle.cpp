@@ -6,6 +6,7 @@
 
 #include "area_lights.h"
 #include "gltf_brdf.h"
+#include "surface_textures.h"
 #include "intersect.h"
 #include "lighting.h"
 #include "optics.h"
@@ -74,6 +75,10 @@ Stats& Stats::operator+=(const Stats& o) {
 }
 
 Status checkOracleSupport(const Scene& scene) {
+  if (!scene.textures.empty()) {
+    Result<TextureGpuData> t = makeTextureGpuData(scene);
+    if (!t.ok()) return t.error();
+  }
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     if (!isPunctualLight(scene.lights[i]) && !isAreaLight(scene.lights[i])) {
       return makeError(scene.source, "light " + std::to_string(i) + ": type " +
@@ -91,6 +96,11 @@ Oracle::Oracle(const Scene& scene)
       background_(scene.background),
       ambient_(scene.ambient),
       environment_(environmentOf(scene.environment)) {
+  if (!scene.textures.empty()) {
+    Result<TextureGpuData> t = makeTextureGpuData(scene);
+    if (!t.ok()) checkFailed(__FILE__, __LINE__, t.error().message);  // checkOracleSupport refuses
+    textures_ = std::move(t.value());
+  }
   CURTAIN_CHECK_LE(world_.triangles.size(), size_t(gpu::PRIM_INDEX_MASK));
 }
 
@@ -247,14 +257,20 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
 
 glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
                          const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
-                         const SampleContext& sample, Stats& stats) const {
+                         const SampleContext& sample, Stats& stats, double path) const {
   Hit hit = closestHitExcluding(ray, ex, kInfinity, sample.time);
   if (!hit.hit) {  // a miss is not attenuated
     return environment_.kind() == gpu::ENV_NONE ? background_ : environment_.radiance(ray.direction);
   }
   if (depth == 1) ++stats.cameraHits;
 
-  const Material& m = materials_[hit.material];
+  Material m = materials_[hit.material];
+  if (!textures_.materials.empty() && primKind(hit.primRef) == gpu::PRIM_TRIANGLE && isGltf(m)) {
+    // docs/textures.md: the cone keeps the camera's per-pixel spread through every bounce.
+    m = texturedMaterial(m, textures_.materials[hit.material], textures_,
+                         world_.triangles[primIndex(hit.primRef)], sample.time, hit.u, hit.v,
+                         sample.pixelSpread * (path + hit.t), ray.direction);
+  }
   glm::dvec3 p = ray.origin + hit.t * ray.direction;
   SurfaceFrame frame = orientSurface(ray.direction, hit);
   Exclusion spawn{hit.primRef, spawnEpsilon(p)};
@@ -305,7 +321,7 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
       ++stats.reflectedRays;
       Ray r{p, reflected};
       l += w.reflection * trace(r, depth + 1, throughput * w.reflection, sigma, spawn, options,
-                                sample, stats);
+                                sample, stats, path + hit.t);
     }
     if (w.refractedDirection && glm::dot(*w.refractedDirection, frame.nFace) < 0.0 &&
         worthTracing(w.transmission)) {
@@ -315,7 +331,7 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
                           : frame.entering ? glm::dvec3(m.absorption)
                                            : glm::dvec3(0.0);
       l += w.transmission * trace(r, depth + 1, throughput * w.transmission, inside, spawn,
-                                  options, sample, stats);
+                                  options, sample, stats, path + hit.t);
     }
   }
   // Beer-Lambert over the segment just travelled (unit directions: t is a distance).

@@ -12,6 +12,7 @@
 #include "../core/error.h"
 #include "../core/sample_points.h"
 #include "../core/scene.h"
+#include "../core/texture/texture_gpu.h"
 #include "environment.h"
 #include "ray.h"
 #include "world.h"
@@ -43,6 +44,7 @@ struct SampleContext {
   uint32_t x = 0, y = 0;                 // the pixel
   uint32_t sample = 0;                   // the sample index s
   double time = 0.0;                     // scene time: moving primitives at their keyed pose then
+  double pixelSpread = 0.0;              // ray-cone spread, radians per pixel (textures only)
 };
 
 // Whether the oracle can render this scene: every light type of gpu_types.h (point, spot,
@@ -81,9 +83,10 @@ class Oracle {
   };
   Hit closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax, double time) const;
   bool occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax, double time) const;
+  // `path`: the distance from the camera to ray's origin along the ray tree (ray cones).
   glm::dvec3 trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
                    const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
-                   const SampleContext& sample, Stats& stats) const;
+                   const SampleContext& sample, Stats& stats, double path = 0.0) const;
   // Step 4 of whitted.md for every light; area lights with one sample each at `bounce`.
   glm::dvec3 directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
                          const glm::dvec3& view, const Material& m, const Exclusion& ex,
@@ -95,6 +98,7 @@ class Oracle {
   glm::dvec3 background_;
   glm::dvec3 ambient_;
   Environment environment_;  // ENV_NONE: misses see background_
+  TextureGpuData textures_;  // the scene's texels and material slots (empty without textures)
 };
 
 }  // namespace curtain::oracle

@@ -8,6 +8,7 @@
 #include "../core/feature_set.h"
 #include "../core/sample_tables.h"
 #include "camera.h"
+#include "surface_textures.h"
 #include "warps.h"
 
 namespace curtain::oracle {
@@ -48,6 +49,7 @@ Result<OracleImage> render(const Scene& scene, uint32_t width, uint32_t height,
 
   const CameraModel& cam = camera.value();
   const bool motion = hasMotion(scene);
+  const double pixelSpread = pixelSpreadAngle(scene.camera, height);
   const Oracle oracle(scene);
   OracleImage image;
   image.width = width;
@@ -62,7 +64,7 @@ Result<OracleImage> render(const Scene& scene, uint32_t width, uint32_t height,
     const glm::dvec2 lens = cam.usesLens()
                                 ? glm::dvec2(samplePoint(tables, gpu::SAMPLE_DIM_LENS, 0, 0, x, y, s))
                                 : glm::dvec2(0.5);
-    SampleContext context{&tables, x, y, s, cam.shutterOpen};
+    SampleContext context{&tables, x, y, s, cam.shutterOpen, pixelSpread};
     if (motion) {
       const double u = samplePoint(tables, gpu::SAMPLE_DIM_TIME, 0, 0, x, y, s).x;
       context.time = cam.shutterOpen + (cam.shutterClose - cam.shutterOpen) * u;

@@ -65,6 +65,11 @@ void appendInstance(const Scene& scene, const MeshInstance& instance, World& wor
         for (uint32_t k : idx) tri.keys.push_back(transformPoint(key, mesh.positions[k]));
       }
     }
+    for (int k = 0; k < 3; ++k) {
+      if (!mesh.uvs.empty()) tri.uv0[k] = glm::dvec2(mesh.uvs[idx[k]]);
+      if (!mesh.uvs1.empty()) tri.uv1[k] = glm::dvec2(mesh.uvs1[idx[k]]);
+      if (!mesh.colors.empty()) tri.color[k] = glm::dvec4(mesh.colors[idx[k]]);
+    }
     tri.material = mesh.material;
     world.triangles.push_back(tri);
   }

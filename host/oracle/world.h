@@ -30,6 +30,10 @@ struct WorldTriangle {
   glm::dvec3 n0, n1, n2;          // world-space unit vertex normals (when hasNormals)
   glm::dvec3 geometricNormal;     // normalize(cross(v1 - v0, v2 - v0)); zero when degenerate
   bool hasNormals = false;        // false for an instance that turns or scales over the shutter
+  // Texture coordinates (TEXCOORD_0, _1; (0, 0) when the mesh has none) and COLOR_0 (linear
+  // RGBA; 1 when none) at v0, v1, v2.
+  glm::dvec2 uv0[3]{}, uv1[3]{};
+  glm::dvec4 color[3]{glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};
   uint32_t material = 0;
   MotionSpan motion;
   std::vector<glm::dvec3> keys;   // 3 (K + 1) vertices: key k's v0, v1, v2 at 3k .. 3k + 2

@@ -1,5 +1,6 @@
 #include "camera_params.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace curtain {
@@ -25,6 +26,16 @@ gpu::CameraParams makeCameraParams(const Camera& c, uint32_t width, uint32_t hei
   p.shutterClose = c.shutterClose;
   p.fisheyeFov = c.fisheyeFovRadians;
   return p;
+}
+
+float pixelSpreadAngle(const Camera& c, uint32_t height) {
+  const float h = float(std::max(height, 1u));
+  switch (c.projection) {
+    case gpu::CAMERA_FISHEYE: return c.fisheyeFovRadians / h;
+    case gpu::CAMERA_EQUIRECTANGULAR:
+    case gpu::CAMERA_DOME: return 3.14159265f / h;
+    default: return 2.0f * std::tan(0.5f * c.verticalFovRadians) / h;
+  }
 }
 
 }  // namespace curtain

@@ -4,6 +4,7 @@
 
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh_wide.h"
+#include "core/texture/texture_gpu.h"
 
 namespace curtain {
 
@@ -82,6 +83,13 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   kernel.bindTexels(gpu::BINDING_CONES, g.bound(g.cones), VK_FORMAT_R32G32_UINT);
 }
 
+void bindSceneTextures(vk::Kernel& kernel, const GpuScene& g) {
+  kernel.bind(gpu::BINDING_VERTEX_ATTRIBUTES, g.bound(g.triangleAttributes));
+  kernel.bind(gpu::BINDING_TEXTURE_INFOS, g.bound(g.textureInfos));
+  kernel.bind(gpu::BINDING_MATERIAL_TEXTURES, g.bound(g.materialTextures));
+  kernel.bindTexels(gpu::BINDING_TEXELS, g.bound(g.texels), VK_FORMAT_R8G8B8A8_UNORM);
+}
+
 namespace {
 
 // Payload sizes, with the 4-wide tree's bytes given (uploadScene has the tree already).
@@ -101,6 +109,7 @@ std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
       {"height fields", g.heightfields.size() * sizeof(gpu::Heightfield)},
       {"height field heights", g.heightfieldHeights.size() * sizeof(float)},
       {"height field quadtrees", g.heightfieldMinMax.size() * sizeof(glm::vec2)},
+      {"triangle attributes", g.triangleAttributes.size() * sizeof(gpu::TriangleAttributes)},
   };
 }
 
@@ -161,6 +170,20 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(heightfields, g.heightfields, "height fields")
   CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
   CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
+  CURTAIN_UPLOAD(triangleAttributes, g.triangleAttributes, "triangle attributes")
+  if (!scene.textures.empty()) {
+    Result<TextureGpuData> t = makeTextureGpuData(scene);
+    if (!t.ok()) return t.error();
+    if (t->texelCount() > maxTexels) {
+      return makeError(scene.source, "the scene's textures need " +
+                                         std::to_string(t->texelCount()) +
+                                         " texels, more than this device's " +
+                                         std::to_string(maxTexels) + " (maxTexelBufferElements)");
+    }
+    CURTAIN_UPLOAD(textureInfos, t->infos, "texture infos")
+    CURTAIN_UPLOAD(texels, t->texels, "texels")
+    CURTAIN_UPLOAD(materialTextures, t->materials, "material textures")
+  }
 #undef CURTAIN_UPLOAD
   Result<vk::Buffer> placeholder = vk::Buffer::create(
       ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,

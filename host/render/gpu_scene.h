@@ -23,6 +23,9 @@ struct GpuScene {
   vk::Buffer nodes, primRefs, triangles, triangleNormals, spheres, cones, materials, lights;
   vk::Buffer sphereMotion, triangleMotion;  // motion blur only
   vk::Buffer heightfields, heightfieldHeights, heightfieldMinMax;  // height fields only
+  // Textures and vertex colours only (shared/textures.h): per-triangle attributes, texture
+  // infos, every level's RGBA8 texels (an R8G8B8A8_UNORM texel view), material texture slots.
+  vk::Buffer triangleAttributes, textureInfos, texels, materialTextures;
   vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
   const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`
@@ -33,6 +36,8 @@ struct GpuScene {
 // same buffers; lib/scene_buffers.glsl says why): nodes, primitive references, triangles, spheres,
 // cones, with their view formats. Every kernel that includes lib/scene_buffers.glsl has these.
 void bindSceneTexels(vk::Kernel& kernel, const GpuScene& scene);
+// The surface-attribute, texture and material-texture buffers of the trace kernel.
+void bindSceneTextures(vk::Kernel& kernel, const GpuScene& scene);
 
 // Payload sizes of every scene buffer, computed without a device (for `curtain info`).
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& geometry,

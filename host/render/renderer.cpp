@@ -116,6 +116,7 @@ Status Renderer::init() {
   resolve_ = std::make_unique<vk::Kernel>(ctx_, "resolve", curtain_shaders_find("resolve"));
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
   bindSceneTexels(*trace_, gpu_);
+  bindSceneTextures(*trace_, gpu_);
   trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.bound(gpu_.triangleNormals));
   trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
   trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
@@ -176,6 +177,7 @@ void Renderer::setCamera(const Camera& camera) {
   frame_.camera = options_.cornerRays
                       ? makeCameraParams(camera, options_.width - 1, options_.height - 1, gpu_.worldOrigin)
                       : makeCameraParams(camera, options_.width, options_.height, gpu_.worldOrigin);
+  frame_.pixelSpreadAngle = pixelSpreadAngle(camera, options_.height);
   reset();
 }
 

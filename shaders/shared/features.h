@@ -32,7 +32,8 @@ CURTAIN_CONST(uint, FEATURE_CAMERA_PANORAMA, 1u << 23);  // equirectangular
 CURTAIN_CONST(uint, FEATURE_CAMERA_DOME, 1u << 24);
 CURTAIN_CONST(uint, FEATURE_ENVIRONMENT, 1u << 25);  // light from outside (shared/environment.h)
 CURTAIN_CONST(uint, FEATURE_GLTF_BRDF, 1u << 26);    // MATERIAL_GLTF materials
-CURTAIN_CONST(uint, FEATURE_COUNT, 27u);
-CURTAIN_CONST(uint, FEATURE_ALL, (1u << 27) - 1u);
+CURTAIN_CONST(uint, FEATURE_TEXTURES, 1u << 27);     // textures and vertex colours (shared/textures.h)
+CURTAIN_CONST(uint, FEATURE_COUNT, 28u);
+CURTAIN_CONST(uint, FEATURE_ALL, (1u << 28) - 1u);
 CURTAIN_END_SHARED
 #endif

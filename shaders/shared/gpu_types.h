@@ -49,6 +49,16 @@ struct TriangleNormals {
   vec3 n2;
 };
 
+// Per-vertex surface attributes of a triangle for textures and vertex colours (glTF TEXCOORD_0,
+// TEXCOORD_1 and COLOR_0 as linear RGBA), parallel to the triangle buffer; made only when the
+// scene has textures or vertex colours (FEATURE_TEXTURES). A mesh without a set has uv (0, 0)
+// and colour (1, 1, 1, 1). 96 bytes.
+struct TriangleAttributes {
+  vec2 uv0[3];
+  vec2 uv1[3];
+  vec4 color[3];
+};
+
 // An analytic sphere, 24 bytes.
 struct Sphere {
   vec3 center;
@@ -206,7 +216,7 @@ struct FrameParams {
   uint tableSize;         // points per sample table
   uint hasMotion;         // 1 when the motion buffers exist (the full variant checks it)
   uint cornerRays;        // 1: one ray through each pixel corner of a (width-1)x(height-1) film (SPD)
-  uint pad2;
+  float pixelSpreadAngle;  // ray-cone spread of a camera ray, radians per pixel (docs/textures.md)
   uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
   Environment environment;  // light from outside; ENV_NONE: a ray that leaves sees `background`
 };

@@ -1,0 +1,57 @@
+// A glTF material at a triangle hit with its textures and vertex colours applied
+// (docs/textures.md): the per-triangle attributes, the material's texture slots, and the texture
+// level of detail from the ray cone. Needs lib/scene_buffers.glsl's triangle fetch.
+#ifndef CURTAIN_LIB_SURFACE_TEXTURES_GLSL
+#define CURTAIN_LIB_SURFACE_TEXTURES_GLSL
+#include "lib/common.glsl"
+#include "lib/scene_buffers.glsl"
+#include "lib/texture.glsl"
+
+layout(scalar, binding = BINDING_VERTEX_ATTRIBUTES) readonly buffer TriangleAttributeBuffer {
+  TriangleAttributes triangleAttributes[];
+};
+layout(scalar, binding = BINDING_MATERIAL_TEXTURES) readonly buffer MaterialTextureBuffer {
+  MaterialTextures materialTextures[];
+};
+
+// The lod is kept finite: a grazing cone on a triangle whose uvs are all equal would give
+// inf - inf (docs/textures.md).
+float finiteLod(float lod) { return lod > -64.0 ? min(lod, 64.0) : -64.0; }
+
+// Slot `slot` of material `material` at barycentrics (b1, b2) of triangle `tri`, for a cone of
+// width coneWidth along dir (ng: unit geometric normal); vec4(1) when the slot is empty.
+vec4 sampleSlot(MaterialTextures mt, uint slot, Triangle tri, TriangleAttributes a, float b1,
+                float b2, float coneWidth, vec3 dir, vec3 ng, bool srgb) {
+  TextureSlot ts = mt.slots[slot];
+  if (ts.texture == INVALID_INDEX) return vec4(1.0);
+  vec2 t0 = textureSlotUv(ts, a.uv0[0], a.uv1[0]);
+  vec2 t1 = textureSlotUv(ts, a.uv0[1], a.uv1[1]);
+  vec2 t2 = textureSlotUv(ts, a.uv0[2], a.uv1[2]);
+  vec2 uv = (1.0 - b1 - b2) * t0 + b1 * t1 + b2 * t2;
+  TextureInfo info = textureInfos[ts.texture];
+  float k = triangleLodConstant(tri.v0, tri.v1, tri.v2, t0, t1, t2, info.width, info.height);
+  return sampleTexture(ts.texture, uv, finiteLod(rayConeLod(k, coneWidth, dir, ng)), srgb);
+}
+
+// m at the hit: base colour x COLOR_0 x baseColorTexture (sRGB), roughness x G and metallic x B
+// of metallicRoughnessTexture, emission x emissiveTexture (sRGB), transmission x R of
+// transmissionTexture, specularWeight x A of specularTexture, specular colour x
+// specularColorTexture (sRGB).
+Material texturedMaterial(Material m, uint material, uint triangle, float b1, float b2,
+                          float coneWidth, vec3 dir, vec3 ng) {
+  Triangle tri = triangleAt(triangle);
+  TriangleAttributes a = triangleAttributes[triangle];
+  vec4 colour = (1.0 - b1 - b2) * a.color[0] + b1 * a.color[1] + b2 * a.color[2];
+  m.diffuse *= colour.rgb;
+  MaterialTextures mt = materialTextures[material];
+  m.diffuse *= sampleSlot(mt, TEXTURE_SLOT_BASE_COLOR, tri, a, b1, b2, coneWidth, dir, ng, true).rgb;
+  vec4 mr = sampleSlot(mt, TEXTURE_SLOT_METALLIC_ROUGHNESS, tri, a, b1, b2, coneWidth, dir, ng, false);
+  m.roughness *= mr.g;
+  m.metallic *= mr.b;
+  m.emission *= sampleSlot(mt, TEXTURE_SLOT_EMISSIVE, tri, a, b1, b2, coneWidth, dir, ng, true).rgb;
+  m.transmission *= sampleSlot(mt, TEXTURE_SLOT_TRANSMISSION, tri, a, b1, b2, coneWidth, dir, ng, false).r;
+  m.specularWeight *= sampleSlot(mt, TEXTURE_SLOT_SPECULAR, tri, a, b1, b2, coneWidth, dir, ng, false).a;
+  m.specular *= sampleSlot(mt, TEXTURE_SLOT_SPECULAR_COLOR, tri, a, b1, b2, coneWidth, dir, ng, true).rgb;
+  return m;
+}
+#endif

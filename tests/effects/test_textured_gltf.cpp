@@ -1,0 +1,80 @@
+// Textured glTF samples under the default sky (docs/textures.md, docs/environment.md), rendered by
+// the trace kernel and by the oracle with the same samples: base colour, metallic-roughness,
+// emissive and transmission textures, TEXCOORD_1, KHR_texture_transform, wrap modes, COLOR_0, and
+// the ray-cone level of detail. The bounds are those of test_gpu_vs_oracle.cpp (float rounding:
+// mean |diff| over the pixels that did not diverge < 1e-5; diverged ray trees: < 1% of pixels
+// off by more than 1e-3). Measured on lavapipe: 0 pixels diverged on every model, mean |diff|
+// 5.6e-8 (BoxTextured), 7.0e-9 (Duck), 2.3e-8 (TextureSettingsTest), 6.6e-9 (MultiUVTest), 1.1e-8
+// (VertexColorTest): margins of 180x and more. And the comparison can fail: the same GPU render
+// with the textures left out must differ from the oracle's textured image in many pixels.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "../gpu/gpu_fixture.h"
+#include "core/scene_loader.h"
+#include "render_support.h"
+#include "support/test_support.h"
+
+namespace curtain::test {
+namespace {
+
+class TexturedGltf : public GpuTest {
+ protected:
+  void check(const std::string& relative, uint32_t w, uint32_t h) {
+    const auto path = sharedScene(relative);
+    CURTAIN_REQUIRE_SHARED_SCENE(path);
+    Result<Scene> loaded = loadScene(path);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    Scene& scene = loaded.value();
+    ASSERT_FALSE(scene.textures.empty() && scene.meshes[0].colors.empty()) << relative;
+    applyDefaultEnvironment(scene);
+    RenderOptions ro;
+    ro.width = w;
+    ro.height = h;
+    ro.maxDepth = 3;
+    ro.seed = 7;
+    const uint32_t spp = 2;
+    GpuRender gpu = renderGpu(ctx(), scene, ro, spp, 2);
+    ASSERT_FALSE(gpu.image.pixels.empty());
+    oracle::TraceOptions to;
+    to.maxDepth = ro.maxDepth;
+    to.minContribution = ro.minContribution;
+    auto ref = oracle::renderImage(scene, w, h, spp, gpu.tables, gpu::FILTER_BOX, to);
+    ASSERT_TRUE(ref.ok()) << ref.error().message;
+    ImageDiff d = compareImages(gpu.image, ref.value());
+    std::printf("[textures] %-58s %ux%u %u spp: %.3f%% pixels diverged (> 1e-3, max %.3f), mean "
+                "|diff| of the rest %.2e\n",
+                relative.c_str(), w, h, spp, 100.0 * d.fractionAbove, d.maxAbs, d.meanAbs);
+    const std::string name = path.stem().string();
+    saveImage("textured_gltf", name + "_gpu", gpu.image);
+    saveImage("textured_gltf", name + "_oracle", toLinear(ref.value()));
+    EXPECT_LT(d.meanAbs, 1e-5) << relative;
+    EXPECT_LT(d.fractionAbove, 0.01) << relative;
+    if (!scene.textures.empty()) {
+      Scene plain = scene;
+      plain.textures.clear();
+      plain.materialTextures.clear();
+      GpuRender untextured = renderGpu(ctx(), plain, ro, spp, 2);
+      ImageDiff u = compareImages(untextured.image, ref.value());
+      std::printf("[textures] %-58s without its textures: %.1f%% pixels off by > 1e-3\n",
+                  relative.c_str(), 100.0 * u.fractionAbove);
+      // Measured 37.2% (BoxTextured), 6.0% (Duck: every duck pixel, the duck is small here),
+      // 12.7%, 15.9%, 33.2%: bound 3%.
+      EXPECT_GT(u.fractionAbove, 0.03) << relative;
+    }
+  }
+};
+
+TEST_F(TexturedGltf, BoxTextured) { check("gltf/BoxTextured/glTF-Binary/BoxTextured.glb", 48, 36); }
+TEST_F(TexturedGltf, Duck) { check("gltf/Duck/glTF-Binary/Duck.glb", 48, 36); }
+TEST_F(TexturedGltf, TextureSettings) {
+  check("gltf/TextureSettingsTest/glTF-Binary/TextureSettingsTest.glb", 64, 48);
+}
+TEST_F(TexturedGltf, MultiUv) { check("gltf/MultiUVTest/glTF-Binary/MultiUVTest.glb", 48, 36); }
+TEST_F(TexturedGltf, VertexColors) {
+  check("gltf/VertexColorTest/glTF-Binary/VertexColorTest.glb", 48, 36);
+}
+
+}  // namespace
+}  // namespace curtain::test
