@@ -121,9 +121,12 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     Material m = materials[s.material];
     if (HAS_TEXTURES && (hit.primRef >> PRIM_KIND_SHIFT) == PRIM_TRIANGLE && isGltfMaterial(m)) {
       // The cone keeps the camera's per-pixel spread through every bounce (docs/textures.md).
-      m = texturedMaterial(m, s.material, hit.primRef & PRIM_INDEX_MASK, hit.b1, hit.b2,
-                           frame.pixelSpreadAngle * (ray.path + hit.t), ray.dir,
+      uint triangle = hit.primRef & PRIM_INDEX_MASK;
+      float coneWidth = frame.pixelSpreadAngle * (ray.path + hit.t);
+      m = texturedMaterial(m, s.material, triangle, hit.b1, hit.b2, coneWidth, ray.dir,
                            s.geometricNormal);
+      s.shadingNormal = normalMapped(s.material, triangle, hit.b1, hit.b2, coneWidth, ray.dir,
+                                     s.geometricNormal, s.shadingNormal);
     }
     bool entering = dot(ray.dir, s.geometricNormal) < 0.0;
     vec3 n = entering ? s.shadingNormal : -s.shadingNormal;

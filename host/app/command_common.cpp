@@ -19,17 +19,15 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
   Scene& scene = s.value();
   // What the importer reads but the kernel does not use yet: said once rather than rendered
   // without a word (docs/textures.md).
-  size_t normalMaps = 0, occlusionMaps = 0, alphaMaterials = 0;
+  size_t alphaMaterials = 0;
   for (const MaterialTextures& mt : scene.materialTextures) {
-    normalMaps += mt.normal.present();
-    occlusionMaps += mt.occlusion.present();
     alphaMaterials += mt.alphaMode != gpu::ALPHA_MODE_OPAQUE;
   }
-  if (normalMaps + occlusionMaps + alphaMaterials > 0) {
+  if (alphaMaterials > 0) {
     std::fprintf(stderr,
-                 "curtain: warning: %s: ignoring %zu normal texture(s), %zu occlusion texture(s) "
-                 "and the alpha mode of %zu material(s): not rendered yet\n",
-                 scene.source.c_str(), normalMaps, occlusionMaps, alphaMaterials);
+                 "curtain: warning: %s: ignoring the alpha mode (MASK or BLEND) of %zu "
+                 "material(s): rendered opaque\n",
+                 scene.source.c_str(), alphaMaterials);
   }
   EnvironmentDesc& env = scene.environment;
   if (o.environment && *o.environment == "none") {

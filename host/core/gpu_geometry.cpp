@@ -26,6 +26,9 @@ void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormal
   // ray's time (lib/shading.glsl carriedNormal; the oracle does the same, host/oracle/surface.cpp).
   const bool keepNormals = !mesh.normals.empty();
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(glm::mat4(keys[0]))));
+  // Tangents follow the surface as positions do; a mirroring transform flips the bitangent.
+  const glm::mat3 tangentMatrix = glm::mat3(glm::mat4(keys[0]));
+  const float handedness = glm::determinant(tangentMatrix) < 0.0f ? -1.0f : 1.0f;
   for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     gpu::Triangle t{};
     const uint32_t idx[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};
@@ -59,6 +62,10 @@ void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormal
         a.uv0[k] = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[idx[k]];
         a.uv1[k] = mesh.uvs1.empty() ? glm::vec2(0.0f) : mesh.uvs1[idx[k]];
         a.color[k] = mesh.colors.empty() ? glm::vec4(1.0f) : mesh.colors[idx[k]];
+        if (!mesh.tangents.empty()) {
+          const glm::vec4 t = mesh.tangents[idx[k]];
+          a.tangent[k] = glm::vec4(glm::normalize(tangentMatrix * glm::vec3(t)), t.w * handedness);
+        }
       }
       g.triangleAttributes.push_back(a);
     }

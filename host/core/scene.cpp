@@ -106,7 +106,12 @@ size_t triangleCount(const Scene& scene) {
 }
 
 bool hasNoLight(const Scene& scene) {
-  if (!scene.lights.empty() || scene.environment.kind != gpu::ENV_NONE) return false;
+  if (scene.environment.kind != gpu::ENV_NONE) return false;
+  const bool emissionCounts = !scene.settings.skyWhenOnlyEmissive;
+  for (const Light& l : scene.lights) {
+    if (l.type != gpu::LIGHT_TRIANGLE || emissionCounts) return false;
+  }
+  if (!emissionCounts) return true;
   for (const Material& m : scene.materials) {
     if (m.emission.r > 0.0f || m.emission.g > 0.0f || m.emission.b > 0.0f) return false;
   }

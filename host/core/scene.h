@@ -118,6 +118,11 @@ struct RenderSettings {
   // Khronos PBR Neutral, the glTF Sample Viewer's default, so they look like their screenshots.
   float exposureEv = 0.0f;
   uint32_t tonemap = gpu::TONEMAP_CLAMP;
+  // Whether a scene lit by emissive surfaces alone still gets the default sky
+  // (applyDefaultEnvironment). glTF: yes, its viewers light every model by an environment and
+  // treat emission as what a surface shows; the other formats: no (a Cornell box's light is an
+  // emissive face).
+  bool skyWhenOnlyEmissive = false;
 };
 
 // Light from outside the scene (docs/environment.md): none, a constant sky, or an equirectangular
@@ -182,7 +187,8 @@ void frameSceneBounds(Scene& scene);
 bool hasMotion(const Scene& scene);
 
 // True when nothing in the scene gives light: no light of any kind, no emissive material and no
-// environment. Such a scene gets the default sky (applyDefaultEnvironment).
+// environment; with settings.skyWhenOnlyEmissive, emissive surfaces (and the triangle lights made
+// from them) do not count. Such a scene gets the default sky (applyDefaultEnvironment).
 bool hasNoLight(const Scene& scene);
 // The documented default for a scene with no light: a uniform white environment of radiance 1.
 // Returns whether it was applied.

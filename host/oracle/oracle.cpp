@@ -267,9 +267,13 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
   Material m = materials_[hit.material];
   if (!textures_.materials.empty() && primKind(hit.primRef) == gpu::PRIM_TRIANGLE && isGltf(m)) {
     // docs/textures.md: the cone keeps the camera's per-pixel spread through every bounce.
-    m = texturedMaterial(m, textures_.materials[hit.material], textures_,
-                         world_.triangles[primIndex(hit.primRef)], sample.time, hit.u, hit.v,
-                         sample.pixelSpread * (path + hit.t), ray.direction);
+    const WorldTriangle& tri = world_.triangles[primIndex(hit.primRef)];
+    const double coneWidth = sample.pixelSpread * (path + hit.t);
+    const gpu::MaterialTextures& slots = textures_.materials[hit.material];
+    m = texturedMaterial(m, slots, textures_, tri, sample.time, hit.u, hit.v, coneWidth,
+                         ray.direction);
+    hit.shadingNormal = normalMapped(slots, textures_, tri, sample.time, hit.u, hit.v, coneWidth,
+                                     ray.direction, hit.shadingNormal);
   }
   glm::dvec3 p = ray.origin + hit.t * ray.direction;
   SurfaceFrame frame = orientSurface(ray.direction, hit);

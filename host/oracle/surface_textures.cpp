@@ -69,4 +69,47 @@ Material texturedMaterial(const Material& m, const gpu::MaterialTextures& slots,
   return out;
 }
 
+glm::dvec3 normalMapped(const gpu::MaterialTextures& slots, const TextureGpuData& textures,
+                        const WorldTriangle& tri, double time, double b1, double b2,
+                        double coneWidth, const glm::dvec3& dir, const glm::dvec3& ns) {
+  const gpu::TextureSlot& slot = slots.slots[gpu::TEXTURE_SLOT_NORMAL];
+  if (slot.texture == gpu::INVALID_INDEX) return ns;
+  const glm::dvec3 p0 = tri.at(0, time), p1 = tri.at(1, time), p2 = tri.at(2, time);
+  glm::dvec3 tangent;
+  double handedness;
+  if (tri.hasTangents) {
+    const glm::dvec4 t = (1.0 - b1 - b2) * tri.tangent[0] + b1 * tri.tangent[1] + b2 * tri.tangent[2];
+    tangent = glm::dvec3(t);
+    handedness = tri.tangent[0].w < 0.0 ? -1.0 : 1.0;
+  } else {
+    // dp/du and dp/dv of the triangle in the normal texture's (transformed) uvs: solve
+    // [e1 e2] = [dp/du dp/dv] [d1 d2] for the two edges.
+    glm::dvec2 t[3];
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec3 h(slot.texCoord == 1 ? tri.uv1[k] : tri.uv0[k], 1.0);
+      t[k] = glm::dvec2(glm::dot(glm::dvec3(slot.transformRow0), h),
+                        glm::dot(glm::dvec3(slot.transformRow1), h));
+    }
+    const glm::dvec2 d1 = t[1] - t[0], d2 = t[2] - t[0];
+    const double det = d1.x * d2.y - d1.y * d2.x;
+    if (det == 0.0) return ns;
+    const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
+    tangent = (e1 * d2.y - e2 * d1.y) / det;
+    const glm::dvec3 dpdv = (e2 * d1.x - e1 * d2.x) / det;
+    // The texture's +y is up, glTF's v runs down: an unmirrored mapping has
+    // cross(ns, dp/du) = -dp/dv direction.
+    handedness = glm::dot(glm::cross(ns, tangent), dpdv) > 0.0 ? -1.0 : 1.0;
+  }
+  tangent -= ns * glm::dot(ns, tangent);
+  if (!(glm::dot(tangent, tangent) > 0.0)) return ns;
+  tangent = glm::normalize(tangent);
+  const glm::dvec3 bitangent = glm::cross(ns, tangent) * handedness;
+  const glm::dvec4 texel =
+      slotValue(slot, textures, tri, time, b1, b2, coneWidth, dir, false);
+  const double scale = slots.normalScale;
+  const glm::dvec3 n = tangent * ((2.0 * texel.x - 1.0) * scale) +
+                       bitangent * ((2.0 * texel.y - 1.0) * scale) + ns * (2.0 * texel.z - 1.0);
+  return glm::dot(n, n) > 0.0 ? glm::normalize(n) : ns;
+}
+
 }  // namespace curtain::oracle

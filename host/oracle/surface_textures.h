@@ -23,4 +23,10 @@ Material texturedMaterial(const Material& m, const gpu::MaterialTextures& slots,
                           const TextureGpuData& textures, const WorldTriangle& tri, double time,
                           double b1, double b2, double coneWidth, const glm::dvec3& dir);
 
+// The unit shading normal ns (not faced) with the material's normal texture applied
+// (docs/textures.md); ns itself without one or when the tangent frame is degenerate.
+glm::dvec3 normalMapped(const gpu::MaterialTextures& slots, const TextureGpuData& textures,
+                        const WorldTriangle& tri, double time, double b1, double b2,
+                        double coneWidth, const glm::dvec3& dir, const glm::dvec3& ns);
+
 }  // namespace curtain::oracle

@@ -69,6 +69,13 @@ void appendInstance(const Scene& scene, const MeshInstance& instance, World& wor
       if (!mesh.uvs.empty()) tri.uv0[k] = glm::dvec2(mesh.uvs[idx[k]]);
       if (!mesh.uvs1.empty()) tri.uv1[k] = glm::dvec2(mesh.uvs1[idx[k]]);
       if (!mesh.colors.empty()) tri.color[k] = glm::dvec4(mesh.colors[idx[k]]);
+      if (!mesh.tangents.empty()) {
+        const glm::dmat3 m(toWorld);
+        const glm::dvec4 t(mesh.tangents[idx[k]]);
+        const double flip = glm::determinant(m) < 0.0 ? -1.0 : 1.0;
+        tri.tangent[k] = glm::dvec4(glm::normalize(m * glm::dvec3(t)), t.w * flip);
+        tri.hasTangents = true;
+      }
     }
     tri.material = mesh.material;
     world.triangles.push_back(tri);

@@ -34,6 +34,10 @@ struct WorldTriangle {
   // RGBA; 1 when none) at v0, v1, v2.
   glm::dvec2 uv0[3]{}, uv1[3]{};
   glm::dvec4 color[3]{glm::dvec4(1.0), glm::dvec4(1.0), glm::dvec4(1.0)};
+  // TANGENT in world space with its handedness (negated under a mirroring instance transform);
+  // hasTangents false when the mesh has none.
+  glm::dvec4 tangent[3]{};
+  bool hasTangents = false;
   uint32_t material = 0;
   MotionSpan motion;
   std::vector<glm::dvec3> keys;   // 3 (K + 1) vertices: key k's v0, v1, v2 at 3k .. 3k + 2

@@ -54,4 +54,46 @@ Material texturedMaterial(Material m, uint material, uint triangle, float b1, fl
   m.specular *= sampleSlot(mt, TEXTURE_SLOT_SPECULAR_COLOR, tri, a, b1, b2, coneWidth, dir, ng, true).rgb;
   return m;
 }
+
+// The unit shading normal ns (as interpolated, not faced) with the material's normal texture
+// applied (docs/textures.md): the texel's xy scaled by normalScale in the frame of the tangent
+// (TANGENT when the mesh has it, else the triangle's dp/du of the normal texture's uvs), the
+// bitangent cross(ns, t) w, and ns. Unchanged without a normal texture or when the frame is
+// degenerate.
+vec3 normalMapped(uint material, uint triangle, float b1, float b2, float coneWidth, vec3 dir,
+                  vec3 ng, vec3 ns) {
+  MaterialTextures mt = materialTextures[material];
+  TextureSlot ts = mt.slots[TEXTURE_SLOT_NORMAL];
+  if (ts.texture == INVALID_INDEX) return ns;
+  Triangle tri = triangleAt(triangle);
+  TriangleAttributes a = triangleAttributes[triangle];
+  vec3 t;
+  float w;
+  if (a.tangent[0].w != 0.0) {
+    t = ((1.0 - b1 - b2) * a.tangent[0] + b1 * a.tangent[1] + b2 * a.tangent[2]).xyz;
+    w = a.tangent[0].w < 0.0 ? -1.0 : 1.0;
+  } else {
+    vec2 t0 = textureSlotUv(ts, a.uv0[0], a.uv1[0]);
+    vec2 d1 = textureSlotUv(ts, a.uv0[1], a.uv1[1]) - t0;
+    vec2 d2 = textureSlotUv(ts, a.uv0[2], a.uv1[2]) - t0;
+    float det = d1.x * d2.y - d1.y * d2.x;
+    if (det == 0.0) return ns;
+    vec3 e1 = tri.v1 - tri.v0, e2 = tri.v2 - tri.v0;
+    t = (e1 * d2.y - e2 * d1.y) / det;       // dp/du
+    vec3 dpdv = (e2 * d1.x - e1 * d2.x) / det;
+    // glTF's v runs down the image and the texture's +y up: an unmirrored mapping has
+    // cross(ns, dp/du) along -dp/dv.
+    w = dot(cross(ns, t), dpdv) > 0.0 ? -1.0 : 1.0;
+  }
+  t -= ns * dot(ns, t);
+  float tt = dot(t, t);
+  if (!(tt > 0.0)) return ns;
+  t *= inversesqrt(tt);
+  vec3 b = cross(ns, t) * w;
+  vec4 tex = sampleSlot(mt, TEXTURE_SLOT_NORMAL, tri, a, b1, b2, coneWidth, dir, ng, false);
+  vec2 xy = (2.0 * tex.xy - 1.0) * mt.normalScale;
+  vec3 n = t * xy.x + b * xy.y + ns * (2.0 * tex.z - 1.0);
+  float nn = dot(n, n);
+  return nn > 0.0 ? n * inversesqrt(nn) : ns;
+}
 #endif

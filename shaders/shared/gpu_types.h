@@ -52,11 +52,14 @@ struct TriangleNormals {
 // Per-vertex surface attributes of a triangle for textures and vertex colours (glTF TEXCOORD_0,
 // TEXCOORD_1 and COLOR_0 as linear RGBA), parallel to the triangle buffer; made only when the
 // scene has textures or vertex colours (FEATURE_TEXTURES). A mesh without a set has uv (0, 0)
-// and colour (1, 1, 1, 1). 96 bytes.
+// and colour (1, 1, 1, 1). tangent: glTF TANGENT in world space (xyz) with its handedness (w,
+// negated under a mirroring transform), or all zero when the mesh has none (the shader then
+// derives one from the normal texture's uvs, docs/textures.md). 144 bytes.
 struct TriangleAttributes {
   vec2 uv0[3];
   vec2 uv1[3];
   vec4 color[3];
+  vec4 tangent[3];
 };
 
 // An analytic sphere, 24 bytes.

@@ -63,6 +63,19 @@ class TexturedGltf : public GpuTest {
       // 12.7%, 15.9%, 33.2%: bound 3%.
       EXPECT_GT(u.fractionAbove, 0.03) << relative;
     }
+    bool normalMaps = false;
+    for (const MaterialTextures& mt : scene.materialTextures) normalMaps |= mt.normal.present();
+    if (normalMaps) {
+      Scene flat = scene;
+      for (MaterialTextures& mt : flat.materialTextures) mt.normal = TextureRef{};
+      GpuRender unbumped = renderGpu(ctx(), flat, ro, spp, 2);
+      ImageDiff u = compareImages(unbumped.image, ref.value());
+      std::printf("[textures] %-58s without its normal textures: %.1f%% pixels off by > 1e-3\n",
+                  relative.c_str(), 100.0 * u.fractionAbove);
+      // The maps are subtle at 48x36: measured 0.2% (AlphaBlendModeTest) and 0.7%
+      // (GlassBrokenWindow) of the pixels, so the bound is 0.1% (2 pixels).
+      EXPECT_GT(u.fractionAbove, 0.001) << relative;
+    }
   }
 };
 
@@ -74,6 +87,15 @@ TEST_F(TexturedGltf, TextureSettings) {
 TEST_F(TexturedGltf, MultiUv) { check("gltf/MultiUVTest/glTF-Binary/MultiUVTest.glb", 48, 36); }
 TEST_F(TexturedGltf, VertexColors) {
   check("gltf/VertexColorTest/glTF-Binary/VertexColorTest.glb", 48, 36);
+}
+
+// Normal textures: with TANGENT (AlphaBlendModeTest, whose alpha modes are rendered opaque by
+// both) and with the frame derived from the uvs (GlassBrokenWindow, which has no TANGENT).
+TEST_F(TexturedGltf, NormalMapWithTangents) {
+  check("gltf/AlphaBlendModeTest/glTF-Binary/AlphaBlendModeTest.glb", 48, 36);
+}
+TEST_F(TexturedGltf, NormalMapWithoutTangents) {
+  check("gltf/GlassBrokenWindow/glTF-Binary/GlassBrokenWindow.glb", 48, 36);
 }
 
 }  // namespace
