@@ -348,12 +348,22 @@ TEST(GltfImporter, EmissiveStrengthMultipliesEmissiveFactor) {
   expectVec3(materialNamed(scene, "Emit16").emission, 16.0f * glm::vec3(0.1f, 0.5f, 0.9f), 1e-4f);
 }
 
-TEST(GltfImporter, RequiredUnsupportedExtensionIsAnError) {
+TEST(GltfImporter, RequiredApproximatedExtensionLoadsWithAWarning) {
   auto path = sharedScene("gltf/IridescenceSuzanne/glTF-Binary/IridescenceSuzanne.glb");
   CURTAIN_REQUIRE_SHARED_SCENE(path);
-  EXPECT_EQ(loadError(path),
-            "IridescenceSuzanne.glb: extension KHR_materials_iridescence is required but not "
-            "supported");
+  Scene scene = loadOk(path);
+  EXPECT_TRUE(hasWarning(scene,
+                         "IridescenceSuzanne.glb: KHR_materials_iridescence is approximated: "
+                         "thin-film interference is not modelled; the base material is rendered "
+                         "without it"));
+}
+
+TEST(GltfImporter, RequiredUnsupportedExtensionIsAnError) {
+  json g = triangleGltf();
+  g["extensionsUsed"] = {"KHR_unknown_thing"};
+  g["extensionsRequired"] = {"KHR_unknown_thing"};
+  EXPECT_EQ(loadError(writeGltf("r.gltf", g)),
+            "r.gltf: extension KHR_unknown_thing is required but not supported");
 }
 
 // ---- Exact values on inline files --------------------------------------------------------------

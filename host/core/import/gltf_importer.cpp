@@ -131,12 +131,17 @@ class GltfImport {
  private:
   Status checkExtensions() {
     for (const std::string& e : model_.extensionsRequired) {
-      if (!isSupportedExtension(e)) {
+      if (!isSupportedExtension(e) && !isApproximatedGltfMaterialExtension(e)) {
         return makeError(file_, "extension " + e + " is required but not supported");
       }
     }
     for (const std::string& e : model_.extensionsUsed) {
-      if (!isSupportedExtension(e)) scene_.warnings.push_back(file_ + ": ignoring extension " + e);
+      if (isApproximatedGltfMaterialExtension(e)) {
+        scene_.warnings.push_back(file_ + ": " + e + " is approximated: " +
+                                  gltfExtensionApproximation(e));
+      } else if (!isSupportedExtension(e)) {
+        scene_.warnings.push_back(file_ + ": ignoring extension " + e);
+      }
     }
     return {};
   }

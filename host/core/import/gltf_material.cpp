@@ -101,6 +101,17 @@ bool isSupportedGltfMaterialExtension(const std::string& name) {
   return std::find(supported.begin(), supported.end(), name) != supported.end();
 }
 
+bool isApproximatedGltfMaterialExtension(const std::string& name) {
+  return name == "KHR_materials_iridescence";
+}
+
+std::string gltfExtensionApproximation(const std::string& name) {
+  if (name == "KHR_materials_iridescence") {
+    return "thin-film interference is not modelled; the base material is rendered without it";
+  }
+  return "not modelled";
+}
+
 float phongExponentFromRoughness(float roughness) {
   const float alpha = std::max(roughness * roughness, 1e-3f);
   return std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 10000.0f);

@@ -1,6 +1,6 @@
-// glTF 2.0 metallic-roughness materials and their KHR_materials_* extensions, mapped onto the one
-// Whitted material model of shaders/shared/gpu_types.h. The mapping is documented at
-// convertGltfMaterial.
+// glTF 2.0 metallic-roughness materials and their KHR_materials_* extensions, mapped onto the
+// MATERIAL_GLTF model of shaders/shared/gpu_types.h (the glTF BRDF, shaders/lib/gltf_brdf.glsl).
+// The mapping is documented at convertGltfMaterial.
 #pragma once
 
 #include <tiny_gltf.h>
@@ -24,5 +24,11 @@ Material defaultGltfMaterial();
 // Phong-Beckmann correspondence of Walter et al. 2007, "Microfacet Models for Refraction", §5.2).
 // alpha is clamped to 1e-3 and p to [1, 10000] so that r = 0 stays a finite, very sharp highlight.
 float phongExponentFromRoughness(float roughness);
+
+// Extensions a file may require that are rendered approximately rather than refused (a
+// distribution ray tracer without spectral thin films: KHR_materials_iridescence), and the
+// one-line description of the approximation the importer warns with.
+bool isApproximatedGltfMaterialExtension(const std::string& name);
+std::string gltfExtensionApproximation(const std::string& name);
 
 }  // namespace curtain
