@@ -59,6 +59,20 @@ if(TARGET curtain)
   curtain_test_group(effects LIBS curtain_render curtain_oracle)
   curtain_test_group(heightfield LIBS curtain_render curtain_oracle)
   curtain_test_group(convergence LIBS curtain_render curtain_oracle)
+  # Every Khronos sample in ../shared/scenes/gltf renders with default settings, neither black nor
+  # blown out nor refused (tools/gltf_gallery.py --check; the README's sheet is the same tool at a
+  # larger size). A missing folder is a skip, except in CI (CURTAIN_REQUIRE_SCENES).
+  set(GALLERY_SKIP "--skip-missing")
+  if(CURTAIN_REQUIRE_SCENES)
+    set(GALLERY_SKIP "")
+  endif()
+  add_test(NAME gltf_gallery
+           COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/gltf_gallery.py $<TARGET_FILE:curtain>
+                   ${CURTAIN_SCENES_DIR}/gltf ${CMAKE_BINARY_DIR}/test-output/gallery/gltf_samples.png
+                   --size 64x48 --spp 2 --check ${GALLERY_SKIP})
+  set_tests_properties(gltf_gallery PROPERTIES LABELS gallery SKIP_RETURN_CODE 77 TIMEOUT 900)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output/gallery)
+
   # Cross-check against Mitsuba 3 (tools/crosscheck, label crosscheck): crosscheck_setup makes or
   # reuses the venv under the build folder (PyPI, and apt-get for libllvm19 the first time); each
   # scene test renders with curtain and with a Whitted integrator on Mitsuba's API and compares

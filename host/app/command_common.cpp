@@ -30,6 +30,7 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
                  scene.source.c_str(), alphaMaterials);
   }
   EnvironmentDesc& env = scene.environment;
+  const bool unlit = hasNoLight(scene);
   if (o.environment && *o.environment == "none") {
     env = EnvironmentDesc{};
   } else if (o.environment) {
@@ -42,9 +43,10 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
   } else if (applyDefaultEnvironment(scene)) {
     if (!o.quiet) {
       std::fprintf(stderr,
-                   "curtain: note: %s has no lights; it is lit by a uniform white sky of radiance 1 "
-                   "(--env FILE to choose one, --env none to turn it off)\n",
-                   scene.source.c_str());
+                   "curtain: note: %s is lit by a uniform white sky of radiance 1%s (--env FILE "
+                   "to choose another, --env none to turn it off)\n",
+                   scene.source.c_str(),
+                   unlit ? ", having no lights" : " as well as its own lights");
     }
   }
   if (o.environmentIntensity) env.radiance = glm::vec3(float(*o.environmentIntensity));

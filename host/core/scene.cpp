@@ -106,12 +106,7 @@ size_t triangleCount(const Scene& scene) {
 }
 
 bool hasNoLight(const Scene& scene) {
-  if (scene.environment.kind != gpu::ENV_NONE) return false;
-  const bool emissionCounts = !scene.settings.skyWhenOnlyEmissive;
-  for (const Light& l : scene.lights) {
-    if (l.type != gpu::LIGHT_TRIANGLE || emissionCounts) return false;
-  }
-  if (!emissionCounts) return true;
+  if (!scene.lights.empty() || scene.environment.kind != gpu::ENV_NONE) return false;
   for (const Material& m : scene.materials) {
     if (m.emission.r > 0.0f || m.emission.g > 0.0f || m.emission.b > 0.0f) return false;
   }
@@ -119,7 +114,8 @@ bool hasNoLight(const Scene& scene) {
 }
 
 bool applyDefaultEnvironment(Scene& scene) {
-  if (!hasNoLight(scene)) return false;
+  if (scene.environment.kind != gpu::ENV_NONE) return false;
+  if (!scene.settings.skyByDefault && !hasNoLight(scene)) return false;
   scene.environment = EnvironmentDesc{};
   scene.environment.kind = gpu::ENV_CONSTANT;
   scene.environment.radiance = glm::vec3(1.0f);

@@ -118,11 +118,12 @@ struct RenderSettings {
   // Khronos PBR Neutral, the glTF Sample Viewer's default, so they look like their screenshots.
   float exposureEv = 0.0f;
   uint32_t tonemap = gpu::TONEMAP_CLAMP;
-  // Whether a scene lit by emissive surfaces alone still gets the default sky
-  // (applyDefaultEnvironment). glTF: yes, its viewers light every model by an environment and
-  // treat emission as what a surface shows; the other formats: no (a Cornell box's light is an
-  // emissive face).
-  bool skyWhenOnlyEmissive = false;
+  // Whether the scene gets the default sky whatever lights it has (applyDefaultEnvironment).
+  // glTF: yes, since a glTF file has no environment of its own and its viewers (and the sample
+  // models' screenshots) light every model by one on top of its punctual lights and emission;
+  // the other formats: only when nothing else lights them (a Cornell box's light is an emissive
+  // face, an NFF file's its point lights).
+  bool skyByDefault = false;
 };
 
 // Light from outside the scene (docs/environment.md): none, a constant sky, or an equirectangular
@@ -187,11 +188,10 @@ void frameSceneBounds(Scene& scene);
 bool hasMotion(const Scene& scene);
 
 // True when nothing in the scene gives light: no light of any kind, no emissive material and no
-// environment; with settings.skyWhenOnlyEmissive, emissive surfaces (and the triangle lights made
-// from them) do not count. Such a scene gets the default sky (applyDefaultEnvironment).
+// environment.
 bool hasNoLight(const Scene& scene);
-// The documented default for a scene with no light: a uniform white environment of radiance 1.
-// Returns whether it was applied.
+// The documented default: a uniform white environment of radiance 1, for a scene with no light
+// or one whose settings.skyByDefault is set (and no environment). Returns whether it was applied.
 bool applyDefaultEnvironment(Scene& scene);
 
 // Total triangle count over all instances.

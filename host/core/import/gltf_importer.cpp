@@ -408,7 +408,7 @@ size_t orthographicCameras(const tinygltf::Model& model) {
 Result<Scene> loadGltf(const std::filesystem::path& path) {
   Scene scene;
   scene.settings.tonemap = gpu::TONEMAP_PBR_NEUTRAL;  // the glTF Sample Viewer's default
-  scene.settings.skyWhenOnlyEmissive = true;           // scene.h says why
+  scene.settings.skyByDefault = true;                  // scene.h says why
   scene.source = path.string();
   const std::string file = sourceDisplayName(scene.source);
   GltfImageFailures failures;
