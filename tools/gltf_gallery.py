@@ -144,7 +144,7 @@ def main():
             line = b''
             for tx in range(cols):
                 k = ty * cols + tx
-                line += tiles[k][y] if k < len(tiles) else bytes(3 * w)
+                line += tiles[k][y] if k < len(tiles) else bytes([240]) * (3 * w)
             sheet.append(line)
     write_png(args.out, cols * w, nrows * h, sheet)
     with open(os.path.splitext(args.out)[0] + '.md', 'w') as f:

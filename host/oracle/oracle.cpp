@@ -4,14 +4,15 @@
 #include <limits>
 #include <numbers>
 
+#include "../core/gpu_geometry.h"
 #include "area_lights.h"
 #include "gltf_brdf.h"
-#include "surface_textures.h"
 #include "intersect.h"
 #include "lighting.h"
 #include "optics.h"
 #include "scattering.h"
 #include "surface.h"
+#include "surface_textures.h"
 #include "warps.h"
 
 namespace curtain::oracle {
@@ -96,7 +97,7 @@ Oracle::Oracle(const Scene& scene)
       background_(scene.background),
       ambient_(scene.ambient),
       environment_(environmentOf(scene.environment)) {
-  if (!scene.textures.empty()) {
+  if (usesSurfaceAttributes(scene)) {
     Result<TextureGpuData> t = makeTextureGpuData(scene);
     if (!t.ok()) checkFailed(__FILE__, __LINE__, t.error().message);  // checkOracleSupport refuses
     textures_ = std::move(t.value());

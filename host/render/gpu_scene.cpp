@@ -171,7 +171,8 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
   CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
   CURTAIN_UPLOAD(triangleAttributes, g.triangleAttributes, "triangle attributes")
-  if (!scene.textures.empty()) {
+  // Vertex colours alone need the material slots too (every slot empty).
+  if (usesSurfaceAttributes(scene)) {
     Result<TextureGpuData> t = makeTextureGpuData(scene);
     if (!t.ok()) return t.error();
     if (t->texelCount() > maxTexels) {

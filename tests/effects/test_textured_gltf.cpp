@@ -4,9 +4,11 @@
 // the ray-cone level of detail. The bounds are those of test_gpu_vs_oracle.cpp (float rounding:
 // mean |diff| over the pixels that did not diverge < 1e-5; diverged ray trees: < 1% of pixels
 // off by more than 1e-3). Measured on lavapipe: 0 pixels diverged on every model, mean |diff|
-// 5.6e-8 (BoxTextured), 7.0e-9 (Duck), 2.3e-8 (TextureSettingsTest), 6.6e-9 (MultiUVTest), 1.1e-8
-// (VertexColorTest): margins of 180x and more. And the comparison can fail: the same GPU render
-// with the textures left out must differ from the oracle's textured image in many pixels.
+// 5.6e-8 (BoxTextured), 7.0e-9 (Duck), 2.3e-8 (TextureSettingsTest), 2.8e-8 (MultiUVTest), 1.2e-8
+// (BoxVertexColors), 1.1e-8 (VertexColorTest), 2.3e-8 (AlphaBlendModeTest), 5.4e-8
+// (GlassBrokenWindow): margins of 180x and more. And the comparison can fail: the same GPU render
+// with the textures and vertex colours left out must differ from the oracle's image in many
+// pixels.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -51,16 +53,17 @@ class TexturedGltf : public GpuTest {
     saveImage("textured_gltf", name + "_oracle", toLinear(ref.value()));
     EXPECT_LT(d.meanAbs, 1e-5) << relative;
     EXPECT_LT(d.fractionAbove, 0.01) << relative;
-    if (!scene.textures.empty()) {
+    {
       Scene plain = scene;
       plain.textures.clear();
       plain.materialTextures.clear();
+      for (Mesh& mesh : plain.meshes) mesh.colors.clear();
       GpuRender untextured = renderGpu(ctx(), plain, ro, spp, 2);
       ImageDiff u = compareImages(untextured.image, ref.value());
-      std::printf("[textures] %-58s without its textures: %.1f%% pixels off by > 1e-3\n",
+      std::printf("[textures] %-58s without textures and colours: %.1f%% pixels off by > 1e-3\n",
                   relative.c_str(), 100.0 * u.fractionAbove);
       // Measured 37.2% (BoxTextured), 6.0% (Duck: every duck pixel, the duck is small here),
-      // 12.7%, 15.9%, 33.2%: bound 3%.
+      // 12.7%, 15.9%, 26.9% (BoxVertexColors), 33.2%, 16.3%, 23.4%: bound 3%.
       EXPECT_GT(u.fractionAbove, 0.03) << relative;
     }
     bool normalMaps = false;
@@ -85,6 +88,9 @@ TEST_F(TexturedGltf, TextureSettings) {
   check("gltf/TextureSettingsTest/glTF-Binary/TextureSettingsTest.glb", 64, 48);
 }
 TEST_F(TexturedGltf, MultiUv) { check("gltf/MultiUVTest/glTF-Binary/MultiUVTest.glb", 48, 36); }
+TEST_F(TexturedGltf, VertexColorsAlone) {
+  check("gltf/BoxVertexColors/glTF-Binary/BoxVertexColors.glb", 48, 36);
+}
 TEST_F(TexturedGltf, VertexColors) {
   check("gltf/VertexColorTest/glTF-Binary/VertexColorTest.glb", 48, 36);
 }
