@@ -119,7 +119,10 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 scale = HAS_ABSORPTION ? ray.scale * exp(-ray.sigma * hit.t) : ray.scale;
     SurfaceHit s = surfaceAt(ray.origin, ray.dir, hit);
     Material m = materials[s.material];
-    if (HAS_TEXTURES && (hit.primRef >> PRIM_KIND_SHIFT) == PRIM_TRIANGLE && isGltfMaterial(m)) {
+    // The full variant also runs scenes without textures, whose slot buffer is the 16-byte
+    // placeholder: its length (0 records) decides at run time.
+    if (HAS_TEXTURES && (hit.primRef >> PRIM_KIND_SHIFT) == PRIM_TRIANGLE && isGltfMaterial(m) &&
+        uint(materialTextures.length()) > s.material) {
       // The cone keeps the camera's per-pixel spread through every bounce (docs/textures.md).
       uint triangle = hit.primRef & PRIM_INDEX_MASK;
       float coneWidth = frame.pixelSpreadAngle * (ray.path + hit.t);
