@@ -130,7 +130,9 @@ def main():
         verdict = 'black' if mean < 0.03 else 'blown out' if white >= 0.10 else 'ok'
         if verdict != 'ok':
             problems.append('%s: %s (mean %.3f, white %.1f%%)' % (name, verdict, mean, 100 * white))
-        warnings = [l for l in r.stderr.splitlines() if 'warning' in l]
+        # Warnings name the file by its path; the index names it by its file name.
+        warnings = [l.replace(path, os.path.basename(path)) for l in r.stderr.splitlines()
+                    if 'warning' in l]
         index.append('| %d | %s | %s, mean %.3f, white %.1f%% | %s |' % (
             len(index) + 1, name, verdict, mean, 100 * white,
             '; '.join(l.split(': ', 2)[-1] for l in warnings) or '-'))
