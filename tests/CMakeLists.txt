@@ -35,8 +35,11 @@ function(curtain_test_group group)
   if(group STREQUAL "cli" OR group STREQUAL "gpu" OR group STREQUAL "window")
     add_dependencies(test_${group} curtain)
   endif()
+  # TIMEOUT: Variants.NoSceneLacksAFeatureItUses compiles one kernel per feature bit and scene
+  # (~110 pipelines) and ran past 900 s on the 2-core CI machine once glTF, texture and
+  # environment code joined the full variant.
   gtest_discover_tests(test_${group} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "${CURTAIN_TEST_ENV}" LABELS ${group})
+                       PROPERTIES ENVIRONMENT "${CURTAIN_TEST_ENV}" LABELS ${group} TIMEOUT 1800)
 endfunction()
 
 # Test kernels (tests/shaders/*.comp), embedded like the renderer's.
