@@ -9,25 +9,18 @@ target_compile_options(curtain_core PRIVATE ${CURTAIN_WARNINGS})
 
 # host/oracle: the independent double-precision CPU renderer.
 file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracle/*.cpp)
-if(ORACLE_SOURCES)
-  add_library(curtain_oracle STATIC ${ORACLE_SOURCES})
-  target_link_libraries(curtain_oracle PUBLIC curtain_core)
-  target_compile_options(curtain_oracle PRIVATE ${CURTAIN_WARNINGS})
-endif()
+add_library(curtain_oracle STATIC ${ORACLE_SOURCES})
+target_link_libraries(curtain_oracle PUBLIC curtain_core)
+target_compile_options(curtain_oracle PRIVATE ${CURTAIN_WARNINGS})
 
 # host/embree: Embree 3 over the same geometry, the second intersection oracle and the benchmark's
 # reference; linked only by tools/bench_trace and tests/embree (Debian: libembree-dev).
 find_package(embree 3 QUIET)
 file(GLOB EMBREE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embree/*.cpp)
-if(embree_FOUND AND EMBREE_SOURCES AND TARGET curtain_oracle)
+if(embree_FOUND)
   add_library(curtain_embree STATIC ${EMBREE_SOURCES})
   target_link_libraries(curtain_embree PUBLIC curtain_oracle embree)
   target_compile_options(curtain_embree PRIVATE ${CURTAIN_WARNINGS})
-endif()
-
-# The Vulkan side is only added once its sources exist, so the CPU libraries configure alone.
-if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
-  return()
 endif()
 
 # host/vk: the thin Vulkan layer.

@@ -7,16 +7,11 @@
 #include "lib/bvh.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
-// Which traversal form (A/B measurement in tools/bench_trace --variants): 0 is lib/bvh.glsl's.
-// No other form is under test at present (the binary-node form went with the 4-wide tree), so
-// --variants 2 times two identical pipelines: the in-process method's own bias. A change under
-// test goes in as TRAVERSAL_VARIANT 1.
-layout(constant_id = 2) const uint TRAVERSAL_VARIANT = 0u;
 // Closest hit (0) or any hit (1), a specialisation constant and not a push constant: on lavapipe
 // an `if` is a lane mask, not a branch, so a kernel holding both forms runs one (masked, empty)
-// round of the other form's loops for every ray. One pipeline per form: 1.27x over 64 rows
-// (bench/results.md, session 5).
-layout(constant_id = 3) const uint TRACE_MODE = 0u;
+// round of the other form's loops for every ray. One pipeline per form (bench/results.md has the
+// measurement).
+layout(constant_id = 2) const uint TRACE_MODE = 0u;
 layout(push_constant) uniform TraceRaysBlock { TraceRaysPush params; };
 // TestRay as two RGBA32UI texels, (origin, tMin) and (direction, tMax): on lavapipe a texel fetch
 // is branch-free, a storage-buffer load a loop over the SIMD lanes (lib/scene_buffers.glsl).

@@ -1,6 +1,3 @@
-if(NOT TARGET curtain_render)
-  return()
-endif()
 # Benchmarks and tools: every tools/bench_*.cpp is a program of its own linking the core library
 # (and the renderer and oracle, for those that trace).
 file(GLOB CURTAIN_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)

@@ -2,7 +2,7 @@
 //
 //   build/tools/bench_trace [SCENE ...] [--rays primary,shadow,secondary,random] [--size WxH]
 //                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]
-//                           [--variants N] [--traversal-cost C] [--max-leaf N] [--bins N]
+//                           [--traversal-cost C] [--max-leaf N] [--bins N]
 //                           [--spatial-splits F] [--camera-order tiled|rows] [--shadow-order
 //                           light|pixel]
 //
@@ -13,8 +13,7 @@
 // one ray at a time (rtcIntersect1 / rtcOccluded1) and in 8- and 16-wide packets, each on
 // --threads threads. Times are medians of --reps runs after one warm-up; Curtain's are kernel times
 // from Vulkan timestamp queries where the device has them, wall time of the submission otherwise
-// (the report says which). --variants N also times trace_rays.comp's traversal variants 1..N-1,
-// interleaved rep by rep with variant 0, and counts hits that differ from variant 0's.
+// (the report says which).
 // --traversal-cost, --max-leaf, --bins and --spatial-splits (extra references per primitive that
 // spatial splits may add; 0 turns them off) set Curtain's SAH build (core/bvh.h BvhBuildOptions)
 // to tune the tree against measured ray cost. --camera-order and --shadow-order pick the order of
@@ -25,7 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -56,7 +55,6 @@ struct Args {
   uint32_t reps = 5;
   unsigned threads = 2;
   bool packets = true;
-  uint32_t variants = 1;  // --variants N: also time trace_rays.comp's TRAVERSAL_VARIANT 1..N-1
   curtain::BvhBuildOptions bvh;  // --traversal-cost, --max-leaf
   eb::CameraOrder cameraOrder = eb::CameraOrder::Tiled;    // --camera-order tiled|rows
   eb::ShadowOrder shadowOrder = eb::ShadowOrder::ByLight;  // --shadow-order light|pixel
@@ -72,7 +70,7 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
   std::fprintf(stderr,
                "bench_trace: %s\nusage: bench_trace [SCENE|builtin ...] [--rays "
                "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
-               "[--no-packets] [--device NAME] [--variants N] [--traversal-cost C] [--max-leaf N] "
+               "[--no-packets] [--device NAME] [--traversal-cost C] [--max-leaf N] "
                "[--bins N] [--spatial-splits F]\n"
                "       [--camera-order tiled|rows] [--shadow-order light|pixel]\n",
                why.c_str());
@@ -119,8 +117,6 @@ Args parseArgs(int argc, char** argv) {
       a.out = value();
     } else if (s == "--device") {
       a.device = value();
-    } else if (s == "--variants") {
-      a.variants = uint32_t(std::max(1, std::atoi(value().c_str())));
     } else if (s == "--traversal-cost") {
       a.bvh.traversalCost = numberIn(s, value(), std::numeric_limits<float>::denorm_min(),
                                      std::numeric_limits<float>::max(), "a positive number");
@@ -180,9 +176,6 @@ struct Row {
   size_t rays = 0;
   double curtain = 0, embree1 = 0, embree8 = 0, embree16 = 0;  // Mrays/s (0: not run)
   eb::HitAgreement agreement;
-  std::vector<double> variants;      // Mrays/s of traversal variants 1.. (--variants)
-  std::vector<double> variantsBest;  // fastest-rep speed of variant v over variant 0's fastest
-  std::vector<size_t> variantDiffs;  // rays whose hit differs bit for bit from variant 0's
 };
 
 }  // namespace
@@ -220,7 +213,7 @@ int main(int argc, char** argv) {
       continue;
     }
     const Scene& scene = loaded.value();
-    auto tracer = RayBatchTracer::create(*ctx.value(), scene, args.bvh, args.variants);
+    auto tracer = RayBatchTracer::create(*ctx.value(), scene, args.bvh);
     if (!tracer.ok()) {
       std::fprintf(stderr, "bench_trace: %s: %s (skipped)\n", name.c_str(), tracer.error().message.c_str());
       continue;
@@ -296,34 +289,11 @@ int main(int argc, char** argv) {
       for (eb::Query q : {eb::Query::ClosestHit, eb::Query::AnyHit}) {
         Row row{name, eb::rayKindName(kind), q == eb::Query::ClosestHit ? "closest" : "any", rays.size()};
         const TraceMode mode = q == eb::Query::ClosestHit ? TraceMode::ClosestHit : TraceMode::AnyHit;
-        // Variants are timed rep by rep in rotating order, so load changes on a shared machine
-        // fall on all of them alike.
-        std::vector<std::vector<double>> t(args.variants);
-        for (uint32_t v = 0; v < args.variants; ++v) {
-          curtain.trace(mode, v);  // warm-up: first-use costs (lavapipe compiles the pipeline lazily)
-        }
-        for (uint32_t r = 0; r < args.reps; ++r) {
-          for (uint32_t i = 0; i < args.variants; ++i) {
-            const uint32_t v = (i + r) % args.variants;
-            t[v].push_back(curtain.trace(mode, v).seconds);
-          }
-        }
-        row.curtain = mrays / median(t[0]);
-        curtain.trace(mode, 0);
+        std::vector<double> t;
+        curtain.trace(mode);  // warm-up: first-use costs (lavapipe compiles the pipeline lazily)
+        for (uint32_t r = 0; r < args.reps; ++r) t.push_back(curtain.trace(mode).seconds);
+        row.curtain = mrays / median(t);
         std::vector<gpu::TestHit> curtainHits = curtain.hits();
-        for (uint32_t v = 1; v < args.variants; ++v) {
-          row.variants.push_back(mrays / median(t[v]));
-          // Load from other processes only adds time, so the fastest reps compare too.
-          row.variantsBest.push_back(*std::min_element(t[0].begin(), t[0].end()) /
-                                     *std::min_element(t[v].begin(), t[v].end()));
-          curtain.trace(mode, v);
-          const std::vector<gpu::TestHit> h = curtain.hits();
-          size_t diffs = 0;
-          for (size_t k = 0; k < h.size(); ++k) {
-            diffs += std::memcmp(&h[k], &curtainHits[k], sizeof(gpu::TestHit)) != 0;
-          }
-          row.variantDiffs.push_back(diffs);
-        }
 
         std::vector<gpu::TestHit> embreeHits, scratch;
         auto timeEmbree = [&](unsigned packet, std::vector<gpu::TestHit>& out) {
@@ -346,11 +316,6 @@ int main(int argc, char** argv) {
                     row.kind.c_str(), row.query.c_str(), row.rays, row.curtain, row.embree1, row.embree8,
                     row.embree16, row.curtain / row.embree1, a.agree, a.ties, a.mismatches,
                     100.0 * double(a.mismatches) / double(row.rays), a.hits);
-        for (size_t v = 0; v < row.variants.size(); ++v) {
-          std::printf("      variant %zu: %8.2f Mrays/s, %.3fx variant 0 (fastest reps %.3fx), %zu hits differ\n",
-                      v + 1, row.variants[v], row.variants[v] / row.curtain, row.variantsBest[v],
-                      row.variantDiffs[v]);
-        }
         std::fflush(stdout);
         rows.push_back(row);
       }
@@ -409,16 +374,6 @@ int main(int argc, char** argv) {
       }
     }
     if (n) std::printf("\ngeometric mean Curtain/Embree1 (%s hit, SPD scenes, %zu rows): %.3f", q, n, std::exp(logSum / double(n)));
-  }
-  for (uint32_t v = 1; v < args.variants; ++v) {
-    double logSum = 0.0, logBest = 0.0;
-    for (const Row& r : rows) {
-      logSum += std::log(r.variants[v - 1] / r.curtain);
-      logBest += std::log(r.variantsBest[v - 1]);
-    }
-    const double n = double(std::max<size_t>(1, rows.size()));
-    std::printf("\ngeometric mean speed of traversal variant %u over variant 0 (%zu rows): %.3f (fastest reps %.3f)",
-                v, rows.size(), std::exp(logSum / n), std::exp(logBest / n));
   }
   std::printf("\nresults: %s, %s\n", csvPath.c_str(), (std::filesystem::path(args.out) / "bench_trace.json").c_str());
   return 0;

@@ -81,10 +81,9 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
     const bool schlick = (mat.flags & gpu::MATERIAL_SCHLICK_CONDUCTOR) != 0;
     // Schlick's term reflects at grazing angles even with F0 = 0.
     if (maxOf(mat.reflection) > 0.0f || schlick) m |= gpu::FEATURE_REFLECTION;
-    if (transmits) m |= gpu::FEATURE_REFRACTION;
-    // Without refraction the classic weights still send light that cannot leave (TIR) back as
-    // reflection, so a transmitting material can reflect even with kr = 0.
-    if (transmits) m |= gpu::FEATURE_REFLECTION;
+    // A transmitting material also reflects, even with kr = 0: without refraction the classic
+    // weights still send the light that cannot leave (TIR) back as reflection.
+    if (transmits) m |= gpu::FEATURE_REFRACTION | gpu::FEATURE_REFLECTION;
     if (transmits && maxOf(mat.absorption) > 0.0f) m |= gpu::FEATURE_ABSORPTION;
     if (dielectric) m |= gpu::FEATURE_FRESNEL;
     if (schlick) m |= gpu::FEATURE_SCHLICK;

@@ -79,4 +79,7 @@ static_assert(offsetof(Heightfield, levelOffset) == 72);
 
 static_assert(BVH_MAX_DEPTH < BVH_STACK_SIZE, "a tree of depth D needs D stack entries");
 
+// The counter buffer holds exactly the COUNTER_* slots (the kernel's per-invocation array too).
+static_assert(COUNTER_COUNT == COUNTER_STACK_OVERFLOW + 1, "COUNTER_COUNT is the number of counters");
+
 }  // namespace curtain::gpu

@@ -33,8 +33,7 @@ uint32_t primitiveFeatureMask(const Bvh& bvh) {
 }  // namespace
 
 Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx, const Scene& scene,
-                                                               const BvhBuildOptions& options,
-                                                               uint32_t traversalVariants) {
+                                                               const BvhBuildOptions& options) {
   std::unique_ptr<RayBatchTracer> t(new RayBatchTracer(ctx));
   t->geometry_ = flattenGeometry(scene);
   Result<Bvh> bvh = buildBinnedSahBvh(t->geometry_, options);
@@ -45,25 +44,23 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
   t->gpu_ = std::move(s.value());
 
   const GpuScene& g = t->gpu_;
-  for (uint32_t variant = 0; variant < std::max(1u, traversalVariants); ++variant) {
-    for (TraceMode mode : {TraceMode::ClosestHit, TraceMode::AnyHit}) {
-      auto kernel = std::make_unique<vk::Kernel>(
-          ctx, "trace_rays", curtain_shaders_find("trace_rays"),
-          // Specialisation constant 1, the feature mask: only the primitive kinds the scene has,
-          // and no motion (test rays carry no time), so the traversal is the renderer's
-          // specialised one. Constant 2 picks the traversal variant, 3 the query (one pipeline
-          // each: trace_rays.comp says why).
-          std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), variant, uint32_t(mode)});
-      bindSceneTexels(*kernel, g);
-      kernel->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
-      // Static rays only: the kernel's g_hasMotion stays false, these are never read.
-      kernel->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
-      kernel->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));
-      kernel->bind(gpu::BINDING_HEIGHTFIELDS, g.bound(g.heightfields));
-      kernel->bind(gpu::BINDING_HEIGHTFIELD_HEIGHTS, g.bound(g.heightfieldHeights));
-      kernel->bind(gpu::BINDING_HEIGHTFIELD_MINMAX, g.bound(g.heightfieldMinMax));
-      t->kernels_.push_back(std::move(kernel));
-    }
+  for (TraceMode mode : {TraceMode::ClosestHit, TraceMode::AnyHit}) {
+    auto kernel = std::make_unique<vk::Kernel>(
+        ctx, "trace_rays", curtain_shaders_find("trace_rays"),
+        // Specialisation constant 1, the feature mask: only the primitive kinds the scene has,
+        // and no motion (test rays carry no time), so the traversal is the renderer's
+        // specialised one. Constant 2 picks the query (one pipeline each: trace_rays.comp says
+        // why).
+        std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), uint32_t(mode)});
+    bindSceneTexels(*kernel, g);
+    kernel->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
+    // Static rays only: the kernel's g_hasMotion stays false, these are never read.
+    kernel->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
+    kernel->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));
+    kernel->bind(gpu::BINDING_HEIGHTFIELDS, g.bound(g.heightfields));
+    kernel->bind(gpu::BINDING_HEIGHTFIELD_HEIGHTS, g.bound(g.heightfieldHeights));
+    kernel->bind(gpu::BINDING_HEIGHTFIELD_MINMAX, g.bound(g.heightfieldMinMax));
+    t->kernels_.push_back(std::move(kernel));
   }
 
   if (ctx.timestampPeriodNs() > 0.0) {
@@ -112,8 +109,8 @@ Status RayBatchTracer::setRays(const std::vector<gpu::TestRay>& rays) {
   return {};
 }
 
-TraceTiming RayBatchTracer::trace(TraceMode mode, uint32_t variant) {
-  CURTAIN_CHECK(rayCount_ > 0 && 2 * variant + 1 < kernels_.size());
+TraceTiming RayBatchTracer::trace(TraceMode mode) {
+  CURTAIN_CHECK(rayCount_ > 0 && uint32_t(mode) < kernels_.size());
   const gpu::TraceRaysPush params{rayCount_};
   const uint32_t groups = (rayCount_ + gpu::LINEAR_GROUP_SIZE - 1) / gpu::LINEAR_GROUP_SIZE;
   const auto start = std::chrono::steady_clock::now();
@@ -122,7 +119,7 @@ TraceTiming RayBatchTracer::trace(TraceMode mode, uint32_t variant) {
       vkCmdResetQueryPool(cmd, queries_, 0, 2);
       vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
     }
-    kernels_[2 * variant + uint32_t(mode)]->dispatch(cmd, groups, 1, 1, params);
+    kernels_[uint32_t(mode)]->dispatch(cmd, groups, 1, 1, params);
     if (queries_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
     vk::computeBarrier(cmd);
   });

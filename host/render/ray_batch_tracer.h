@@ -25,14 +25,10 @@ struct TraceTiming {
 
 class RayBatchTracer {
  public:
-  // Flattens the scene, builds the BVH with `options` and uploads everything.
-  // `traversalVariants` pairs of kernels are made (closest hit and any hit), variant v with
-  // trace_rays.comp's TRAVERSAL_VARIANT = v (0: the renderer's lib/bvh.glsl traversal), so
-  // tools/bench_trace can A/B traversal forms in one process, rep by rep, on a machine whose load
-  // varies.
+  // Flattens the scene, builds the BVH with `options` and uploads everything; makes one kernel per
+  // query (closest hit and any hit), both through the renderer's lib/bvh.glsl traversal.
   static Result<std::unique_ptr<RayBatchTracer>> create(vk::Context& ctx, const Scene& scene,
-                                                        const BvhBuildOptions& options = {},
-                                                        uint32_t traversalVariants = 1);
+                                                        const BvhBuildOptions& options = {});
   ~RayBatchTracer();
   RayBatchTracer(const RayBatchTracer&) = delete;
   RayBatchTracer& operator=(const RayBatchTracer&) = delete;
@@ -43,7 +39,7 @@ class RayBatchTracer {
 
   // Benchmark form: upload a batch once, trace it any number of times, download the last result.
   Status setRays(const std::vector<gpu::TestRay>& rays);
-  TraceTiming trace(TraceMode mode, uint32_t variant = 0);
+  TraceTiming trace(TraceMode mode);
   std::vector<gpu::TestHit> hits();
 
   const Bvh& bvh() const { return bvh_; }
@@ -56,7 +52,7 @@ class RayBatchTracer {
   GpuGeometry geometry_;
   Bvh bvh_;
   GpuScene gpu_;
-  std::vector<std::unique_ptr<vk::Kernel>> kernels_;  // [2 * traversal variant + TraceMode]
+  std::vector<std::unique_ptr<vk::Kernel>> kernels_;  // [TraceMode]
   vk::Buffer rays_, hits_;
   uint32_t rayCount_ = 0;
   VkQueryPool queries_ = VK_NULL_HANDLE;

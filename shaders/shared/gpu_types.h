@@ -249,7 +249,7 @@ CURTAIN_CONST(uint, COUNTER_REFRACTED, 2u);
 CURTAIN_CONST(uint, COUNTER_SHADOW, 3u);
 CURTAIN_CONST(uint, COUNTER_CAMERA_HITS, 4u);
 CURTAIN_CONST(uint, COUNTER_STACK_OVERFLOW, 5u);  // secondary rays lost to a full stack (never expected)
-CURTAIN_CONST(uint, COUNTER_COUNT, 8u);
+CURTAIN_CONST(uint, COUNTER_COUNT, 6u);  // one past the last COUNTER_*
 
 // ---- Test-kernel ray batches ------------------------------------------------------------------
 struct TestRay {
