@@ -18,7 +18,7 @@
 #ifndef CURTAIN_LIB_BVH_GLSL
 #define CURTAIN_LIB_BVH_GLSL
 #include "lib/scene_buffers.glsl"
-#include "lib/intersect.glsl"
+#include "lib/ray_box.glsl"
 #include "lib/primitives.glsl"
 
 // A child word (core/bvh_wide.h): an interior child's wide node index (count 0), or a leaf's
@@ -38,7 +38,7 @@ void wideChildren(SlabRay slab, uint n, float tMax, out vec4 d, out uvec4 word) 
   vec4 maxY = uintBitsToFloat(texelFetch(nodeTexels, base + 4));
   vec4 maxZ = uintBitsToFloat(texelFetch(nodeTexels, base + 5));
   word = texelFetch(nodeTexels, base + 6);
-  // slabInterval (lib/intersect.glsl) on four boxes at once, term for term.
+  // slabInterval (lib/ray_box.glsl) on four boxes at once, term for term.
   vec4 t0x = (minX - slab.orgMin.x) * slab.invDir.x, t1x = (maxX - slab.orgMax.x) * slab.invDir.x;
   vec4 t0y = (minY - slab.orgMin.y) * slab.invDir.y, t1y = (maxY - slab.orgMax.y) * slab.invDir.y;
   vec4 t0z = (minZ - slab.orgMin.z) * slab.invDir.z, t1z = (maxZ - slab.orgMax.z) * slab.invDir.z;

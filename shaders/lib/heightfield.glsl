@@ -12,8 +12,9 @@
 // separately keeps the ray parameter t, so t is a world distance throughout.
 #ifndef CURTAIN_LIB_HEIGHTFIELD_GLSL
 #define CURTAIN_LIB_HEIGHTFIELD_GLSL
+#include "lib/hit.glsl"
+#include "lib/ray_box.glsl"
 #include "lib/scene_buffers.glsl"
-#include "lib/intersect.glsl"
 
 // Corner heights of cell (ix, iz): (h00, h10, h01, h11), h10 at (ix + 1, iz).
 vec4 heightfieldCorners(Heightfield f, int ix, int iz) {
@@ -61,7 +62,7 @@ bool intersectHeightfield(vec3 org, vec3 dir, uint index, float tMax, out float 
   int cellsX = int(f.width) - 1, cellsZ = int(f.height) - 1;
   vec3 o = vec3((org.x - f.origin.x) / f.cellSize.x, org.y, (org.z - f.origin.z) / f.cellSize.y);
   vec3 d = vec3(dir.x / f.cellSize.x, dir.y, dir.z / f.cellSize.y);
-  // The part of the ray inside the field's box (lib/intersect.glsl's slab test, which keeps a ray
+  // The part of the ray inside the field's box (lib/ray_box.glsl's slab test, which keeps a ray
   // lying in one of the box's planes, e.g. along the field's max-x edge).
   SlabRay slab = slabRay(o, d);
   vec3 invD = slab.invDir;
@@ -150,5 +151,14 @@ void heightfieldSurface(uint index, vec3 org, vec3 dir, float t, ivec2 cell, out
   position = p;
   normal = normalize(vec3(-(b + e * v) / f.cellSize.x, 1.0, -(c + e * u) / f.cellSize.y));
   material = f.material;
+}
+
+// heightfieldSurface as the shading reads it: x and z of the point are the root's (rootPointError).
+SurfaceHit heightfieldSurfaceHit(uint index, vec3 org, vec3 dir, float t, ivec2 cell) {
+  SurfaceHit s = noSurface();
+  heightfieldSurface(index, org, dir, t, cell, s.position, s.geometricNormal, s.material);
+  s.shadingNormal = s.geometricNormal;
+  s.positionError = rootPointError(org, dir, t);
+  return s;
 }
 #endif

@@ -1,71 +1,17 @@
-// Dispatch from a primitive reference to its intersection routine; absent kinds are compiled out
-// (lib/features.glsl).
+// The dispatch over primitive kinds: from a primitive reference ((kind << PRIM_KIND_SHIFT) |
+// index) to its kind's ray test and surface, each in its own file (lib/triangle.glsl, sphere.glsl,
+// cone.glsl, heightfield.glsl). Absent kinds are compiled out (lib/features.glsl). Adding a kind:
+// docs/architecture.md.
 #ifndef CURTAIN_LIB_PRIMITIVES_GLSL
 #define CURTAIN_LIB_PRIMITIVES_GLSL
-#include "lib/scene_buffers.glsl"
-#include "lib/intersect.glsl"
+#include "lib/cone.glsl"
 #include "lib/features.glsl"
 #include "lib/heightfield.glsl"
-
-// The scene time of the ray being traced (motion blur): set per camera sample by the kernel, read
-// here so that the traversal's interface (lib/bvh.glsl) does not change.
-float g_rayTime = 0.0;
-// Whether the motion buffers exist: the full variant compiles the motion code in for every scene.
-bool g_hasMotion = false;
-// The shutter interval [open, close] that the motion keys span (set by the kernel with g_hasMotion).
-vec2 g_shutter = vec2(0.0, 1.0);
-
-// Segment and fraction of a primitive with `segments` keyframe segments at g_rayTime
-// (shared/gpu_types.h, "Keyframed motion blur"): the ray lies between keys s and s + 1.
-void motionSegment(uint segments, out uint s, out float f) {
-  float span = g_shutter.y - g_shutter.x;
-  float u = span > 0.0 ? clamp((g_rayTime - g_shutter.x) / span, 0.0, 1.0) * float(segments) : 0.0;
-  s = min(uint(u), segments - 1u);
-  f = u - float(s);
-}
-
-// A primitive's geometry at g_rayTime (docs/distribution.md, "Motion"): key 0 plus the lerp of
-// the displacements of keys s and s + 1 (key 0's displacement is zero).
-Triangle triangleAtTime(uint index) {
-  Triangle tri = triangleAt(index);
-  uint segments = tri.flags >> TRIANGLE_MOTION_SHIFT;
-  if (HAS_MOTION_BLUR && g_hasMotion && segments > 0u) {
-    uint s;
-    float f;
-    motionSegment(segments, s, f);
-    TriangleMotion b = triangleMotion[tri.motionFirstKey + s];
-    TriangleMotion a = TriangleMotion(vec3(0.0), vec3(0.0), vec3(0.0));
-    if (s > 0u) a = triangleMotion[tri.motionFirstKey + s - 1u];
-    tri.v0 += mix(a.d0, b.d0, f);
-    tri.v1 += mix(a.d1, b.d1, f);
-    tri.v2 += mix(a.d2, b.d2, f);
-  }
-  return tri;
-}
-
-Sphere sphereAtTime(uint index) {
-  Sphere sp = sphereAt(index);
-  uint segments = sp.motion >> SPHERE_MOTION_SHIFT;
-  if (HAS_MOTION_BLUR && g_hasMotion && segments > 0u) {
-    uint s;
-    float f;
-    motionSegment(segments, s, f);
-    uint first = sp.motion & SPHERE_MOTION_FIRST_MASK;
-    SphereMotion b = sphereMotion[first + s];
-    SphereMotion a = SphereMotion(vec3(0.0), sp.radius);
-    if (s > 0u) a = sphereMotion[first + s - 1u];
-    sp.center += mix(a.offset, b.offset, f);
-    sp.radius = mix(a.radius, b.radius, f);
-  }
-  return sp;
-}
-
-struct Hit {
-  float t;
-  uint primRef;  // INVALID_INDEX on a miss
-  float b1;      // barycentrics of v1 and v2 (triangles)
-  float b2;
-};
+#include "lib/hit.glsl"
+#include "lib/motion.glsl"
+#include "lib/scene_buffers.glsl"
+#include "lib/sphere.glsl"
+#include "lib/triangle.glsl"
 
 // Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
 bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, inout Hit hit) {
@@ -82,7 +28,7 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
   } else if (HAS_CONES && kind == PRIM_CONE) {
     found = intersectCone(org, dir, coneAt(index), tMax, t);
   } else if (HAS_HEIGHTFIELDS && kind == PRIM_HEIGHTFIELD) {
-    ivec2 cell;  // carried in the barycentric slots (exact as floats below 2^24)
+    ivec2 cell;
     found = intersectHeightfield(org, dir, index, tMax, t, cell);
     b1 = float(cell.x);
     b2 = float(cell.y);
@@ -91,4 +37,30 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
   return found;
 }
 
+// The surface at a hit of the ray org + t dir. The point is recomputed from the primitive rather
+// than taken as org + t dir (pbrt-v4, sec. 6.8) where the kind can: its error is then that of a
+// few operations on the primitive's own data, whatever t's error.
+SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
+  SurfaceHit s = noSurface();
+  uint kind = hit.primRef >> PRIM_KIND_SHIFT;
+  uint index = hit.primRef & PRIM_INDEX_MASK;
+  if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
+    Triangle tri = triangleAtTime(index);
+    s = triangleSurface(tri, hit.b1, hit.b2);
+    if (HAS_SHADING_NORMALS && (tri.flags & TRIANGLE_HAS_NORMALS) != 0u) {
+      s.shadingNormal =
+          triangleShadingNormal(triangleNormals[index], hit.b1, hit.b2, s.shadingNormal);
+      if (HAS_MOTION_BLUR && g_hasMotion && (tri.flags >> TRIANGLE_MOTION_SHIFT) != 0u) {
+        s.shadingNormal = carriedNormal(triangleAt(index), tri, s.shadingNormal);
+      }
+    }
+  } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
+    s = sphereSurface(sphereAtTime(index), index, org, dir, hit.t);
+  } else if (HAS_HEIGHTFIELDS && kind == PRIM_HEIGHTFIELD) {
+    s = heightfieldSurfaceHit(index, org, dir, hit.t, ivec2(hit.b1, hit.b2));
+  } else if (HAS_CONES) {
+    s = coneSurface(coneAt(index), org, dir, hit.t);
+  }
+  return s;
+}
 #endif

@@ -1,4 +1,4 @@
-// A glTF material at a triangle hit with its textures and vertex colours applied
+// A material at a triangle hit with its textures (and, for glTF materials, vertex colours) applied
 // (docs/textures.md): the per-triangle attributes, the material's texture slots, and the texture
 // level of detail from the ray cone. Needs lib/scene_buffers.glsl's triangle fetch.
 #ifndef CURTAIN_LIB_SURFACE_TEXTURES_GLSL
@@ -33,14 +33,46 @@ vec4 sampleSlot(MaterialTextures mt, uint slot, Triangle tri, TriangleAttributes
   return sampleTexture(ts.texture, uv, finiteLod(rayConeLod(k, coneWidth, dir, ng)), srgb);
 }
 
-// m at the hit: base colour x COLOR_0 x baseColorTexture (sRGB), roughness x G and metallic x B
-// of metallicRoughnessTexture, emission x emissiveTexture (sRGB), transmission x R of
+// The Phong exponent of roughness r: 2 / alpha^2 - 2 with alpha = max(r^2, 1e-3), kept in
+// [1, 10000] (the inverse of the MTL map_Ns bake, core/import/obj_textures.h).
+float phongExponentOfRoughness(float r) {
+  float alpha = max(r * r, 1e-3);
+  return clamp(2.0 / (alpha * alpha) - 2.0, 1.0, 10000.0);
+}
+
+// A classic (Whitted/Phong, not MATERIAL_GLTF) material with the slots it has (docs/textures.md):
+// kd x base colour (sRGB), emission x emissive (sRGB), the Phong exponent of the G roughness of
+// metallicRoughness (the baked MTL map_Ns). Empty slots leave m as it is, to the bit; vertex
+// colours are not applied (no classic format carries them).
+Material texturedClassicMaterial(Material m, MaterialTextures mt, Triangle tri,
+                                 TriangleAttributes a, float b1, float b2, float cone, vec3 dir,
+                                 vec3 ng) {
+  if (mt.slots[TEXTURE_SLOT_BASE_COLOR].texture != INVALID_INDEX) {
+    m.diffuse *= sampleSlot(mt, TEXTURE_SLOT_BASE_COLOR, tri, a, b1, b2, cone, dir, ng, true).rgb;
+  }
+  if (mt.slots[TEXTURE_SLOT_EMISSIVE].texture != INVALID_INDEX) {
+    m.emission *= sampleSlot(mt, TEXTURE_SLOT_EMISSIVE, tri, a, b1, b2, cone, dir, ng, true).rgb;
+  }
+  if (mt.slots[TEXTURE_SLOT_METALLIC_ROUGHNESS].texture != INVALID_INDEX) {
+    uint slot = TEXTURE_SLOT_METALLIC_ROUGHNESS;
+    float r = sampleSlot(mt, slot, tri, a, b1, b2, cone, dir, ng, false).g;
+    m.phongExponent = phongExponentOfRoughness(r);
+  }
+  return m;
+}
+
+// m at the hit. MATERIAL_GLTF: base colour x COLOR_0 x baseColorTexture (sRGB), roughness x G and
+// metallic x B of metallicRoughnessTexture, emission x emissiveTexture (sRGB), transmission x R of
 // transmissionTexture, specularWeight x A of specularTexture, specular colour x
-// specularColorTexture (sRGB).
+// specularColorTexture (sRGB). Any other material: texturedClassicMaterial.
 Material texturedMaterial(Material m, uint material, uint triangle, float b1, float b2,
                           float coneWidth, vec3 dir, vec3 ng) {
   Triangle tri = triangleAt(triangle);
   TriangleAttributes a = triangleAttributes[triangle];
+  if ((m.flags & MATERIAL_GLTF) == 0u) {
+    return texturedClassicMaterial(m, materialTextures[material], tri, a, b1, b2, coneWidth, dir,
+                                   ng);
+  }
   vec4 colour = (1.0 - b1 - b2) * a.color[0] + b1 * a.color[1] + b2 * a.color[2];
   m.diffuse *= colour.rgb;
   MaterialTextures mt = materialTextures[material];

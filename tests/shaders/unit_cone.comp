@@ -1,10 +1,10 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Shader unit test (tests/shaderlib): intersectCone (mode 0) and coneNormal (mode 1) of
-// lib/intersect.glsl. Record in: org (mode 1: the surface point), dir, base, baseRadius, apex,
+// lib/cone.glsl. Record in: org (mode 1: the surface point), dir, base, baseRadius, apex,
 // apexRadius, tMax, pad (16 words); out: mode 0 hit, t; mode 1 the normal (4 words).
 #include "lib/common.glsl"
-#include "lib/intersect.glsl"
+#include "lib/cone.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
 layout(push_constant) uniform UnitTestBlock { UnitTestPush params; };

@@ -1,10 +1,10 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Shader unit test (tests/shaderlib): slabRay (with safeInverse) and slabEntry of
-// lib/intersect.glsl, exactly as the traversal calls them (slabEntry(slabRay(org, dir), ...)).
+// lib/ray_box.glsl, exactly as the traversal calls them (slabEntry(slabRay(org, dir), ...)).
 // Record in: org, dir, bmin, bmax, tMax, pad (16 words); out: entry (INFINITY on a miss), invDir.
 #include "lib/common.glsl"
-#include "lib/intersect.glsl"
+#include "lib/ray_box.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
 layout(push_constant) uniform UnitTestBlock { UnitTestPush params; };

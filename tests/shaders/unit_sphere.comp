@@ -1,9 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Shader unit test (tests/shaderlib): intersectSphere of lib/intersect.glsl.
+// Shader unit test (tests/shaderlib): intersectSphere of lib/sphere.glsl.
 // Record in: org, dir, center, radius, tMax, pad (12 words); out: hit, t (2 words).
 #include "lib/common.glsl"
-#include "lib/intersect.glsl"
+#include "lib/sphere.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
 layout(push_constant) uniform UnitTestBlock { UnitTestPush params; };

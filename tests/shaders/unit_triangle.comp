@@ -1,9 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Shader unit test (tests/shaderlib): intersectTriangle of lib/intersect.glsl on a batch of
+// Shader unit test (tests/shaderlib): intersectTriangle of lib/triangle.glsl on a batch of
 // inputs. Record in: org, dir, v0, v1, v2, tMax (16 words); out: hit, t, b1, b2 (4 words).
 #include "lib/common.glsl"
-#include "lib/intersect.glsl"
+#include "lib/triangle.glsl"
 
 layout(local_size_x = LINEAR_GROUP_SIZE) in;
 layout(push_constant) uniform UnitTestBlock { UnitTestPush params; };
