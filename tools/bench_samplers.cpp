@@ -11,15 +11,20 @@
 #include <functional>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "core/parse_number.h"
 #include "core/sampling/best_candidate.h"
 #include "core/sampling/pcg32.h"
 #include "core/sampling/pmj02.h"
 #include "core/sampling/poisson_disk.h"
 #include "core/sampling/void_and_cluster.h"
+#include "tool_options.h"
 
 using namespace curtain::sampling;
+using curtain::tools::valueOrExit;
+using curtain::parseUnsigned;
 
 namespace {
 
@@ -53,11 +58,13 @@ double ballVolume(uint32_t d) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  // bench_samplers [REPEATS]: timing repetitions per row (default 3).
+  const uint32_t repeats =
+      argc > 1 ? valueOrExit("bench_samplers", parseUnsigned("REPEATS", argv[1], 1, 1000)) : 3u;
   std::vector<Row> rows;
   auto add = [&](std::string name, uint32_t dims, double reference, std::string note,
                  const std::function<double(uint32_t)>& f) {
-    auto [samples, seconds] = measure(repeats, f);
+    auto [samples, seconds] = measure(int(repeats), f);
     rows.push_back({std::move(name), dims, samples, seconds, reference, std::move(note)});
   };
 

@@ -11,13 +11,18 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "core/parse_number.h"
 #include "core/scene_loader.h"
 #include "render/renderer.h"
 #include "vk/context.h"
+#include "tool_options.h"
 
 using namespace curtain;
+using curtain::tools::optionValue;
+using curtain::tools::valueOrExit;
 
 namespace {
 
@@ -89,12 +94,21 @@ int main(int argc, char** argv) {
   uint32_t w = 256, h = 256, repeat = 3;
   std::filesystem::path out = ".";
   std::filesystem::path shared = std::filesystem::path(CURTAIN_SOURCE_DIR) / ".." / "shared" / "scenes";
-  for (int i = 1; i + 1 < argc; ++i) {
-    std::string a = argv[i];
-    if (a == "--size") std::sscanf(argv[++i], "%ux%u", &w, &h);
-    else if (a == "--repeat") repeat = uint32_t(std::atoi(argv[++i]));
-    else if (a == "--out") out = argv[++i];
-    else if (a == "--shared") shared = argv[++i];
+  const char* kTool = "bench_scaling";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--size") {
+      std::tie(w, h) = valueOrExit(kTool, parseSize(a, optionValue(kTool, argc, argv, i)));
+    } else if (a == "--repeat") {
+      repeat = valueOrExit(kTool, parseUnsigned(a, optionValue(kTool, argc, argv, i), 1, 1000));
+    } else if (a == "--out") {
+      out = optionValue(kTool, argc, argv, i);
+    } else if (a == "--shared") {
+      shared = optionValue(kTool, argc, argv, i);
+    } else {
+      std::fprintf(stderr, "%s: unknown option %s\n", kTool, a.c_str());
+      return 2;
+    }
   }
   std::map<std::string, std::vector<Row>> families;
   for (const auto& e : std::filesystem::directory_iterator(shared / "spd")) {

@@ -31,18 +31,22 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/bvh_wide.h"
 #include "core/default_scene.h"
+#include "core/parse_number.h"
 #include "core/scene_loader.h"
 #include "embree/embree_trace.h"
 #include "embree/hit_agreement.h"
 #include "embree/ray_batches.h"
 #include "render/ray_batch_tracer.h"
+#include "tool_options.h"
 #include "vk/context.h"
 
 using namespace curtain;
+using curtain::tools::valueOrExit;
 namespace eb = curtain::embree;
 
 namespace {
@@ -77,17 +81,6 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
   std::exit(2);
 }
 
-// The value of option `name` as a number in [lo, hi] (NaN and trailing characters refused).
-float numberIn(const std::string& name, const std::string& v, float lo, float hi,
-               const char* what) {
-  char* end = nullptr;
-  const float x = std::strtof(v.c_str(), &end);
-  if (end == v.c_str() || *end || !(x >= lo && x <= hi)) {
-    usage(name + ": expected " + what + ", got '" + v + "'");
-  }
-  return x;
-}
-
 Args parseArgs(int argc, char** argv) {
   Args a;
   for (int i = 1; i < argc; ++i) {
@@ -105,34 +98,29 @@ Args parseArgs(int argc, char** argv) {
         a.kinds.push_back(kind);
       }
     } else if (s == "--size") {
-      const std::string v = value();
-      if (std::sscanf(v.c_str(), "%ux%u", &a.width, &a.height) != 2 || !a.width || !a.height) {
-        usage("--size: expected WxH, got '" + v + "'");
-      }
+      std::tie(a.width, a.height) = valueOrExit("bench_trace", parseSize(s, value()));
+      if (!a.width || !a.height) usage("--size: width and height must be at least 1");
     } else if (s == "--reps") {
-      a.reps = uint32_t(std::max(1, std::atoi(value().c_str())));
+      a.reps = valueOrExit("bench_trace", parseUnsigned(s, value(), 1, 100000));
     } else if (s == "--threads") {
-      a.threads = unsigned(std::max(1, std::atoi(value().c_str())));
+      a.threads = valueOrExit("bench_trace", parseUnsigned(s, value(), 1, 1024));
     } else if (s == "--out") {
       a.out = value();
     } else if (s == "--device") {
       a.device = value();
     } else if (s == "--traversal-cost") {
-      a.bvh.traversalCost = numberIn(s, value(), std::numeric_limits<float>::denorm_min(),
-                                     std::numeric_limits<float>::max(), "a positive number");
+      const double cost = valueOrExit("bench_trace", parsePositiveNumber(s, value()));
+      if (cost > std::numeric_limits<float>::max()) usage(s + ": beyond the float range");
+      a.bvh.traversalCost = float(cost);
     } else if (s == "--max-leaf") {
-      const int n = std::atoi(value().c_str());
-      if (n < 1 || n > int(curtain::gpu::BVH_MAX_LEAF_SIZE)) {
-        usage("--max-leaf: expected 1 to " + std::to_string(curtain::gpu::BVH_MAX_LEAF_SIZE));
-      }
-      a.bvh.maxLeafSize = uint32_t(n);
+      a.bvh.maxLeafSize =
+          valueOrExit("bench_trace", parseUnsigned(s, value(), 1, curtain::gpu::BVH_MAX_LEAF_SIZE));
     } else if (s == "--spatial-splits") {
+      // Extra references per primitive that spatial splits may add.
       a.bvh.spatialSplitBudget =
-          numberIn(s, value(), 0.0f, 16.0f, "0 to 16 extra references per primitive");
+          float(valueOrExit("bench_trace", parseFiniteNumber(s, value(), 0.0, 16.0)));
     } else if (s == "--bins") {
-      const int n = std::atoi(value().c_str());
-      if (n < 2 || n > 1024) usage("--bins: expected 2 to 1024");
-      a.bvh.binCount = uint32_t(n);
+      a.bvh.binCount = valueOrExit("bench_trace", parseUnsigned(s, value(), 2, 1024));
     } else if (s == "--camera-order") {
       const std::string v = value();
       if (v != "tiled" && v != "rows")

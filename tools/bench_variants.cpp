@@ -7,14 +7,19 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "core/parse_number.h"
 #include "core/default_scene.h"
 #include "core/scene_loader.h"
 #include "render/renderer.h"
 #include "vk/context.h"
+#include "tool_options.h"
 
 using namespace curtain;
+using curtain::tools::optionValue;
+using curtain::tools::valueOrExit;
 
 namespace {
 
@@ -59,16 +64,17 @@ int main(int argc, char** argv) {
   uint32_t w = 320, h = 240, spp = 2, repeat = 5;
   std::filesystem::path shared = std::filesystem::path(CURTAIN_SOURCE_DIR) / ".." / "shared" / "scenes";
   std::vector<std::string> files;
+  const char* kTool = "bench_variants";
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--size" && i + 1 < argc) {
-      std::sscanf(argv[++i], "%ux%u", &w, &h);
-    } else if (a == "--spp" && i + 1 < argc) {
-      spp = uint32_t(std::atoi(argv[++i]));
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = uint32_t(std::atoi(argv[++i]));
-    } else if (a == "--shared" && i + 1 < argc) {
-      shared = argv[++i];
+    if (a == "--size") {
+      std::tie(w, h) = valueOrExit(kTool, parseSize(a, optionValue(kTool, argc, argv, i)));
+    } else if (a == "--spp") {
+      spp = valueOrExit(kTool, parseUnsigned(a, optionValue(kTool, argc, argv, i), 1, 1u << 16));
+    } else if (a == "--repeat") {
+      repeat = valueOrExit(kTool, parseUnsigned(a, optionValue(kTool, argc, argv, i), 1, 1000));
+    } else if (a == "--shared") {
+      shared = optionValue(kTool, argc, argv, i);
     } else {
       files.push_back(a);
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/parse_number.h"
 #include "core/sampling/sample_table.h"
 
 namespace curtain {
@@ -45,15 +46,5 @@ struct CliOptions {
 
 Result<CliOptions> parseCommandLine(const std::vector<std::string>& args);
 std::string usageText();
-
-// "640x480" -> (640, 480); the caller checks the range.
-Result<std::pair<uint32_t, uint32_t>> parseSize(const std::string& option, const std::string& text);
-Result<uint32_t> parseUnsigned(const std::string& option, const std::string& text, uint32_t min,
-                               uint32_t max);
-// A finite number in [min, max].
-Result<double> parseFiniteNumber(const std::string& option, const std::string& text, double min,
-                                 double max);
-// A finite number > 0 ("0.001", "1e-3").
-Result<double> parsePositiveNumber(const std::string& option, const std::string& text);
 
 }  // namespace curtain

@@ -23,8 +23,9 @@ inline Error makeError(const std::string& where, const std::string& what) {
 }
 
 // Either a value or an Error. Deliberately small: value(), error(), ok(), and operator bool.
+// [[nodiscard]]: a caller that drops a Result drops its error with it.
 template <typename T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : state_(std::move(value)) {}
   Result(Error error) : state_(std::move(error)) {}
@@ -41,8 +42,8 @@ class Result {
   std::variant<T, Error> state_;
 };
 
-// Result<void>: success, or an Error.
-class Status {
+// Result<void>: success, or an Error; [[nodiscard]] like Result.
+class [[nodiscard]] Status {
  public:
   Status() = default;
   Status(Error error) : error_(std::move(error)) {}

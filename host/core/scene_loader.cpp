@@ -4,6 +4,7 @@
 #include <cctype>
 #include <system_error>
 
+#include "camera_basis.h"
 #include "emissive_lights.h"
 #include "import/gltf_importer.h"
 #include "import/json_scene.h"
@@ -34,7 +35,9 @@ Result<Scene> loadByExtension(const std::filesystem::path& path) {
 
 Result<Scene> loadScene(const std::filesystem::path& path) {
   Result<Scene> scene = loadByExtension(path);
-  if (scene.ok()) appendEmissiveTriangleLights(scene.value());
+  if (!scene.ok()) return scene;
+  CURTAIN_TRY(validateCameraBasis(scene->camera, path.string()));
+  appendEmissiveTriangleLights(scene.value());
   return scene;
 }
 

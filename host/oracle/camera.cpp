@@ -4,6 +4,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/camera_basis.h"
 #include "warps.h"
 
 namespace curtain::oracle {
@@ -14,14 +15,11 @@ Result<PinholeCamera> makeBasis(const Camera& camera, uint32_t width, uint32_t h
   if (width == 0 || height == 0) return makeError("oracle", "image size must be positive");
   PinholeCamera c;
   c.position = glm::dvec3(camera.position);
-  glm::dvec3 view = glm::dvec3(camera.target) - c.position;
-  if (glm::length(view) == 0.0) return makeError("oracle", "camera target equals its position");
-  c.forward = glm::normalize(view);
-  glm::dvec3 side = glm::cross(c.forward, glm::dvec3(camera.up));
-  if (glm::length(side) == 0.0) {
-    return makeError("oracle", "camera up is parallel to the view direction");
-  }
-  c.right = glm::normalize(side);
+  // The rule every consumer of a Camera shares (core/camera_basis.h); the basis itself is
+  // computed here in double precision.
+  CURTAIN_TRY(validateCameraBasis(camera, "oracle"));
+  c.forward = glm::normalize(glm::dvec3(camera.target) - c.position);
+  c.right = glm::normalize(glm::cross(c.forward, glm::dvec3(camera.up)));
   c.up = glm::cross(c.right, c.forward);
   c.tanHalf = std::tan(0.5 * double(camera.verticalFovRadians));
   c.aspect = double(width) / double(height);

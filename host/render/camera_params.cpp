@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/camera_basis.h"
+
 namespace curtain {
 
 gpu::CameraParams makeCameraParams(const Camera& c, uint32_t width, uint32_t height,
@@ -10,12 +12,9 @@ gpu::CameraParams makeCameraParams(const Camera& c, uint32_t width, uint32_t hei
   gpu::CameraParams p{};
   p.position = glm::vec3(glm::dvec3(c.position) - worldOrigin);
   p.forward = glm::normalize(c.target - c.position);
-  glm::vec3 up = c.up;
-  // An up vector parallel to the view direction leaves the basis undefined: use another axis.
-  if (glm::length(glm::cross(p.forward, up)) < 1e-6f) {
-    up = std::abs(p.forward.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
-  }
-  p.right = glm::normalize(glm::cross(p.forward, up));
+  // Scene loading and Renderer::create refuse a camera breaking the rule (core/camera_basis.h).
+  CURTAIN_CHECK(cameraBasisProblem(c).empty());
+  p.right = glm::normalize(glm::cross(p.forward, c.up));
   p.up = glm::cross(p.right, p.forward);
   p.projection = c.projection;
   p.tanHalfFovY = std::tan(0.5f * c.verticalFovRadians);

@@ -6,6 +6,7 @@
 
 #include "../../shaders/shared/push_constants.h"
 #include "camera_params.h"
+#include "core/camera_basis.h"
 #include "core/sample_tables.h"
 #include "embedded_shaders.h"
 #include "vk/check.h"
@@ -46,6 +47,7 @@ Status checkImageSize(uint32_t width, uint32_t height) {
 Result<std::unique_ptr<Renderer>> Renderer::create(vk::Context& ctx, const Scene& scene,
                                                    const RenderOptions& options) {
   CURTAIN_TRY(checkImageSize(options.width, options.height));
+  CURTAIN_TRY(validateCameraBasis(scene.camera, scene.source));
   if (options.maxDepth < 1 || options.maxDepth > gpu::MAX_RAY_DEPTH_LIMIT) {
     return Error{"max depth " + std::to_string(options.maxDepth) + ": must be between 1 and " +
                  std::to_string(gpu::MAX_RAY_DEPTH_LIMIT)};
