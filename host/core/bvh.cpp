@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
-#include <type_traits>
+
+#include "primitives/bounds_rounding.h"
+#include "primitives/primitive_kind.h"
 
 namespace curtain {
 
@@ -16,13 +18,6 @@ float halfArea(const Bounds3& b) {
   return e.x * e.y + e.y * e.z + e.z * e.x;
 }
 
-// Bounds of a disk (centre c, unit axis a, radius r): extent r * sqrt(1 - a_i^2) on each axis.
-void extendDisk(Bounds3& b, glm::vec3 c, glm::vec3 a, float r) {
-  glm::vec3 e = r * glm::sqrt(glm::max(glm::vec3(1.0f) - a * a, glm::vec3(0.0f)));
-  b.extend(c - e);
-  b.extend(c + e);
-}
-
 // A primitive reference being sorted into the tree: a whole primitive, or (after a spatial
 // split) the part of a triangle inside `bounds`.
 struct BuildPrim {
@@ -31,23 +26,9 @@ struct BuildPrim {
   uint32_t ref;
 };
 
-Bounds3 intersectBounds(const Bounds3& a, const Bounds3& b) {
-  return Bounds3{glm::max(a.min, b.min), glm::min(a.max, b.max)};
-}
-
 // Empty on any axis (Bounds3::empty looks at x only, enough for boxes grown from points; an
 // intersection of two boxes can be inverted on y or z alone).
 bool emptyOnAnAxis(const Bounds3& b) { return glm::any(glm::greaterThan(b.min, b.max)); }
-
-// A float at or below (at or above) x: the bounds of clipped points are rounded outward.
-float floatDown(double x) {
-  float f = float(x);
-  return double(f) > x ? std::nextafter(f, -INFINITY) : f;
-}
-float floatUp(double x) {
-  float f = float(x);
-  return double(f) < x ? std::nextafter(f, INFINITY) : f;
-}
 
 // The cheapest plane between bins by the SAH: the left part holds the references entering in
 // bins < b, the right part those leaving in bins >= b (for object binning both are the bin's
@@ -105,96 +86,23 @@ class Builder {
   }
 
  private:
-  // Static triangles and cones are cut. A sphere's parts cost a whole test each and measured
-  // worse trees (balls-s4 SAH 3.07 -> 4.01); moving primitives sweep their boxes.
   bool splittable(const BuildPrim& p) const {
-    const uint32_t kind = p.ref >> gpu::PRIM_KIND_SHIFT;
-    if (kind == gpu::PRIM_CONE) return true;
-    return kind == gpu::PRIM_TRIANGLE && (geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK].flags >>
-                                          gpu::TRIANGLE_MOTION_SHIFT) == 0;
+    const PrimitiveKindOps& kind = primitiveKindOf(p.ref);
+    return kind.splittable(geometry_, p.ref & gpu::PRIM_INDEX_MASK);
   }
 
-  // The box of the part of a cone (a frustum around the segment base-apex) between two planes on
-  // `axis`: a surface point lies within r * sqrt(1 - a_axis^2) of the axis point at the same
-  // parameter along that coordinate, so the part lies over the segment's parameters [t0, t1]
-  // whose axis points are within that of the slab; its box is that sub-frustum's, widened by the
-  // larger radius and padded as primitiveBounds pads.
-  Bounds3 clipCone(const gpu::Cone& c, int axis, float lo, float hi) const {
-    const glm::dvec3 b(c.base), d = glm::dvec3(c.apex) - b;
-    const double len = glm::length(d);
-    if (!(len > 0.0)) return Bounds3{};
-    const glm::dvec3 a = d / len;
-    const double r = std::max(c.baseRadius, c.apexRadius) * (1.0 + 1e-5);
-    const double reach =
-        r * std::sqrt(std::max(0.0, 1.0 - a[axis] * a[axis])) + 1e-6 * std::abs(b[axis]);
-    double t0 = 0.0, t1 = 1.0;
-    if (std::abs(d[axis]) > 0.0) {
-      double u0 = (double(lo) - reach - b[axis]) / d[axis],
-             u1 = (double(hi) + reach - b[axis]) / d[axis];
-      if (u0 > u1) std::swap(u0, u1);
-      t0 = std::max(t0, u0);
-      t1 = std::min(t1, u1);
-      if (t0 > t1) return Bounds3{};
-    }
-    Bounds3 box;
-    for (double t : {t0, t1}) {
-      const glm::dvec3 p = b + t * d;
-      for (int i = 0; i < 3; ++i) {
-        const double e =
-            r * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i])) * (1.0 + 1e-6) + 1e-6 * std::abs(p[i]);
-        box.min[i] = std::min(box.min[i], floatDown(p[i] - e));
-        box.max[i] = std::max(box.max[i], floatUp(p[i] + e));
-      }
-    }
-    return box;
-  }
-
-  // The part of reference p between the planes lo and hi on `axis`, bounded conservatively: a
-  // static triangle is clipped (its polygon within the slab, computed in double and rounded
-  // outward), a cone bounded by clipCone; other kinds, never cut, keep their box cut to the slab.
-  // Real is double for the references a split makes and float for the binning that only estimates
+  // The part of reference p between the planes lo and hi on `axis`, bounded conservatively by its
+  // kind (core/primitives/) and cut to p's box; a kind that is never cut keeps its box cut to
+  // the slab. `exact` for the references a split makes, not for the binning that only estimates
   // their cost.
-  template <typename Real>
-  Bounds3 clip(const BuildPrim& p, int axis, float lo, float hi) const {
-    using Vec = glm::vec<3, Real>;
+  Bounds3 clip(const BuildPrim& p, int axis, float lo, float hi, bool exact) const {
     Bounds3 slab = p.bounds;
     slab.min[axis] = std::max(slab.min[axis], lo);
     slab.max[axis] = std::min(slab.max[axis], hi);
     if (emptyOnAnAxis(slab) || !splittable(p)) return slab;
-    if ((p.ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_CONE) {
-      return intersectBounds(clipCone(geometry_.cones[p.ref & gpu::PRIM_INDEX_MASK], axis, lo, hi),
-                             slab);
-    }
-    const gpu::Triangle& t = geometry_.triangles[p.ref & gpu::PRIM_INDEX_MASK];
-    const Vec v[3] = {Vec(t.v0), Vec(t.v1), Vec(t.v2)};
-    Vec mn(INFINITY), mx(-INFINITY);
-    for (int e = 0; e < 3; ++e) {
-      const Vec a = v[e], b = v[(e + 1) % 3];
-      if (a[axis] >= lo && a[axis] <= hi) {
-        mn = glm::min(mn, a);
-        mx = glm::max(mx, a);
-      }
-      for (Real plane : {Real(lo), Real(hi)}) {
-        if ((a[axis] < plane && b[axis] > plane) || (a[axis] > plane && b[axis] < plane)) {
-          Vec q = a + (plane - a[axis]) / (b[axis] - a[axis]) * (b - a);
-          q[axis] = plane;
-          mn = glm::min(mn, q);
-          mx = glm::max(mx, q);
-        }
-      }
-    }
-    if (!(mn.x <= mx.x)) return Bounds3{};
-    Bounds3 c;
-    for (int i = 0; i < 3; ++i) {
-      if constexpr (std::is_same_v<Real, double>) {
-        c.min[i] = floatDown(mn[i]);
-        c.max[i] = floatUp(mx[i]);
-      } else {
-        c.min[i] = mn[i];
-        c.max[i] = mx[i];
-      }
-    }
-    return intersectBounds(c, slab);
+    const PrimitiveKindOps& kind = primitiveKindOf(p.ref);
+    return intersectBounds(kind.clip(geometry_, p.ref & gpu::PRIM_INDEX_MASK, axis, lo, hi, exact),
+                           slab);
   }
 
   Status makeLeaf(uint32_t nodeIndex, const Bounds3& bounds, const std::vector<BuildPrim>& prims) {
@@ -283,7 +191,7 @@ class Builder {
           for (uint32_t b = b0; b <= b1; ++b) {
             const float pl = b == b0 ? -INFINITY : planeAt(b);
             const float ph = b == b1 ? INFINITY : planeAt(b + 1);
-            sBounds[b].extend(clip<float>(p, axis, pl, ph));
+            sBounds[b].extend(clip(p, axis, pl, ph, false));
           }
         }
         const BinSweep sweep = sweepBins(sBounds, entries, exits, count, splitsLeft_);
@@ -309,8 +217,8 @@ class Builder {
         } else if (p.bounds.min[spatialAxis] >= spatialPlane) {
           right.push_back(p);
         } else {
-          const Bounds3 l = clip<double>(p, spatialAxis, -INFINITY, spatialPlane);
-          const Bounds3 r = clip<double>(p, spatialAxis, spatialPlane, INFINITY);
+          const Bounds3 l = clip(p, spatialAxis, -INFINITY, spatialPlane, true);
+          const Bounds3 r = clip(p, spatialAxis, spatialPlane, INFINITY, true);
           if (!emptyOnAnAxis(l)) left.push_back(BuildPrim{l, l.center(), p.ref});
           if (!emptyOnAnAxis(r)) right.push_back(BuildPrim{r, r.center(), p.ref});
         }
@@ -379,25 +287,8 @@ void computeStats(Bvh& bvh, const BvhBuildOptions& options) {
   s.meanLeafSize = s.leafCount ? double(s.referenceCount) / double(s.leafCount) : 0.0;
 }
 
-// Surface area of one primitive (a flat triangle's two sides; a cone's lateral surface). By
-// Cauchy's formula a random line that meets a box meets a convex body inside it with probability
-// area(body) / area(box).
 double primitiveArea(const GpuGeometry& g, uint32_t primRef) {
-  const uint32_t kind = primRef >> gpu::PRIM_KIND_SHIFT;
-  const uint32_t index = primRef & gpu::PRIM_INDEX_MASK;
-  if (kind == gpu::PRIM_TRIANGLE) {
-    const gpu::Triangle& t = g.triangles[index];
-    return glm::length(glm::cross(glm::dvec3(t.v1 - t.v0), glm::dvec3(t.v2 - t.v0)));
-  }
-  if (kind == gpu::PRIM_SPHERE)
-    return 4.0 * M_PI * double(g.spheres[index].radius) * g.spheres[index].radius;
-  if (kind == gpu::PRIM_CONE) {
-    const gpu::Cone& c = g.cones[index];
-    const double h = glm::length(glm::dvec3(c.apex - c.base)),
-                 dr = double(c.baseRadius) - c.apexRadius;
-    return M_PI * (double(c.baseRadius) + c.apexRadius) * std::sqrt(h * h + dr * dr);
-  }
-  return INFINITY;  // a height field: assume it stops every ray that enters its box
+  return primitiveKindOf(primRef).area(g, primRef & gpu::PRIM_INDEX_MASK);
 }
 
 // Fills bvh.occlusionPriority bottom-up: for node N, the chance p(N) that a ray entering its box
@@ -438,81 +329,24 @@ void computeOcclusionPriority(const GpuGeometry& g, Bvh& bvh, float traversalCos
 }  // namespace
 
 Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
-  const uint32_t kind = primRef >> gpu::PRIM_KIND_SHIFT;
-  const uint32_t index = primRef & gpu::PRIM_INDEX_MASK;
-  Bounds3 b;
-  // A moving primitive is bounded by the union of its bounds at every key: between two keys each
-  // vertex (a sphere's centre and radius) moves linearly, so it stays inside their union.
-  if (kind == gpu::PRIM_TRIANGLE) {
-    const gpu::Triangle& t = g.triangles[index];
-    b.extend(t.v0);
-    b.extend(t.v1);
-    b.extend(t.v2);
-    const uint32_t segments = t.flags >> gpu::TRIANGLE_MOTION_SHIFT;
-    if (segments > 0) {
-      for (uint32_t k = 0; k < segments; ++k) {
-        const gpu::TriangleMotion& m = g.triangleMotion[t.motionFirstKey + k];
-        b.extend(t.v0 + m.d0);
-        b.extend(t.v1 + m.d1);
-        b.extend(t.v2 + m.d2);
-      }
-      // The shader computes v + mix(d_s, d_s+1, f) in float, |d| <= twice the bounds' magnitude:
-      // pad by a few of its ulps.
-      glm::vec3 pad = 1e-6f * glm::max(glm::abs(b.min), glm::abs(b.max));
-      b.min -= pad;
-      b.max += pad;
-    }
-  } else if (kind == gpu::PRIM_SPHERE) {
-    const gpu::Sphere& s = g.spheres[index];
-    const uint32_t segments = s.motion >> gpu::SPHERE_MOTION_SHIFT;
-    const uint32_t first = s.motion & gpu::SPHERE_MOTION_FIRST_MASK;
-    for (uint32_t k = 0; k <= segments; ++k) {
-      const gpu::SphereMotion key =
-          k == 0 ? gpu::SphereMotion{glm::vec3(0.0f), s.radius} : g.sphereMotion[first + k - 1];
-      const glm::vec3 c = s.center + key.offset;
-      // Pad by a relative 1e-6 so that float rounding of centre +- radius never clips the surface.
-      glm::vec3 rr(key.radius * (1.0f + 1e-6f) + 1e-6f * glm::length(c));
-      rr += 1e-6f * (glm::abs(c) + glm::abs(key.offset));
-      b.extend(c - rr);
-      b.extend(c + rr);
-    }
-  } else if (kind == gpu::PRIM_CONE) {
-    const gpu::Cone& c = g.cones[index];
-    glm::vec3 axis = c.apex - c.base;
-    float len = glm::length(axis);
-    glm::vec3 a = len > 0.0f ? axis / len : glm::vec3(0.0f, 1.0f, 0.0f);
-    extendDisk(b, c.base, a, c.baseRadius * (1.0f + 1e-6f));
-    extendDisk(b, c.apex, a, c.apexRadius * (1.0f + 1e-6f));
-    // c +- e rounds to the nearest float, which may fall inside the surface: pad by a few ulps of
-    // the coordinates, as for spheres (a padding of the radius alone is smaller than one ulp of
-    // a coordinate far from the origin).
-    const glm::vec3 pad = 1e-6f * glm::max(glm::abs(b.min), glm::abs(b.max));
-    b.min -= pad;
-    b.max += pad;
-  } else if (kind == gpu::PRIM_HEIGHTFIELD) {
-    // One leaf primitive per field: its walk is its own acceleration structure.
-    const gpu::Heightfield& h = g.heightfields[index];
-    b.extend(h.boundsMin);
-    b.extend(h.boundsMax);
-  }
-  return b;
+  return primitiveKindOf(primRef).bounds(g, primRef & gpu::PRIM_INDEX_MASK);
 }
 
 Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& options) {
   auto start = std::chrono::steady_clock::now();
   std::vector<BuildPrim> prims;
-  prims.reserve(g.triangles.size() + g.spheres.size() + g.cones.size());
-  auto add = [&](uint32_t kind, uint32_t index) {
-    uint32_t ref = (kind << gpu::PRIM_KIND_SHIFT) | index;
-    Bounds3 b = primitiveBounds(g, ref);
-    prims.push_back(BuildPrim{b, b.center(), ref});
-  };
-  for (uint32_t i = 0; i < g.triangles.size(); ++i) {
-    if (!isDegenerate(g.triangles[i])) add(gpu::PRIM_TRIANGLE, i);
+  size_t total = 0;
+  for (const PrimitiveKindOps& kind : primitiveKinds()) total += kind.count(g);
+  prims.reserve(total);
+  for (const PrimitiveKindOps& kind : primitiveKinds()) {
+    const uint32_t n = uint32_t(std::min(kind.count(g), size_t(gpu::PRIM_INDEX_MASK) + 1));
+    for (uint32_t i = 0; i < n; ++i) {
+      if (!kind.inTree(g, i)) continue;
+      const uint32_t ref = (kind.kind << gpu::PRIM_KIND_SHIFT) | i;
+      const Bounds3 b = kind.bounds(g, i);
+      prims.push_back(BuildPrim{b, b.center(), ref});
+    }
   }
-  for (uint32_t i = 0; i < g.spheres.size(); ++i) add(gpu::PRIM_SPHERE, i);
-  for (uint32_t i = 0; i < g.cones.size(); ++i) add(gpu::PRIM_CONE, i);
-  for (uint32_t i = 0; i < g.heightfields.size(); ++i) add(gpu::PRIM_HEIGHTFIELD, i);
   if (prims.size() > gpu::PRIM_INDEX_MASK) {
     return Error{"BVH: " + std::to_string(prims.size()) + " primitives exceed the limit of " +
                  std::to_string(gpu::PRIM_INDEX_MASK)};

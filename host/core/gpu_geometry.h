@@ -1,5 +1,6 @@
 // The Scene's primitives in the GPU's shapes: world-space triangles (instances flattened), their
-// shading normals, spheres and cones. Numbering follows docs/whitted.md ("Primitive references").
+// shading normals, spheres, cones and height fields. Numbering follows docs/whitted.md
+// ("Primitive references"); each kind's flattening is in core/primitives/.
 #pragma once
 
 #include <vector>
@@ -33,7 +34,8 @@ GpuGeometry flattenGeometry(const Scene& scene);
 // Whether the scene has textures or vertex colours, so that triangles carry TriangleAttributes.
 bool usesSurfaceAttributes(const Scene& scene);
 
-// Twice the area is zero (or not finite): such a triangle is kept for numbering but never hit.
+// Twice the area is zero (or not finite): such a triangle is kept for numbering but never hit
+// (core/primitives/triangle_primitive.cpp).
 bool isDegenerate(const gpu::Triangle& t);
 
 }  // namespace curtain
