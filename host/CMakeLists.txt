@@ -29,17 +29,25 @@ add_library(curtain_vk STATIC ${VK_SOURCES})
 target_link_libraries(curtain_vk PUBLIC curtain_core Vulkan::Vulkan)
 target_compile_options(curtain_vk PRIVATE ${CURTAIN_WARNINGS})
 
-# host/render: GPU scene upload and the renderer.
+# host/render: GPU scene upload and the renderer, headless: no window system, no GLFW. The
+# preview window's files (render/window_*) are the library curtain_window below.
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+list(FILTER RENDER_SOURCES EXCLUDE REGEX "/render/window_[^/]*\\.cpp$")
 add_library(curtain_render STATIC ${RENDER_SOURCES})
-# GLFW: the preview window (render/window_glfw.cpp, `curtain view`).
-find_package(glfw3 REQUIRED)
-target_link_libraries(curtain_render PUBLIC curtain_vk curtain_shaders glfw)
+target_link_libraries(curtain_render PUBLIC curtain_vk curtain_shaders)
 target_compile_options(curtain_render PRIVATE ${CURTAIN_WARNINGS})
+
+# The preview window (`curtain view`): GLFW, the swapchain presenter, input and scripted input.
+# Only `curtain` and tests/window link it.
+file(GLOB WINDOW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/window_*.cpp)
+find_package(glfw3 REQUIRED)
+add_library(curtain_window STATIC ${WINDOW_SOURCES})
+target_link_libraries(curtain_window PUBLIC curtain_render PRIVATE glfw)
+target_compile_options(curtain_window PRIVATE ${CURTAIN_WARNINGS})
 
 # host/app: the `curtain` command line.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(curtain ${APP_SOURCES})
-target_link_libraries(curtain PRIVATE curtain_render curtain_oracle)
+target_link_libraries(curtain PRIVATE curtain_window curtain_oracle)
 target_compile_options(curtain PRIVATE ${CURTAIN_WARNINGS})
 set_target_properties(curtain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
