@@ -45,9 +45,16 @@ add_library(curtain_window STATIC ${WINDOW_SOURCES})
 target_link_libraries(curtain_window PUBLIC curtain_render PRIVATE glfw)
 target_compile_options(curtain_window PRIVATE ${CURTAIN_WARNINGS})
 
+# host/report: the files commands write from measurements (CSV, SVG, Markdown) and the external
+# programs they run for them (FLIP's Python, rsvg-convert); nothing in render/ writes reports.
+file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+add_library(curtain_report STATIC ${REPORT_SOURCES})
+target_link_libraries(curtain_report PUBLIC curtain_render)
+target_compile_options(curtain_report PRIVATE ${CURTAIN_WARNINGS})
+
 # host/app: the `curtain` command line.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(curtain ${APP_SOURCES})
-target_link_libraries(curtain PRIVATE curtain_window curtain_oracle)
+target_link_libraries(curtain PRIVATE curtain_window curtain_report curtain_oracle)
 target_compile_options(curtain PRIVATE ${CURTAIN_WARNINGS})
 set_target_properties(curtain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

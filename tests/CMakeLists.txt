@@ -61,7 +61,7 @@ if(TARGET curtain)
   curtain_test_group(stability LIBS curtain_render curtain_oracle curtain_test_shaders)
   curtain_test_group(effects LIBS curtain_render curtain_oracle)
   curtain_test_group(heightfield LIBS curtain_render curtain_oracle)
-  curtain_test_group(convergence LIBS curtain_render curtain_oracle)
+  curtain_test_group(convergence LIBS curtain_report curtain_oracle)
   # Every Khronos sample in ../shared/scenes/gltf renders with default settings, neither black nor
   # blown out nor refused (tools/gltf_gallery.py --check; the README's sheet is the same tool at a
   # larger size). A missing folder is a skip, except in CI (CURTAIN_REQUIRE_SCENES).

@@ -1,6 +1,6 @@
 // Error against run time (`curtain converge`): one progressive render per sampler, measured
-// against a reference after every power of two of samples per pixel, and the CSV, the log-log
-// plot (SVG, no dependencies) and the markdown summary made from those measurements.
+// against a reference after every power of two of samples per pixel, and the fits and summaries
+// of those measurements. The files made from them (CSV, SVG, Markdown) are report/'s.
 #pragma once
 
 #include <functional>
@@ -103,25 +103,5 @@ std::vector<SamplerSummary> summarizeConvergence(const std::vector<ConvergencePo
 // The points of one sampler, in spp order.
 std::vector<ConvergencePoint> pointsOf(const std::vector<ConvergencePoint>& points,
                                        sampling::SamplerKind sampler);
-
-// One row per measurement: sampler, spp, times, errors, estimate, FLIP (empty when absent).
-std::string convergenceCsv(const std::vector<ConvergencePoint>& points);
-
-// Two log-log panels, relMSE against wall time and against spp, one line per sampler, a dashed
-// line at `target`, a legend; self-contained SVG 1.1.
-std::string convergenceSvg(const std::vector<ConvergencePoint>& points, const std::string& title,
-                           double target);
-
-struct ConvergenceReport {
-  std::string scene;
-  std::string device;
-  uint32_t width = 0, height = 0;
-  std::string reference;  // what the reference is (file, GPU render or oracle, its spp and seed)
-  double referenceRelMse = 0.0;  // its own estimated relMSE (0: unknown)
-  std::string flipNote;   // why FLIP is absent, or how it was computed
-  double target = 0.01;
-};
-std::string convergenceMarkdown(const ConvergenceReport& report,
-                                const std::vector<ConvergencePoint>& points);
 
 }  // namespace curtain

@@ -58,6 +58,19 @@ Result<std::unique_ptr<Renderer>> Renderer::create(vk::Context& ctx, const Scene
 }
 
 Status Renderer::init() {
+  CURTAIN_TRY(buildAndUploadScene());
+  chooseVariant();
+  // A scene that nothing reflects or refracts needs camera rays only, whatever was asked.
+  const uint32_t maxDepth = std::min(options_.maxDepth, features_.maxUsefulDepth);
+  CURTAIN_TRY(createBuffers(maxDepth));
+  createKernels(maxDepth);
+  createTimestampQueries();
+  initFrameParams(maxDepth);
+  setCamera(scene_.camera);
+  return {};
+}
+
+Status Renderer::buildAndUploadScene() {
   GpuGeometry geometry = flattenGeometry(scene_);
   Result<Bvh> bvh = buildBinnedSahBvh(geometry);
   if (!bvh.ok()) return makeError(scene_.source, bvh.error().message);
@@ -67,12 +80,16 @@ Status Renderer::init() {
       uploadScene(ctx_, scene_, geometry, bvh_, glm::dvec3(scene_.camera.position));
   if (!uploaded.ok()) return uploaded.error();
   gpu_ = std::move(uploaded.value());
+  return {};
+}
+
+void Renderer::chooseVariant() {
   features_ = options_.fullVariant ? uberFeatureSet(options_.maxDepth)
                                    : analyzeScene(scene_, options_.maxDepth);
   if (options_.forcedFeatureMask != 0) features_.mask = options_.forcedFeatureMask;
-  // A scene that nothing reflects or refracts needs camera rays only, whatever was asked.
-  const uint32_t maxDepth = std::min(options_.maxDepth, features_.maxUsefulDepth);
+}
 
+Status Renderer::createBuffers(uint32_t maxDepth) {
   const size_t pixels = size_t(options_.width) * options_.height;
   auto make = [&](vk::Buffer& b, VkDeviceSize bytes, VkBufferUsageFlags usage, vk::MemoryKind kind,
                   const char* what) -> Status {
@@ -110,7 +127,11 @@ Status Renderer::init() {
   CURTAIN_TRY(make(environmentCdf_, environment.cdf.size() * sizeof(float), storage,
                    vk::MemoryKind::DeviceLocal, "environment sampling distribution"));
   environmentCdf_.uploadVector(environment.cdf);
+  frame_.environment = environment.params;
+  return {};
+}
 
+void Renderer::createKernels(uint32_t maxDepth) {
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
   // mask that selects the variant. Bindings and push constants come from the kernels' SPIR-V.
   trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"),
@@ -136,17 +157,19 @@ Status Renderer::init() {
   trace_->bind(gpu::BINDING_ENVIRONMENT_CDF, environmentCdf_);
   resolve_->bind(gpu::BINDING_ACCUM, accum_);
   resolve_->bind(gpu::BINDING_OUTPUT, output_);
+}
 
-  if (ctx_.timestampPeriodNs() > 0.0) {
-    VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    qci.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    qci.queryCount = 2;
-    VK_CHECK(vkCreateQueryPool(ctx_.device(), &qci, nullptr, &queries_));
-  }
+void Renderer::createTimestampQueries() {
+  if (ctx_.timestampPeriodNs() <= 0.0) return;
+  VkQueryPoolCreateInfo qci{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qci.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qci.queryCount = 2;
+  VK_CHECK(vkCreateQueryPool(ctx_.device(), &qci, nullptr, &queries_));
+}
 
+void Renderer::initFrameParams(uint32_t maxDepth) {
   frame_.imageSize = glm::uvec2(options_.width, options_.height);
   frame_.background = scene_.background;
-  frame_.environment = environment.params;
   frame_.ambient = scene_.ambient;
   frame_.maxDepth = maxDepth;
   frame_.minContribution = options_.minContribution;
@@ -160,8 +183,6 @@ Status Renderer::init() {
   frame_.tableSize = tables_.tableSize;
   frame_.hasMotion = gpu_.sphereMotion.valid() || gpu_.triangleMotion.valid() ? 1u : 0u;
   for (uint32_t d = 0; d < gpu::SAMPLE_DIM_COUNT; ++d) frame_.tableOffsets[d] = tables_.offsets[d];
-  setCamera(scene_.camera);
-  return {};
 }
 
 Renderer::~Renderer() {

@@ -100,7 +100,18 @@ class Renderer {
  private:
   Renderer(vk::Context& ctx, const Scene& scene, const RenderOptions& options)
       : ctx_(ctx), scene_(scene), options_(options) {}
+  // init() runs the steps below in order. buildAndUploadScene: flatten, BVH, GPU upload.
+  // chooseVariant: features_ (specialised, full, or forced). createBuffers: frame, sample tables,
+  // accumulators, counters, output and environment buffers (frame_.environment too).
+  // createKernels: the trace and resolve kernels and their bindings. initFrameParams: the rest of
+  // frame_ (the camera is set last, by setCamera).
   Status init();
+  Status buildAndUploadScene();
+  void chooseVariant();
+  Status createBuffers(uint32_t maxDepth);
+  void createKernels(uint32_t maxDepth);
+  void createTimestampQueries();
+  void initFrameParams(uint32_t maxDepth);
 
   vk::Context& ctx_;
   Scene scene_;

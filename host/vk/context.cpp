@@ -72,11 +72,131 @@ VkBool32 Context::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
   return VK_FALSE;
 }
 
+namespace {
+
+bool validationRequested(const ContextOptions& options) {
+  const char* env = std::getenv("CURTAIN_VALIDATION");
+  return options.validation || (env && std::string(env) == "1");
+}
+
+// Warnings and errors of every message type go to Context::onMessage.
+VkDebugUtilsMessengerCreateInfoEXT messengerInfoFor(void* context, PFN_vkDebugUtilsMessengerCallbackEXT callback) {
+  VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                         VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  info.pfnUserCallback = callback;
+  info.pUserData = context;
+  return info;
+}
+
+std::vector<VkQueueFamilyProperties> queueFamilies(VkPhysicalDevice device) {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &n, families.data());
+  return families;
+}
+
+// The first compute queue family (that can present to `surface`, when there is one), or UINT32_MAX.
+uint32_t computeQueueFamily(VkPhysicalDevice device, VkSurfaceKHR surface) {
+  const std::vector<VkQueueFamilyProperties> families = queueFamilies(device);
+  for (uint32_t q = 0; q < families.size(); ++q) {
+    if (!(families[q].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
+    if (surface) {
+      VkBool32 present = VK_FALSE;
+      vkGetPhysicalDeviceSurfaceSupportKHR(device, q, surface, &present);
+      if (!present) continue;
+    }
+    return q;
+  }
+  return UINT32_MAX;
+}
+
+// The last of `wanted` that `device` lacks; empty when it has them all.
+std::string missingDeviceExtension(VkPhysicalDevice device, const std::vector<const char*>& wanted) {
+  uint32_t n = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> exts(n);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &n, exts.data());
+  std::string missing;
+  for (const char* want : wanted) {
+    const bool found = std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) {
+      return std::strcmp(e.extensionName, want) == 0;
+    });
+    if (!found) missing = want;
+  }
+  return missing;
+}
+
+// Whether --device (an index, or part of the name in any case) selects device `index`.
+bool selectedByUser(const std::string& choice, size_t index, const char* deviceName) {
+  if (choice.empty()) return true;
+  const bool numeric = std::all_of(choice.begin(), choice.end(),
+                                   [](unsigned char c) { return std::isdigit(c); });
+  return numeric ? std::to_string(index) == choice
+                 : lower(deviceName).find(lower(choice)) != std::string::npos;
+}
+
+// A device the renderer can use: its index, compute queue family and preference (typeRank).
+struct Candidate {
+  size_t index;
+  uint32_t family;
+  int rank;
+};
+
+// Whether device `index` is usable and chosen, and if not why (Vulkan 1.2, scalar block layout, a
+// compute queue, the extensions, --device), in that order.
+DeviceReport examineDevice(VkPhysicalDevice device, size_t index, const ContextOptions& options,
+                           VkSurfaceKHR surface, uint32_t& family) {
+  VkPhysicalDeviceProperties p;
+  vkGetPhysicalDeviceProperties(device, &p);
+  DeviceReport report{p.deviceName, typeName(p.deviceType), false, ""};
+  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  f2.pNext = &f12;
+  if (p.apiVersion >= VK_API_VERSION_1_2) vkGetPhysicalDeviceFeatures2(device, &f2);
+  family = computeQueueFamily(device, surface);
+  const std::string missingExt = missingDeviceExtension(device, options.deviceExtensions);
+
+  if (p.apiVersion < VK_API_VERSION_1_2) {
+    report.reason = "Vulkan " + std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
+                    std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + " < 1.2";
+  } else if (!f12.scalarBlockLayout) {
+    report.reason = "no scalarBlockLayout feature";
+  } else if (family == UINT32_MAX) {
+    report.reason = surface ? "no compute queue that can present to the window" : "no compute queue";
+  } else if (!missingExt.empty()) {
+    report.reason = "missing device extension " + missingExt;
+  } else {
+    report.accepted = true;
+  }
+  // The user's choice narrows the candidates; a named device that is unsuitable says why.
+  if (report.accepted && !selectedByUser(options.device, index, p.deviceName)) {
+    report.accepted = false;
+    report.reason = "not selected by --device " + options.device;
+  }
+  return report;
+}
+
+}  // namespace
+
 Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
   std::unique_ptr<Context> ctx(new Context());
-  const char* env = std::getenv("CURTAIN_VALIDATION");
-  const bool validation = options.validation || (env && std::string(env) == "1");
+  CURTAIN_TRY(ctx->createInstance(options, validationRequested(options)));
+  if (options.createSurface) {
+    ctx->surface_ = options.createSurface(ctx->instance_);
+    if (ctx->surface_ == VK_NULL_HANDLE) return Error{"Vulkan: cannot create a window surface"};
+  }
+  CURTAIN_TRY(ctx->choosePhysicalDevice(options));
+  CURTAIN_TRY(ctx->createDevice(options));
+  ctx->createCommandObjects();
+  return ctx;
+}
 
+Status Context::createInstance(const ContextOptions& options, bool validation) {
   std::vector<const char*> layers;
   std::vector<const char*> extensions = options.instanceExtensions;
   if (validation) {
@@ -87,18 +207,10 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
-
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "curtain";
   app.apiVersion = VK_API_VERSION_1_2;
-  VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-  messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                  VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                              VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                              VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-  messengerInfo.pfnUserCallback = &Context::onMessage;
-  messengerInfo.pUserData = ctx.get();
+  const VkDebugUtilsMessengerCreateInfoEXT messengerInfo = messengerInfoFor(this, &Context::onMessage);
 
   VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   ici.pApplicationInfo = &app;
@@ -107,120 +219,57 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   ici.enabledExtensionCount = uint32_t(extensions.size());
   ici.ppEnabledExtensionNames = extensions.data();
   if (validation) ici.pNext = &messengerInfo;  // also reports instance creation itself
-  VkResult r = vkCreateInstance(&ici, nullptr, &ctx->instance_);
+  const VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
   if (r != VK_SUCCESS) {
     return Error{std::string("Vulkan: cannot create an instance (") + resultName(r) +
                  "); is a Vulkan loader installed (libvulkan1) and a driver (mesa-vulkan-drivers)?"};
   }
   if (validation) {
     auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
-    VK_CHECK(createMessenger(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_));
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    VK_CHECK(createMessenger(instance_, &messengerInfo, nullptr, &messenger_));
   }
-  if (options.createSurface) {
-    ctx->surface_ = options.createSurface(ctx->instance_);
-    if (ctx->surface_ == VK_NULL_HANDLE) return Error{"Vulkan: cannot create a window surface"};
-  }
+  return {};
+}
 
+Status Context::choosePhysicalDevice(const ContextOptions& options) {
   uint32_t count = 0;
-  vkEnumeratePhysicalDevices(ctx->instance_, &count, nullptr);
+  vkEnumeratePhysicalDevices(instance_, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);
-  vkEnumeratePhysicalDevices(ctx->instance_, &count, devices.data());
+  vkEnumeratePhysicalDevices(instance_, &count, devices.data());
 
-  struct Candidate {
-    size_t index;
-    uint32_t family;
-    int rank;
-  };
   std::vector<Candidate> suitable;
   for (size_t i = 0; i < devices.size(); ++i) {
-    VkPhysicalDeviceProperties p;
-    vkGetPhysicalDeviceProperties(devices[i], &p);
-    DeviceReport report{p.deviceName, typeName(p.deviceType), false, ""};
-    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    f2.pNext = &f12;
-    if (p.apiVersion >= VK_API_VERSION_1_2) vkGetPhysicalDeviceFeatures2(devices[i], &f2);
-
-    uint32_t nf = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(devices[i], &nf, nullptr);
-    std::vector<VkQueueFamilyProperties> families(nf);
-    vkGetPhysicalDeviceQueueFamilyProperties(devices[i], &nf, families.data());
     uint32_t family = UINT32_MAX;
-    for (uint32_t q = 0; q < nf && family == UINT32_MAX; ++q) {
-      if (!(families[q].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
-      if (ctx->surface_) {
-        VkBool32 present = VK_FALSE;
-        vkGetPhysicalDeviceSurfaceSupportKHR(devices[i], q, ctx->surface_, &present);
-        if (!present) continue;
-      }
-      family = q;
+    DeviceReport report = examineDevice(devices[i], i, options, surface_, family);
+    if (report.accepted) {
+      VkPhysicalDeviceProperties p;
+      vkGetPhysicalDeviceProperties(devices[i], &p);
+      suitable.push_back({i, family, typeRank(p.deviceType)});
     }
-    uint32_t ne = 0;
-    vkEnumerateDeviceExtensionProperties(devices[i], nullptr, &ne, nullptr);
-    std::vector<VkExtensionProperties> exts(ne);
-    vkEnumerateDeviceExtensionProperties(devices[i], nullptr, &ne, exts.data());
-    std::string missingExt;
-    for (const char* want : options.deviceExtensions) {
-      bool found = std::any_of(exts.begin(), exts.end(), [&](const VkExtensionProperties& e) {
-        return std::strcmp(e.extensionName, want) == 0;
-      });
-      if (!found) missingExt = want;
-    }
-
-    if (p.apiVersion < VK_API_VERSION_1_2) {
-      report.reason = "Vulkan " + std::to_string(VK_API_VERSION_MAJOR(p.apiVersion)) + "." +
-                      std::to_string(VK_API_VERSION_MINOR(p.apiVersion)) + " < 1.2";
-    } else if (!f12.scalarBlockLayout) {
-      report.reason = "no scalarBlockLayout feature";
-    } else if (family == UINT32_MAX) {
-      report.reason = ctx->surface_ ? "no compute queue that can present to the window"
-                                    : "no compute queue";
-    } else if (!missingExt.empty()) {
-      report.reason = "missing device extension " + missingExt;
-    } else {
-      report.accepted = true;
-    }
-
-    // The user's choice narrows the candidates; a named device that is unsuitable says why.
-    bool chosen = true;
-    if (!options.device.empty()) {
-      bool numeric = std::all_of(options.device.begin(), options.device.end(),
-                                 [](unsigned char c) { return std::isdigit(c); });
-      chosen = numeric ? std::to_string(i) == options.device
-                       : lower(p.deviceName).find(lower(options.device)) != std::string::npos;
-      if (!chosen && report.accepted) {
-        report.accepted = false;
-        report.reason = "not selected by --device " + options.device;
-      }
-    }
-    if (report.accepted) suitable.push_back({i, family, typeRank(p.deviceType)});
-    ctx->reports_.push_back(report);
+    reports_.push_back(std::move(report));
   }
   if (suitable.empty()) {
     return Error{"Vulkan: no suitable device" +
                  (options.device.empty() ? std::string() : " matches --device " + options.device) +
-                 ":\n" + describeDevices(ctx->reports_)};
+                 ":\n" + describeDevices(reports_)};
   }
   std::stable_sort(suitable.begin(), suitable.end(),
                    [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
-  ctx->physical_ = devices[suitable[0].index];
-  ctx->queueFamily_ = suitable[0].family;
-  vkGetPhysicalDeviceProperties(ctx->physical_, &ctx->properties_);
-  vkGetPhysicalDeviceMemoryProperties(ctx->physical_, &ctx->memory_);
-  {
-    uint32_t nf = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &nf, nullptr);
-    std::vector<VkQueueFamilyProperties> families(nf);
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx->physical_, &nf, families.data());
-    if (families[ctx->queueFamily_].timestampValidBits > 0) {
-      ctx->timestampPeriodNs_ = ctx->properties_.limits.timestampPeriod;
-    }
+  physical_ = devices[suitable[0].index];
+  queueFamily_ = suitable[0].family;
+  vkGetPhysicalDeviceProperties(physical_, &properties_);
+  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+  if (queueFamilies(physical_)[queueFamily_].timestampValidBits > 0) {
+    timestampPeriodNs_ = properties_.limits.timestampPeriod;
   }
+  return {};
+}
 
+Status Context::createDevice(const ContextOptions& options) {
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  qci.queueFamilyIndex = ctx->queueFamily_;
+  qci.queueFamilyIndex = queueFamily_;
   qci.queueCount = 1;
   qci.pQueuePriorities = &priority;
   VkPhysicalDeviceVulkan12Features enable12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
@@ -231,22 +280,24 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   dci.pQueueCreateInfos = &qci;
   dci.enabledExtensionCount = uint32_t(options.deviceExtensions.size());
   dci.ppEnabledExtensionNames = options.deviceExtensions.data();
-  r = vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_);
+  const VkResult r = vkCreateDevice(physical_, &dci, nullptr, &device_);
   if (r != VK_SUCCESS) {
-    return Error{std::string("Vulkan: cannot create a device on ") + ctx->properties_.deviceName +
-                 " (" + resultName(r) + ")"};
+    return Error{std::string("Vulkan: cannot create a device on ") + properties_.deviceName + " (" +
+                 resultName(r) + ")"};
   }
-  vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+  vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+  return {};
+}
 
+void Context::createCommandObjects() {
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pci.queueFamilyIndex = ctx->queueFamily_;
-  VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->commandPool_));
+  pci.queueFamilyIndex = queueFamily_;
+  VK_CHECK(vkCreateCommandPool(device_, &pci, nullptr, &commandPool_));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VK_CHECK(vkCreateFence(ctx->device_, &fci, nullptr, &ctx->fence_));
+  VK_CHECK(vkCreateFence(device_, &fci, nullptr, &fence_));
   VkPipelineCacheCreateInfo pcci{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-  VK_CHECK(vkCreatePipelineCache(ctx->device_, &pcci, nullptr, &ctx->pipelineCache_));
-  return ctx;
+  VK_CHECK(vkCreatePipelineCache(device_, &pcci, nullptr, &pipelineCache_));
 }
 
 Context::~Context() {

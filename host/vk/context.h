@@ -71,6 +71,14 @@ class Context {
 
  private:
   Context() = default;
+  // The steps of create(), in order (the window surface, when asked for, comes between the first
+  // two): the instance with the validation layer and its messenger, the physical device (every
+  // device's DeviceReport kept, the preferred suitable one chosen), the logical device and queue,
+  // and the command pool, fence and pipeline cache.
+  Status createInstance(const ContextOptions& options, bool validation);
+  Status choosePhysicalDevice(const ContextOptions& options);
+  Status createDevice(const ContextOptions& options);
+  void createCommandObjects();
   static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
                                                    const VkDebugUtilsMessengerCallbackDataEXT*,

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "render/convergence.h"
+#include "report/convergence_report.h"
 
 namespace curtain {
 namespace {
