@@ -1,5 +1,5 @@
 #!/bin/bash
-# The prepared device run of issue 7 ("On a real GPU"): build what the benchmark needs if it is not
+# The prepared device run on a real GPU: build what the benchmark needs if it is not
 # built, then run bench_trace and a headless render on the machine's preferred Vulkan device (a
 # discrete GPU ranks before an integrated one, before lavapipe: host/vk/context.cpp) and leave
 # their output in OUT_DIR (default: $OUT if set, else ./bench-gpu).

@@ -1,6 +1,6 @@
 // bench_heightfield: rays per second through a directly traced height field against its
 // resolution, with the min-max quadtree and without it (the plain 2D DDA over every cell the ray
-// crosses), issue 6.
+// crosses).
 //
 //   build/tools/bench_heightfield [--max-side N] [--size WxH] [--reps N] [--device NAME]
 //

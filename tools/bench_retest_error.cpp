@@ -1,10 +1,11 @@
-// Issue 8 measurement behind lib/shading.glsl's triangle re-test term (commit ef80122): a CPU
-// simulation of the shader's float Woop test (lib/intersect.glsl) on 4M random quads (scales
+// bench_retest_error: the measurement behind lib/triangle.glsl's re-test term (retestError): a CPU
+// simulation of the shader's float Woop test (lib/triangle.glsl) on 4M random quads (scales
 // 1e-4..1e4, offsets up to 1e3 x the scale, axis-aligned and general, grazing directions down to
 // cos 1e-6), each origin placed by the barycentric point as surfaceAt places it. It prints the worst
 // normal distance an origin would need to clear its own triangle and the quad's coplanar
 // neighbour, in units of eps x S x max(1, L^2 / 4A) (S: spread along the ray's dominant axis;
-// L: largest coordinate distance from p to a vertex; A: area). Measured 28; the shader uses 32.
+// L: largest coordinate distance from p to a vertex; A: area); the shader's term must not be
+// below it (bench/results.md has the figure it printed).
 // Build with and without -ffp-contract=fast to see fused multiply-adds. Run: build/tools/bench_retest_error
 // How far off its own plane must a ray origin be so that Woop's float test never re-hits the
 // triangle (or its coplanar quad neighbour)? Measures computed t * |cos| / (eps * L) for origins

@@ -1,4 +1,4 @@
-// Issue 6 scaling report: for each SPD generator at the sizes present in ../shared/scenes/spd,
+// bench_scaling: for each SPD generator at the sizes present in ../shared/scenes/spd,
 // BVH build time, node count, SAH cost, and GPU trace time per ray against primitive count, as a
 // markdown table and a log-log SVG plot. With a BVH the cost per ray should grow about like
 // log(primitives); the fitted exponent of time against primitives (close to 0 for logarithmic

@@ -1,4 +1,4 @@
-// Issue 5 benchmark: every scene in scenes/ (plus the built-in one and, when present, a few shared
+// bench_variants: specialised against full kernel variants. Every scene in scenes/ (plus the built-in one and, when present, a few shared
 // scenes) rendered with the full ("uber") kernel variant and with its specialised one, on the same
 // samples; prints time per sample and the speed-up.
 //   bench_variants [--size WxH] [--spp N] [--repeat R] [--shared DIR] [SCENE ...]

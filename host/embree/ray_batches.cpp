@@ -29,7 +29,7 @@ bool parseRayKind(const std::string& name, RayKind& kind) {
   return false;
 }
 
-glm::vec3 offsetRayOrigin(glm::vec3 p, glm::vec3 n) {
+glm::vec3 offsetOriginByFixedUlps(glm::vec3 p, glm::vec3 n) {
   constexpr float originThreshold = 1.0f / 32.0f, floatScale = 1.0f / 65536.0f, intScale = 256.0f;
   glm::vec3 out;
   for (int i = 0; i < 3; ++i) {
@@ -108,11 +108,11 @@ Result<std::vector<gpu::TestRay>> makeRayBatch(const curtain::Scene& scene, cons
     if (glm::dot(n, cam.direction) > 0.0f) n = -n;  // the side the camera sees
     if (kind == RayKind::Secondary) {
       const glm::vec3 d = glm::normalize(cam.direction - 2.0f * glm::dot(cam.direction, n) * n);
-      rays.push_back({offsetRayOrigin(p, n), 0.0f, d, INFINITY});
+      rays.push_back({offsetOriginByFixedUlps(p, n), 0.0f, d, INFINITY});
       continue;
     }
     // Shadow rays only toward lights the surface faces (as the SPD statistics count them).
-    const glm::vec3 o = offsetRayOrigin(p, n);
+    const glm::vec3 o = offsetOriginByFixedUlps(p, n);
     for (size_t l = 0; l < scene.lights.size(); ++l) {
       const Light& light = scene.lights[l];
       std::vector<gpu::TestRay>& out =

@@ -39,7 +39,9 @@ Result<std::vector<gpu::TestRay>> makeRayBatch(const curtain::Scene& scene, cons
                                                RayKind kind, const RayBatchOptions& options);
 
 // Wächter & Binder, "A Fast and Robust Method for Avoiding Self-Intersection" (Ray Tracing Gems
-// ch. 6): p moved along unit n by a fixed number of float ulps, or by 2^-16 near zero.
-glm::vec3 offsetRayOrigin(glm::vec3 p, glm::vec3 n);
+// ch. 6): p moved along unit n by a fixed number of float ulps, or by 2^-16 near zero. The batches'
+// own rule, for their secondary and shadow origins only; the renderer and the oracle offset by the
+// hit point's error bound instead (shaders/lib/offset.glsl, pbrt-v4's OffsetRayOrigin).
+glm::vec3 offsetOriginByFixedUlps(glm::vec3 p, glm::vec3 n);
 
 }  // namespace curtain::embree

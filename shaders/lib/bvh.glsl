@@ -7,14 +7,13 @@
 // (or nothing is left), then the leaf's primitives are intersected. On lavapipe each invocation is
 // a SIMD lane, and a single loop with a leaf-or-interior branch runs both sides, masked, whenever
 // the lanes disagree; with the nested loops the lanes at interior nodes keep descending together.
-// Measured against the single loop on lavapipe: 1.11-1.21x (bench/results.md).
+// The measurements behind this and the node layout are in bench/results.md.
 //
-// Nodes (issue 7): a wide node is 7 RGBA32UI texels, one coordinate of its four child boxes per
-// texel and then the four child words, so one descent step tests four boxes with vec4 arithmetic
-// and the ray carries and stacks child words, never reading a node twice. Against the binary
-// tree (two texels per node, both children read per step): closest hit 1.09x, any hit 1.01x on
-// the SPD rows (Curtain/Embree ratios of an ABBA A/B, bench/results.md); the wide tree has about
-// a third as many levels, which on lavapipe means fewer loop rounds that the slowest lane decides.
+// Nodes: a wide node is 7 RGBA32UI texels, one coordinate of its four child boxes per texel and
+// then the four child words, so one descent step tests four boxes with vec4 arithmetic and the ray
+// carries and stacks child words, never reading a node twice. The wide tree has about a third as
+// many levels as the binary one, which on lavapipe means fewer loop rounds that the slowest lane
+// decides.
 #ifndef CURTAIN_LIB_BVH_GLSL
 #define CURTAIN_LIB_BVH_GLSL
 #include "lib/scene_buffers.glsl"
@@ -106,9 +105,8 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
 
 // True when anything lies on the ray within (0, tMax): stops at the first hit. Children are
 // visited in slot order, which the host sets by each subtree's chance of stopping a ray per unit of
-// its cost (Ize & Hansen 2011's RTSAH order, core/bvh.h occlusionPriority): 1.06-1.08x over the
-// binary tree's left-to-right order on the SPD any-hit rows, rings camera rays 3.5x. Nearer-first
-// measured 0.91x on binary nodes and about 0.96x on wide ones (bench/results.md).
+// its cost (Ize & Hansen 2011's RTSAH order, core/bvh.h occlusionPriority); bench/results.md
+// compares it with left-to-right and nearer-first orders.
 bool anyHit(vec3 org, vec3 dir, float tMax) {
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);

@@ -5,8 +5,8 @@
 // through the fetch functions below, never as storage buffers. On lavapipe (Mesa 22.3) a storage
 // buffer load at a lane-varying address compiles into a loop over the 8 SIMD lanes with a branch
 // per lane and component, while a texel fetch is a branch-free function (for RGBA32UI eight
-// 128-bit loads and a transpose, for R32UI one gather): 1.63x over 48 traversal rows in an A/B of
-// two builds (bench/results.md, issue 7). GPU kernels commonly read BVH data through the texture
+// 128-bit loads and a transpose, for R32UI one gather); bench/results.md has the measurement. GPU
+// kernels commonly read BVH data through the texture
 // path too (Aila & Laine 2009 fetch nodes as textures); no GPU was available to measure it here.
 #ifndef CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #define CURTAIN_LIB_SCENE_BUFFERS_GLSL

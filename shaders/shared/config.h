@@ -4,8 +4,8 @@
 #include "bridge.h"
 CURTAIN_BEGIN_SHARED
 
-// Trace kernel workgroup (pixels). 8x8 keeps a tile coherent on GPUs; on lavapipe the size barely
-// matters (measured for issue 7).
+// Trace kernel workgroup (pixels): 8x8 keeps a tile coherent on GPUs, and trace.comp orders a
+// group's pixels along an 8x8 Morton curve.
 CURTAIN_CONST(uint, TRACE_GROUP_X, 8u);
 CURTAIN_CONST(uint, TRACE_GROUP_Y, 8u);
 // 1D test and utility kernels.

@@ -20,7 +20,8 @@ point on the light), so a correct pair differs by noise alone. Per pixel and cha
   independent ones (a stratified estimator never has more variance than plain Monte Carlo with the
   same count), so s2/Nc bounds its share.
 - tau = 1e-3 max(|c|, |m|) + 1e-5: float32 sums and the two renderers' different ray-offset
-  schemes (Curtain: Waechter & Binder, Mitsuba: its own epsilon) move noise-free pixels by ~1e-5
+  schemes (Curtain: the hit point's error bound, pbrt-v4's OffsetRayOrigin in
+  shaders/lib/offset.glsl; Mitsuba: its own epsilon) move noise-free pixels by ~1e-5
   relative; 1e-3 leaves room for the shadow terminator and grazing hits, never for a wrong factor.
 A scene passes when no |z| exceeds the Bonferroni bound for 3 x pixels tests at a family-wise
 false-alarm rate of 1e-3 (about 5.4 for 128x96), and when the image means agree within 4 of their
