@@ -1,4 +1,4 @@
-// bench_trace: Curtain's GPU traversal against Embree 3 on the same rays (issue 7).
+// bench_trace: Curtain's GPU traversal against Embree 3 on the same rays.
 //
 //   build/tools/bench_trace [SCENE ...] [--rays primary,shadow,secondary,random] [--size WxH]
 //                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]

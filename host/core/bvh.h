@@ -2,7 +2,7 @@
 // SAH-based Bounding Volume Hierarchies", binned on all three axes) with spatial splits of
 // triangles and cones where object splits overlap (Stich et al. 2009, within a reference budget),
 // flattened into the shared BvhNode layout: children of an interior node are adjacent, the root
-// is node 0. Measured against Embree on the same rays: bench/results.md (issue 7).
+// is node 0. Measured against Embree on the same rays: bench/results.md.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The oracle's environment light (issue 16) in double precision: radiance by direction, sampling
+// The oracle's environment light in double precision: radiance by direction, sampling
 // and its density, written from the contract in shaders/shared/environment.h (direction
 // convention, rotation, bilinear look-up, the floored luminance * sin(theta) distribution), not
 // from the shader, and built from the map's texels directly (never from the GPU's float CDFs).

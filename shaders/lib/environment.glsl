@@ -1,4 +1,4 @@
-// Light from outside the scene (issue 16): radiance by direction, sampling and its density for a
+// Light from outside the scene: radiance by direction, sampling and its density for a
 // constant sky or a latitude-longitude map. Convention, rotation, distribution and buffer contents:
 // shared/environment.h. Both buffers must be bound whatever env.kind is (placeholders for
 // ENV_NONE and ENV_CONSTANT: core/environment/environment_map.h).

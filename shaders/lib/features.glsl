@@ -1,6 +1,6 @@
 // The kernel variant: FEATURE_MASK is specialisation constant 1 (default: every feature, the
 // full variant). Each HAS_* is a specialisation-constant expression, so a branch on it is removed
-// by the driver's compiler when the feature is absent (issue 5).
+// by the driver's compiler when the feature is absent.
 #ifndef CURTAIN_LIB_FEATURES_GLSL
 #define CURTAIN_LIB_FEATURES_GLSL
 #include "shared/features.h"

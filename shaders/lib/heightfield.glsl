@@ -1,5 +1,5 @@
 // Height fields traced directly, never as 2n^2 triangles (the seed lecture's "Ray-Tracing Height
-// Fields"; issue 6). The ray, projected onto the xz base plane, walks the cells it crosses in order
+// Fields"). The ray, projected onto the xz base plane, walks the cells it crosses in order
 // with a 2D DDA (Amanatides & Woo 1987, "A Fast Voxel Traversal Algorithm for Ray Tracing"); each
 // cell's surface is the bilinear patch through its four corner heights, which the ray meets where
 // a quadratic in t vanishes. A min-max quadtree (the "maximum mipmap" of Tevs, Ihrke & Seidel 2008,

@@ -16,8 +16,8 @@ vec3 safeInverse(vec3 d) {
 // by the min planes and by the max planes. They are the same point except on a parallel axis
 // (|d| <= 1e-30, invDir = +-1e30), where the ray stays in the plane x = o. There 1e30 (b - o) = 0
 // for a box plane through the origin, and on the plane that the clamped direction leaves by (the
-// max plane for +1e30, the min plane for -1e30) that 0 ended the slab at t = 0 and culled every box
-// entered later (issue 8: rays running along a mesh's max-side boundary planes leaked). So that
+// max plane for +1e30, the min plane for -1e30) that 0 would end the slab at t = 0 and cull every
+// box entered later (rays running along a mesh's max-side boundary planes would leak). So that
 // plane sees the origin moved one float step beyond it, at least 2^-33 so that 1e30 x the step
 // exceeds 1e20 (longer than any scene): the slab of a box whose extent contains the origin then
 // runs to t >= 1e20, whichever plane the origin lies on, flat boxes included. The entering plane

@@ -1,4 +1,4 @@
-// Light from outside the scene: a constant sky or a latitude-longitude environment map (issue 16).
+// Light from outside the scene: a constant sky or a latitude-longitude environment map.
 // The GPU layout and the contents of its two buffers; host side core/environment/environment_map.h,
 // GLSL side lib/environment.glsl, oracle oracle/environment.h. Sizes pinned in
 // host/core/environment/environment_layout_checks.cpp.

@@ -1,4 +1,4 @@
-// Environment maps (light from outside the scene, issue 16): loading a latitude-longitude map from
+// Environment maps (light from outside the scene): loading a latitude-longitude map from
 // a Radiance .hdr or OpenEXR file, and flattening it (or a constant sky) into the GPU's
 // gpu::Environment and its two buffers. The direction convention, rotation and sampling
 // distribution are defined once, in shaders/shared/environment.h.
