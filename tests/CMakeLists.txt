@@ -23,11 +23,12 @@ function(curtain_test_group group)
       message(FATAL_ERROR "test group '${group}' needs target '${lib}', which does not exist")
     endif()
   endforeach()
-  # The GPU-against-oracle image comparison (stability keeps its own, with brighter/darker counts).
+  # The GPU-against-oracle adapters of the one image comparison (support/image_compare.h).
   if(group STREQUAL "gpu" OR group STREQUAL "effects")
     list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/support/oracle_images.cpp)
   endif()
-  add_executable(test_${group} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  add_executable(test_${group} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/image_compare.cpp)
   target_include_directories(test_${group} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(test_${group} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${group} PRIVATE ${CURTAIN_TEST_DEFS})

@@ -115,18 +115,17 @@ TEST_F(EnvironmentLight, MapLitSceneAgreesWithTheOracle) {
   auto ref = oracle::renderImage(scene, ro.width, ro.height, spp, gpu.tables, gpu::FILTER_BOX, to);
   ASSERT_TRUE(ref.ok()) << ref.error().message;
   ImageDiff d = compareImages(gpu.image, ref.value());
-  std::printf("[environment] map-lit scene %ux%u %u spp: %.3f%% pixels diverged (> 1e-3, max "
-              "%.3f), mean |diff| of the rest %.2e; shadow rays gpu/oracle %llu/%llu, reflected "
-              "%llu/%llu\n",
-              ro.width, ro.height, spp, 100.0 * d.fractionAbove, d.maxAbs, d.meanAbs,
-              (unsigned long long)gpu.rays.shadow, (unsigned long long)ref->stats.shadowRays,
-              (unsigned long long)gpu.rays.reflected, (unsigned long long)ref->stats.reflectedRays);
+  std::printf(
+      "[environment] map-lit scene %ux%u %u spp: %s; shadow rays gpu/oracle %llu/%llu, "
+      "reflected %llu/%llu\n",
+      ro.width, ro.height, spp, describe(d).c_str(), (unsigned long long)gpu.rays.shadow,
+      (unsigned long long)ref->stats.shadowRays, (unsigned long long)gpu.rays.reflected,
+      (unsigned long long)ref->stats.reflectedRays);
   saveImage("environment", "map_lit_gpu", gpu.image);
   saveImage("environment", "map_lit_oracle", toLinear(ref.value()));
-  // The bounds of test_gpu_vs_oracle.cpp (float rounding < 1e-5 mean; diverged trees < 1%).
-  // Measured on lavapipe: mean 2.6e-6 (margin 4x), 0 pixels above 1e-3.
-  EXPECT_LT(d.meanAbs, 1e-5);
-  EXPECT_LT(d.fractionAbove, 0.01);
+  // As test_gpu_vs_oracle.cpp: measured 0 diverged, mean over all pixels 2.6e-6; bounds 2 pixels,
+  // summed error 0.02, mean 1e-5.
+  EXPECT_TRUE(withinBounds(d, {2, 0.02, 1e-5}));
   EXPECT_NEAR(double(gpu.rays.shadow), double(ref->stats.shadowRays),
               0.01 * ref->stats.shadowRays + 10);
   EXPECT_NEAR(double(gpu.rays.reflected), double(ref->stats.reflectedRays),

@@ -1,14 +1,13 @@
 // Textured glTF samples under the default sky (docs/textures.md, docs/environment.md), rendered by
 // the trace kernel and by the oracle with the same samples: base colour, metallic-roughness,
 // emissive and transmission textures, TEXCOORD_1, KHR_texture_transform, wrap modes, COLOR_0, and
-// the ray-cone level of detail. The bounds are those of test_gpu_vs_oracle.cpp (float rounding:
-// mean |diff| over the pixels that did not diverge < 1e-5; diverged ray trees: < 1% of pixels
-// off by more than 1e-3). Measured on lavapipe: 0 pixels diverged on every model, mean |diff|
-// 5.6e-8 (BoxTextured), 7.0e-9 (Duck), 2.3e-8 (TextureSettingsTest), 2.8e-8 (MultiUVTest), 1.2e-8
-// (BoxVertexColors), 1.1e-8 (VertexColorTest), 2.3e-8 (AlphaBlendModeTest), 5.4e-8
-// (GlassBrokenWindow): margins of 180x and more. And the comparison can fail: the same GPU render
-// with the textures and vertex colours left out must differ from the oracle's image in many
-// pixels.
+// the ray-cone level of detail. The bounds are those of test_gpu_vs_oracle.cpp
+// (support/image_compare.h): measured on lavapipe 0 pixels diverged (> 1e-3) on every model, bound
+// 2 pixels with a summed error of 0.02; mean |diff| over all pixels measured 5.6e-8 (BoxTextured),
+// 7.0e-9 (Duck), 2.3e-8 (TextureSettingsTest), 2.8e-8 (MultiUVTest), 1.2e-8 (BoxVertexColors),
+// 1.1e-8 (VertexColorTest), 2.3e-8 (AlphaBlendModeTest), 5.4e-8 (GlassBrokenWindow), bound 6e-7
+// (about 10x the largest). And the comparison can fail: the same GPU render with the textures and
+// vertex colours left out must differ from the oracle's image in many pixels.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -45,14 +44,12 @@ class TexturedGltf : public GpuTest {
     auto ref = oracle::renderImage(scene, w, h, spp, gpu.tables, gpu::FILTER_BOX, to);
     ASSERT_TRUE(ref.ok()) << ref.error().message;
     ImageDiff d = compareImages(gpu.image, ref.value());
-    std::printf("[textures] %-58s %ux%u %u spp: %.3f%% pixels diverged (> 1e-3, max %.3f), mean "
-                "|diff| of the rest %.2e\n",
-                relative.c_str(), w, h, spp, 100.0 * d.fractionAbove, d.maxAbs, d.meanAbs);
+    std::printf("[textures] %-58s %ux%u %u spp: %s\n", relative.c_str(), w, h, spp,
+                describe(d).c_str());
     const std::string name = path.stem().string();
     saveImage("textured_gltf", name + "_gpu", gpu.image);
     saveImage("textured_gltf", name + "_oracle", toLinear(ref.value()));
-    EXPECT_LT(d.meanAbs, 1e-5) << relative;
-    EXPECT_LT(d.fractionAbove, 0.01) << relative;
+    EXPECT_TRUE(withinBounds(d, {2, 0.02, 6e-7})) << relative;
     {
       Scene plain = scene;
       plain.textures.clear();
@@ -61,10 +58,10 @@ class TexturedGltf : public GpuTest {
       GpuRender untextured = renderGpu(ctx(), plain, ro, spp, 2);
       ImageDiff u = compareImages(untextured.image, ref.value());
       std::printf("[textures] %-58s without textures and colours: %.1f%% pixels off by > 1e-3\n",
-                  relative.c_str(), 100.0 * u.fractionAbove);
+                  relative.c_str(), 100.0 * u.fractionDiverged());
       // Measured 37.2% (BoxTextured), 6.0% (Duck: every duck pixel, the duck is small here),
       // 12.7%, 15.9%, 26.9% (BoxVertexColors), 33.2%, 16.3%, 23.4%: bound 3%.
-      EXPECT_GT(u.fractionAbove, 0.03) << relative;
+      EXPECT_GT(u.fractionDiverged(), 0.03) << relative;
     }
     bool normalMaps = false;
     for (const MaterialTextures& mt : scene.materialTextures) normalMaps |= mt.normal.present();
@@ -74,10 +71,10 @@ class TexturedGltf : public GpuTest {
       GpuRender unbumped = renderGpu(ctx(), flat, ro, spp, 2);
       ImageDiff u = compareImages(unbumped.image, ref.value());
       std::printf("[textures] %-58s without its normal textures: %.1f%% pixels off by > 1e-3\n",
-                  relative.c_str(), 100.0 * u.fractionAbove);
+                  relative.c_str(), 100.0 * u.fractionDiverged());
       // The maps are subtle at 48x36: measured 0.2% (AlphaBlendModeTest) and 0.7%
       // (GlassBrokenWindow) of the pixels, so the bound is 0.1% (2 pixels).
-      EXPECT_GT(u.fractionAbove, 0.001) << relative;
+      EXPECT_GT(u.fractionDiverged(), 0.001) << relative;
     }
   }
 };

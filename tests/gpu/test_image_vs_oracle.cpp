@@ -4,12 +4,11 @@
 // Tolerance. GPU and oracle trace the same sample positions, so each pixel differs only by float
 // against double rounding, except where a ray tree diverges: a sample whose ray passes within a
 // few ulps of an edge, a silhouette or a shadow boundary can take the other branch and change its
-// pixel by up to (sample difference) / spp. Such rays are a measure-zero set in exact arithmetic,
-// a few per thousand pixels in float at these resolutions, and such a pixel can differ by the full
-// contrast of the scene. So the test separates the two: under 1% of pixels may differ by more than
-// 1e-3 in any channel (diverged samples), and over all other pixels the mean |difference| must be
-// below 1e-5 (float rounding of O(1) radiance: ~1e-7 per operation over a few hundred
-// operations). Both figures are printed.
+// pixel by up to (sample difference) / spp. A pixel with some channel off by more than 1e-3 counts
+// as diverged (support/image_compare.h); every case here measured none, so each allows 2 diverged
+// pixels with a summed error of 0.02 (two pixels off by 1% of unit radiance), and bounds the mean
+// |difference| over all pixels at about 10x the figure it measured (float rounding of O(1)
+// radiance). Each bound sits beside its case with the figure it was set from.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -33,7 +32,7 @@ namespace {
 class ImageVsOracle : public GpuTest {
  protected:
   void check(const Scene& scene, const std::string& name, uint32_t w, uint32_t h, uint32_t spp,
-             uint32_t maxDepth = 8) {
+             const ImageBounds& bounds, uint32_t maxDepth = 8) {
     RenderOptions ro;
     ro.width = w;
     ro.height = h;
@@ -52,20 +51,21 @@ class ImageVsOracle : public GpuTest {
     ImageDiff d = compareImages(gpuImage, ref.value());
     const RayCounts& rc = renderer.value()->rayCounts();
     const oracle::Stats& os = ref->stats;
-    std::printf("[image] %-34s %ux%u %u spp: %.3f%% pixels diverged (> 1e-3, max %.3f), mean |diff| of the rest %.2e; "
-                "rays gpu/oracle camera %llu/%llu reflected %llu/%llu refracted %llu/%llu shadow %llu/%llu\n",
-                name.c_str(), w, h, spp, 100.0 * d.fractionAbove, d.maxAbs, d.meanAbs,
-                (unsigned long long)rc.camera, (unsigned long long)os.cameraRays,
-                (unsigned long long)rc.reflected, (unsigned long long)os.reflectedRays,
-                (unsigned long long)rc.refracted, (unsigned long long)os.refractedRays,
-                (unsigned long long)rc.shadow, (unsigned long long)os.shadowRays);
+    std::printf(
+        "[image] %-34s %ux%u %u spp: %s; "
+        "rays gpu/oracle camera %llu/%llu reflected %llu/%llu refracted %llu/%llu shadow "
+        "%llu/%llu\n",
+        name.c_str(), w, h, spp, describe(d).c_str(), (unsigned long long)rc.camera,
+        (unsigned long long)os.cameraRays, (unsigned long long)rc.reflected,
+        (unsigned long long)os.reflectedRays, (unsigned long long)rc.refracted,
+        (unsigned long long)os.refractedRays, (unsigned long long)rc.shadow,
+        (unsigned long long)os.shadowRays);
     std::filesystem::path out = outputDir("image_vs_oracle");
     std::string stem = name;
     for (char& c : stem) if (c == '/' || c == '.') c = '_';
     (void)writeImage(out / (stem + "_gpu.png"), gpuImage);
     (void)writeImage(out / (stem + "_oracle.png"), toLinear(ref.value()));
-    EXPECT_LT(d.meanAbs, 1e-5);
-    EXPECT_LT(d.fractionAbove, 0.01);
+    EXPECT_TRUE(withinBounds(d, bounds)) << name;
     EXPECT_EQ(rc.camera, os.cameraRays);
     // Ray counts differ only through the same diverging rays.
     EXPECT_NEAR(double(rc.shadow), double(os.shadowRays), 0.01 * os.shadowRays + 10);
@@ -75,10 +75,14 @@ class ImageVsOracle : public GpuTest {
   }
 };
 
-TEST_F(ImageVsOracle, DefaultScene) { check(makeWhittedScene(), "built-in whitted", 160, 120, 4); }
+TEST_F(ImageVsOracle, DefaultScene) {
+  // measured 0 diverged, mean 3.6e-8; bounds 2 pixels, 0.02, 4e-7
+  check(makeWhittedScene(), "built-in whitted", 160, 120, 4, {2, 0.02, 4e-7});
+}
 
 TEST_F(ImageVsOracle, DefaultSceneDeepTrees) {
-  check(makeWhittedScene(), "built-in whitted depth 64", 64, 48, 2, 64);
+  // measured 0 diverged, mean 4.6e-8; bounds 2 pixels, 0.02, 5e-7
+  check(makeWhittedScene(), "built-in whitted depth 64", 64, 48, 2, {2, 0.02, 5e-7}, 64);
 }
 
 TEST_F(ImageVsOracle, GltfSampleModels) {
@@ -87,15 +91,25 @@ TEST_F(ImageVsOracle, GltfSampleModels) {
   struct Case {
     const char* path;
     uint32_t width, height;
+    ImageBounds bounds;
   };
-  for (const Case& c : {Case{"gltf/TransmissionTest/glTF-Binary/TransmissionTest.glb", 48, 36},
-                        Case{"gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb", 96, 72},
-                        // Emissive cubes as triangle lights (60 of them) close to a backdrop.
-                        Case{"gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb", 96, 72},
-                        Case{"gltf/Suzanne/glTF/Suzanne.gltf", 96, 72}}) {
+  // Each: measured 0 diverged; bounds 2 pixels, summed error 0.02; mean bound beside it.
+  for (const Case& c :
+       {// measured mean 4.2e-8, bound 5e-7
+        Case{"gltf/TransmissionTest/glTF-Binary/TransmissionTest.glb", 48, 36, {2, 0.02, 5e-7}},
+        // measured mean 2.5e-8, bound 3e-7
+        Case{"gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb", 96, 72, {2, 0.02, 3e-7}},
+        // Emissive cubes as triangle lights (60 of them) close to a backdrop.
+        // measured mean 1.2e-8, bound 1.5e-7
+        Case{"gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb",
+             96,
+             72,
+             {2, 0.02, 1.5e-7}},
+        // measured mean 2.6e-8 (3.8e-7 at 7c50fce), bound 1e-6
+        Case{"gltf/Suzanne/glTF/Suzanne.gltf", 96, 72, {2, 0.02, 1e-6}}}) {
     const char* rel = c.path;
     std::filesystem::path path = sharedScene(rel);
-    if (!haveSharedScene(path)) continue;
+    CURTAIN_REQUIRE_SHARED_SCENE(path);
     Result<Scene> s = loadScene(path);
     ASSERT_TRUE(s.ok()) << s.error().message;
     // glTF scenes carry no lights of their own: light them as a viewer would, with a point light
@@ -109,7 +123,7 @@ TEST_F(ImageVsOracle, GltfSampleModels) {
       scene.lights.push_back(makeDirectionalLight({-0.3f, -1.0f, -0.5f}, glm::vec3(1.5f)));
       scene.background = glm::vec3(0.2f);
     }
-    check(scene, rel, c.width, c.height, 1);
+    check(scene, rel, c.width, c.height, 1, c.bounds);
   }
 }
 

@@ -43,32 +43,6 @@ void reportCase(const std::string& name, const std::string& criterion, const std
   }
 }
 
-ImageDiff compareImages(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b,
-                        double threshold) {
-  ImageDiff d;
-  size_t above = 0, rest = 0;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    double worst = 0.0, sum = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      double e = std::abs(a[i][c] - b[i][c]);
-      if (!std::isfinite(e)) e = INFINITY;
-      worst = std::max(worst, e);
-      sum += e;
-    }
-    d.maxAbs = std::max(d.maxAbs, worst);
-    if (!(worst <= threshold)) {
-      ++above;
-      if (a[i].x + a[i].y + a[i].z > b[i].x + b[i].y + b[i].z) ++d.brighter; else ++d.darker;
-    } else {
-      d.meanAbsRest += sum;
-      ++rest;
-    }
-  }
-  d.meanAbsRest /= 3.0 * std::max<size_t>(rest, 1);
-  d.fractionDiverged = double(above) / std::max<size_t>(a.size(), 1);
-  return d;
-}
-
 RenderPair renderPair(vk::Context& ctx, const Scene& scene, uint32_t width, uint32_t height,
                       uint32_t spp, uint32_t maxDepth, bool withOracle) {
   RenderPair r;
@@ -137,17 +111,15 @@ size_t countAcnePixels(const RenderPair& r, bool requireSmooth) {
 
 std::string describe(const RenderPair& r) {
   char buf[600];
-  std::snprintf(buf, sizeof buf,
-                "%ux%u: non-finite %zu; vs oracle %.3f%% pixels diverged (> 1e-3, max %.3g; "
-                "%zu brighter, %zu darker on the GPU), mean |diff| of the rest %.2e; rays gpu/oracle reflected %llu/%llu refracted "
-                "%llu/%llu shadow %llu/%llu; stack overflows %llu",
-                r.width, r.height, r.nonFinite, 100.0 * r.diff.fractionDiverged, r.diff.maxAbs,
-                r.diff.brighter, r.diff.darker, r.diff.meanAbsRest, (unsigned long long)r.rays.reflected,
-                (unsigned long long)r.oracleStats.reflectedRays,
-                (unsigned long long)r.rays.refracted,
-                (unsigned long long)r.oracleStats.refractedRays,
-                (unsigned long long)r.rays.shadow, (unsigned long long)r.oracleStats.shadowRays,
-                (unsigned long long)r.rays.stackOverflow);
+  std::snprintf(
+      buf, sizeof buf,
+      "%ux%u: non-finite %zu; vs oracle %s; rays gpu/oracle reflected %llu/%llu "
+      "refracted %llu/%llu shadow %llu/%llu; stack overflows %llu",
+      r.width, r.height, r.nonFinite, describe(r.diff).c_str(),
+      (unsigned long long)r.rays.reflected, (unsigned long long)r.oracleStats.reflectedRays,
+      (unsigned long long)r.rays.refracted, (unsigned long long)r.oracleStats.refractedRays,
+      (unsigned long long)r.rays.shadow, (unsigned long long)r.oracleStats.shadowRays,
+      (unsigned long long)r.rays.stackOverflow);
   return buf;
 }
 

@@ -1,18 +1,19 @@
 // Shared pieces of the stiff-and-extreme-case tests (issue 8): the report collector, GPU-and-oracle
 // renders of one scene with the same samples, image comparison, finiteness checks and scene
-// builders. Every case names its pass criterion and records its figures in the report
-// (test-output/stability/report.md under the test's working directory, i.e. build/tests/).
+// builders (the comparison itself is support/image_compare.h). Every case names its pass criterion
+// and records its figures in the report (test-output/stability/report.md under the test's working
+// directory, i.e. build/tests/).
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "core/image_io.h"
 #include "core/scene.h"
 #include "oracle/render_image.h"
 #include "render/renderer.h"
+#include "support/image_compare.h"
 #include "vk/context.h"
 
 namespace curtain::test {
@@ -21,15 +22,6 @@ namespace curtain::test {
 // every section written so far (ctest runs each test in its own process).
 void reportCase(const std::string& name, const std::string& criterion, const std::string& figures,
                 bool passed);
-
-struct ImageDiff {
-  double fractionDiverged = 0.0;  // pixels with some channel differing by more than the threshold
-  double meanAbsRest = 0.0;       // mean |difference| over the other pixels and channels
-  double maxAbs = 0.0;
-  size_t brighter = 0, darker = 0;  // diverged pixels where a is brighter / darker than b
-};
-ImageDiff compareImages(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b,
-                        double threshold = 1e-3);
 
 struct RenderPair {
   std::vector<glm::dvec3> gpu;     // GPU mean radiance per pixel

@@ -44,23 +44,28 @@ Scene backdrop(const char* name) {
 class StabilityCases : public GpuTest {
  public:
   vk::Context& context() { return ctx(); }
-  double meanBound = 1e-5;  // the next finish()'s bound on the mean |diff| of undiverged pixels
+  // Against the oracle (support/image_compare.h): the next finish()'s bounds, kCommon unless the
+  // case sets its own. kCommon: no case measured a diverged pixel (> 1e-3), bound 2 pixels with a
+  // summed error of 0.02; mean |diff| over all pixels measured at most 1.1e-7 (point light on the
+  // plane) in the cases that keep kCommon, bound 1e-6.
+  static constexpr ImageBounds kCommon{2, 0.02, 1e-6};
+  ImageBounds bounds = kCommon;
   // The common criteria; `extraOk`/`extra` add the case's own.
   void finish(const std::string& name, const std::string& criterion, const RenderPair& r,
               bool extraOk, const std::string& extra) {
-    bool agree = r.diff.fractionDiverged < 0.01 && r.diff.meanAbsRest < meanBound;
+    ::testing::AssertionResult agree = withinBounds(r.diff, bounds);
     EXPECT_EQ(r.nonFinite, 0u) << name;
-    EXPECT_LT(r.diff.fractionDiverged, 0.01) << name;
-    EXPECT_LT(r.diff.meanAbsRest, meanBound) << name;
+    EXPECT_TRUE(agree) << name;
     EXPECT_EQ(r.rays.stackOverflow, 0u) << name;
     EXPECT_TRUE(extraOk) << name << ": " << extra;
-    char common[120];
-    std::snprintf(common, sizeof common, "0 non-finite; vs oracle < 1%% diverged, mean |diff| < %.0e; ",
-                  meanBound);
-    reportCase(name, common + criterion,
-               describe(r) + (extra.empty() ? "" : "; " + extra),
-               r.nonFinite == 0 && agree && r.rays.stackOverflow == 0 && extraOk);
-    meanBound = 1e-5;
+    char common[160];
+    std::snprintf(common, sizeof common,
+                  "0 non-finite; vs oracle <= %zu pixels diverged (summed error <= %.2g), mean "
+                  "|diff| <= %.1e; ",
+                  bounds.diverged, bounds.divergedError, bounds.meanAbs);
+    reportCase(name, common + criterion, describe(r) + (extra.empty() ? "" : "; " + extra),
+               r.nonFinite == 0 && bool(agree) && r.rays.stackOverflow == 0 && extraOk);
+    bounds = kCommon;
   }
 };
 
@@ -151,13 +156,13 @@ TEST_F(StabilityCases, IndexMatchedObjectVanishes) {
     RenderPair a = renderPair(ctx(), with, 64, 48, 2);
     RenderPair b = renderPair(ctx(), without, 64, 48, 2, 8, false);
     ImageDiff d = compareImages(a.gpu, b.gpu);
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "against the image without the sphere: %.3f%% pixels differ by "
-                  "more than 1e-3 (max %.3g), mean |diff| of the rest %.2e",
-                  100 * d.fractionDiverged, d.maxAbs, d.meanAbsRest);
+    // Measured 0 diverged, mean 0 (both variants: the images are equal); bounds 1 pixel, 0.01,
+    // 1e-7.
+    const ImageBounds same{1, 0.01, 1e-7};
+    const std::string buf = "against the image without the sphere: " + describe(d);
     finish(std::string("IOR 1.0 object vanishes (") + (fresnel ? "Fresnel" : "classic") + ")",
-           "image equals the scene without it: < 1% pixels differ by > 1e-3, rest mean < 1e-5", a,
-           d.fractionDiverged < 0.01 && d.meanAbsRest < 1e-5, buf);
+           "image equals the scene without it: <= 1 pixel differs by > 1e-3, mean < 1e-7", a,
+           bool(withinBounds(d, same)), buf);
   }
 }
 
@@ -233,6 +238,7 @@ void mirrorsCase(StabilityCases& t, float halfWidth) {
       // t error of ~eps * 1000 / cos = 6e-5 / cos for rays whose dominant axis lies in the mirror
       // (Woop's edge functions are products of 1000-sized coordinates): the ray found its own
       // mirror again and the path died. The offset now covers that error (lib/shading.glsl).
+      t.bounds = {2, 0.02, 3e-6};  // measured 0 diverged, mean up to 8.3e-7 (2000 wide, depth 128)
       t.finish(name, "max pixel <= emission * sum r^k (+1e-6 rel.), 0 stack overflows, reflected "
              "ray counts equal", r, worst <= bound * (1 + 1e-6) &&
              r.rays.reflected == r.oracleStats.reflectedRays, buf);
@@ -303,9 +309,11 @@ TEST_F(StabilityCases, DegenerateTrianglesNeverHit) {
     if (h.primRef != gpu::INVALID_INDEX && (h.primRef & gpu::PRIM_INDEX_MASK) >= firstBad) ++badHits;
   }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "image vs the plane alone: %.3f%% pixels differ at all (max "
-                "%.3g); %zu of %zu aimed rays hit a degenerate triangle", 100 * d.fractionDiverged,
-                d.maxAbs, badHits, rays.size());
+  std::snprintf(buf, sizeof buf,
+                "image vs the plane alone: %zu pixels differ at all (max "
+                "%.3g); %zu of %zu aimed rays hit a degenerate triangle",
+                d.diverged, d.maxAbs, badHits, rays.size());
+  bounds = {2, 0.02, 1e-5};  // measured 0 diverged, mean 3.2e-6
   finish("degenerate triangles never hit", "image identical to the scene without them; 0 hits",
          r, d.maxAbs == 0.0 && badHits == 0, buf);
 }
@@ -341,13 +349,19 @@ TEST_F(StabilityCases, FarSmallSphereAndHugeGroundSphere) {
     std::snprintf(buf, sizeof buf, "sphere covers %zu of %zu pixels; coverage differs at %zu; "
                   "worst relative shading difference %.3f (bound 8 eps |c| / r = %.3f)", covered,
                   r.gpu.size(), coverageDiffers, worstShading, shadingBound);
-    meanBound = shadingBound;
-    r.diff = compareImages(r.gpu, r.oracle, shadingBound);
-    finish("far small sphere (r 0.01 at 1e4)",
-           "seen (> 10% of pixels), coverage differs at < 2% of pixels, shading within the bound "
-           "(also the divergence threshold here)", r,
-           covered > r.gpu.size() / 10 && coverageDiffers < r.gpu.size() / 50 &&
-               worstShading <= shadingBound, buf);
+    // Against the oracle at the usual threshold (1e-3): the float hit points' error, 6% of the
+    // radius, shifts the shading of most of the sphere's pixels. Measured 613 of 2304 pixels
+    // diverged, summed error 2.5, mean 1.1e-3, worst relative shading 0.176; bounds 700, 3.0,
+    // 1.5e-3 and 0.25 (the error analysis allows 8 eps |c| / r = 0.477: a precision finding
+    // for the sphere intersection, issue 17, not a tolerance to widen).
+    bounds = {700, 3.0, 1.5e-3};
+    finish(
+        "far small sphere (r 0.01 at 1e4)",
+        "seen (> 10% of pixels), coverage differs at < 2% of pixels, worst relative shading "
+        "difference <= 0.25",
+        r,
+        covered > r.gpu.size() / 10 && coverageDiffers < r.gpu.size() / 50 && worstShading <= 0.25,
+        buf);
   }
   hugeGroundCase(*this, 1e6f);
 }
@@ -383,7 +397,9 @@ void hugeGroundCase(StabilityCases& t, float radius) {
     // ground). The offset now grows until the sphere test sees the origin outside
     // (lib/shading.glsl, spawnOrigin); at r = 1e6 float rounding puts most points exactly on the
     // sphere, where no offset is needed, and a bound-sized one (~0.7) would move the ball's shadow.
-    t.meanBound = 1e-5 + 4.0 / 16777216.0 * radius;  // positions of magnitude r: eps r of error
+    // Measured 0 diverged; mean |diff| 3.3e-5 at r = 1e4, 6.1e-5 at r = 1e6 (float positions of
+    // magnitude r carry eps r of error); bounds 2 pixels, 0.02, and 3x the measured mean.
+    t.bounds = {2, 0.02, radius > 1e5f ? 2e-4 : 1e-4};
     t.finish(name, "0 acne pixels", r, acne == 0, buf);
   }
 }

@@ -4,14 +4,13 @@
 // Criteria, per configuration: no non-finite value; zero shadow-acne pixels (countAcnePixels: a
 // GPU pixel darker than the oracle's by more than 1%, on the plane alone, the sphere alone and
 // the smooth regions of the whole scene);
-// agreement with the oracle as in tests/gpu (under 1% of pixels diverged by more than 1e-3, mean
-// |diff| of the rest below the float-rounding bound stated below). Across configurations: the
-// oracle images of the scaled scenes equal the scale-1 image to 1e-6 (the scene is the same up to
-// the float rounding of its inputs), and so do the GPU images, to the same bound as against the
-// oracle. The rounding bound: O(1) radiance through a few hundred operations is 1e-5 at the
-// origin; moved 1e5 away, every position carries an absolute error of eps * 1e5 ~ 0.006 scene
-// units (0.6% of the sphere's radius), which moves hit points and normals by that much relative
-// to the scene: 1e-5 + 4 eps * offset / scale.
+// three image comparisons (support/image_compare.h), each with bounds measured for the case and
+// written beside it: GPU against the oracle (float rounding only: 0 diverged pixels, mean ~2e-8
+// everywhere), GPU against the scale-1 GPU image, and oracle against the scale-1 oracle image.
+// Scaled scenes are the same scene up to the float rounding of their inputs (the last two ~1e-8);
+// moved ones are not: their float coordinates are rounded to eps * offset, so the moved scene is
+// a slightly different one, and its difference from the scale-1 image is measured in the oracle
+// and must be no larger on the GPU.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -44,8 +43,11 @@ Scene planeAndSphere(float s, glm::vec3 offset, bool withPlane = true, bool with
 
 class StabilityScale : public GpuTest {
  protected:
+  struct Bounds {
+    ImageBounds vsOracle, vsScale1, oracleVsScale1;
+  };
   // Renders the scene at (scale, offset) and the scale-1 reference; checks and reports.
-  void checkConfig(const std::string& name, float scale, float offset) {
+  void checkConfig(const std::string& name, float scale, float offset, const Bounds& b) {
     const uint32_t w = 64, h = 48, spp = 2;
     RenderPair base = renderPair(ctx(), planeAndSphere(1.0f, glm::vec3(0.0f)), w, h, spp);
     Scene scene = planeAndSphere(scale, glm::vec3(offset, 0.5f * offset, -offset));
@@ -53,52 +55,70 @@ class StabilityScale : public GpuTest {
     // Acne: the plane alone and the sphere alone (nothing casts a shadow on what is seen, so any
     // pixel darker than the oracle's is self-shadowing), plus smooth regions of the full scene.
     glm::vec3 off(offset, 0.5f * offset, -offset);
-    size_t acne = countAcnePixels(renderPair(ctx(), planeAndSphere(scale, off, true, false), w, h, spp)) +
-                  countAcnePixels(renderPair(ctx(), planeAndSphere(scale, off, false, true), w, h, spp)) +
-                  countAcnePixels(r, true);
-    double bound = 1e-5 + 4.0 * (1.0 / 16777216.0) * offset / scale;
+    size_t acne =
+        countAcnePixels(renderPair(ctx(), planeAndSphere(scale, off, true, false), w, h, spp)) +
+        countAcnePixels(renderPair(ctx(), planeAndSphere(scale, off, false, true), w, h, spp)) +
+        countAcnePixels(r, true);
     ImageDiff vsScale1 = compareImages(r.gpu, base.gpu);
     ImageDiff oracleVsScale1 = compareImages(r.oracle, base.oracle);
     EXPECT_EQ(r.nonFinite, 0u);
     EXPECT_EQ(acne, 0u);
-    EXPECT_LT(r.diff.fractionDiverged, 0.01);
-    EXPECT_LT(r.diff.meanAbsRest, bound);
-    EXPECT_LT(vsScale1.fractionDiverged, 0.01);
-    EXPECT_LT(vsScale1.meanAbsRest, bound + 1e-6);
+    EXPECT_TRUE(withinBounds(r.diff, b.vsOracle)) << "GPU vs oracle";
+    EXPECT_TRUE(withinBounds(vsScale1, b.vsScale1)) << "GPU vs the scale-1 GPU image";
+    EXPECT_TRUE(withinBounds(oracleVsScale1, b.oracleVsScale1)) << "oracle vs the scale-1 oracle";
     char buf[900];
     std::snprintf(buf, sizeof buf,
-                  "acne pixels %zu; %s; bound on mean |diff| %.1e; GPU vs the scale-1 GPU image: "
-                  "%.3f%% diverged (%zu brighter, %zu darker), mean %.2e; oracle vs the scale-1 "
-                  "oracle image: %.3f%% diverged, mean %.2e",
-                  acne, describe(r).c_str(), bound, 100 * vsScale1.fractionDiverged,
-                  vsScale1.brighter, vsScale1.darker, vsScale1.meanAbsRest,
-                  100 * oracleVsScale1.fractionDiverged, oracleVsScale1.meanAbsRest);
+                  "acne pixels %zu; %s; GPU vs the scale-1 GPU image: %s; oracle vs the scale-1 "
+                  "oracle image: %s",
+                  acne, describe(r).c_str(), describe(vsScale1).c_str(),
+                  describe(oracleVsScale1).c_str());
+    std::printf("[scale] %s: %s\n", name.c_str(), buf);
     reportCase("plane and sphere: " + name,
-               "0 non-finite, 0 acne pixels, < 1% pixels diverged from the oracle and mean |diff| "
-               "of the rest < 1e-5 + 4 eps offset/scale; the same against the scale-1 GPU image",
+               "0 non-finite, 0 acne pixels; against the oracle, the scale-1 GPU image and (for "
+               "the oracle) the scale-1 oracle image within the bounds measured for the case",
                buf, !HasFailure());
   }
 };
 
-TEST_F(StabilityScale, PlaneAndSphereScale1) { checkConfig("scale 1", 1.0f, 0.0f); }
-TEST_F(StabilityScale, PlaneAndSphereScale1e4) { checkConfig("scale 1e4", 1e4f, 0.0f); }
+TEST_F(StabilityScale, PlaneAndSphereScale1) {
+  // Measured: vs oracle 0 diverged, mean 2.0e-8; against itself 0 and 0 (deterministic).
+  checkConfig("scale 1", 1.0f, 0.0f, {{2, 0.02, 2e-7}, {0, 0.0, 0.0}, {0, 0.0, 0.0}});
+}
+TEST_F(StabilityScale, PlaneAndSphereScale1e4) {
+  // Measured: vs oracle 0 diverged, mean 2.0e-8; vs scale 1 0, 2.7e-8; oracle vs oracle 0, 8.3e-10.
+  checkConfig("scale 1e4", 1e4f, 0.0f, {{2, 0.02, 2e-7}, {2, 0.02, 3e-7}, {0, 0.0, 1e-8}});
+}
 // Was a known bug: the same ratio of offset to size as PlaneAndSphereMoved1e5.
 TEST_F(StabilityScale, PlaneAndSphereScale1e4Moved1e9) {
-  checkConfig("scale 1e4, moved 1e9 (the same ratio as 1 moved 1e5)", 1e4f, 1e9f);
+  // The scene's float coordinates at 1e9 are themselves another scene (positions rounded to 64
+  // units, 0.6% of the sphere): measured vs oracle 0 diverged, mean 2.0e-8; against the scale-1
+  // image the GPU and the oracle alike 28 diverged (26 darker), summed error 0.223, mean 1.95e-4:
+  // bounds 32, 0.3, 3e-4 for both (the GPU adds nothing the oracle does not).
+  checkConfig("scale 1e4, moved 1e9 (the same ratio as 1 moved 1e5)", 1e4f, 1e9f,
+              {{2, 0.02, 2e-7}, {32, 0.3, 3e-4}, {32, 0.3, 3e-4}});
 }
 
 // Was a known bug: the near-origin branch of the old offsetRayOrigin offset by a fixed 1/65536 per
 // unit normal whenever |p_i| < 1/32: for a scene 1e-4 across that is 15% of the sphere's radius,
 // so shadow rays started far off the surface and the contact shadow shifted. Offsets now scale
 // with the point's error bound, with no absolute floor (lib/offset.glsl).
-TEST_F(StabilityScale, PlaneAndSphereScale1em4) { checkConfig("scale 1e-4", 1e-4f, 0.0f); }
+TEST_F(StabilityScale, PlaneAndSphereScale1em4) {
+  // Measured: vs oracle 0 diverged, mean 2.1e-8; vs scale 1 0, 2.6e-8; oracle vs oracle 0, 2.5e-9.
+  checkConfig("scale 1e-4", 1e-4f, 0.0f, {{2, 0.02, 2e-7}, {2, 0.02, 3e-7}, {0, 0.0, 2.5e-8}});
+}
 
 // Was a known bug: moved 1e5 away, 256 ulps of a coordinate of 5e4 are 1.0 scene unit (the
 // sphere's radius): shadow rays from the plane near the contact point started inside the sphere
 // and were blocked (acne), and float positions there are only good to eps * 1e5 ~ 0.006. The GPU
 // now works in camera-relative coordinates (render/gpu_scene.h: the scene is translated by
 // -camera.position in double before upload), so it sees the scene as the scale-1 one.
-TEST_F(StabilityScale, PlaneAndSphereMoved1e5) { checkConfig("scale 1, moved 1e5", 1.0f, 1e5f); }
+TEST_F(StabilityScale, PlaneAndSphereMoved1e5) {
+  // Positions rounded to 1/128 at 1e5: measured vs oracle 0 diverged, mean 2.1e-8; against the
+  // scale-1 image the GPU and the oracle alike 6 diverged (brighter), summed error 0.049, mean
+  // 6.8e-5: bounds 8, 0.07, 1e-4 for both.
+  checkConfig("scale 1, moved 1e5", 1.0f, 1e5f,
+              {{2, 0.02, 2e-7}, {8, 0.07, 1e-4}, {8, 0.07, 1e-4}});
+}
 
 }  // namespace
 }  // namespace curtain::test
