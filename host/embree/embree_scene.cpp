@@ -68,14 +68,14 @@ Result<std::unique_ptr<Scene>> Scene::create(const GpuGeometry& g, const SceneOp
       id = rtcAttachGeometry(s->scene_, geom);
       rtcReleaseGeometry(geom);
     } else {
-      id = attachUserSpheres(s->device_, s->scene_, g.spheres);
+      id = attachUserSpheres(s->device_, s->scene_, g);
       s->stats_.sharedBytes += g.spheres.size() * sizeof(gpu::Sphere);
     }
     s->geomKind_.resize(std::max<size_t>(s->geomKind_.size(), id + 1));
     s->geomKind_[id] = gpu::PRIM_SPHERE;
   }
   if (!g.cones.empty()) {
-    const unsigned id = attachCones(s->device_, s->scene_, g.cones);
+    const unsigned id = attachCones(s->device_, s->scene_, g);
     s->geomKind_.resize(std::max<size_t>(s->geomKind_.size(), id + 1));
     s->geomKind_[id] = gpu::PRIM_CONE;
     s->stats_.sharedBytes += g.cones.size() * sizeof(gpu::Cone);

@@ -4,7 +4,7 @@
 #include <limits>
 #include <optional>
 
-#include "core/bvh.h"
+#include "core/primitives/primitive_kind.h"
 #include "oracle/intersect.h"
 
 namespace curtain::embree {
@@ -13,52 +13,50 @@ namespace {
 
 // What a user primitive needs: its bounds, its double-precision hit distance and normal.
 struct ConeShape {
-  static std::optional<double> hit(const gpu::Cone& c, const oracle::Ray& r, double tMin, double tMax) {
+  static std::optional<double> hit(const gpu::Cone& c, const oracle::Ray& r, double tMin,
+                                   double tMax) {
     return oracle::intersectCone(r, glm::dvec3(c.base), c.baseRadius, glm::dvec3(c.apex),
                                  c.apexRadius, tMin, tMax);
   }
   static glm::dvec3 normal(const gpu::Cone& c, glm::dvec3 p) {
-    return oracle::coneNormal(p, glm::dvec3(c.base), c.baseRadius, glm::dvec3(c.apex), c.apexRadius);
+    return oracle::coneNormal(p, glm::dvec3(c.base), c.baseRadius, glm::dvec3(c.apex),
+                              c.apexRadius);
   }
-  static constexpr uint32_t kind = gpu::PRIM_CONE;
+  static const std::vector<gpu::Cone>& prims(const GpuGeometry& g) { return g.cones; }
+  static const PrimitiveKindOps& ops() { return conePrimitive(); }
 };
 
 struct SphereShape {
-  static std::optional<double> hit(const gpu::Sphere& s, const oracle::Ray& r, double tMin, double tMax) {
+  static std::optional<double> hit(const gpu::Sphere& s, const oracle::Ray& r, double tMin,
+                                   double tMax) {
     return oracle::intersectSphere(r, glm::dvec3(s.center), s.radius, tMin, tMax);
   }
   static glm::dvec3 normal(const gpu::Sphere& s, glm::dvec3 p) {
     return glm::normalize(p - glm::dvec3(s.center));
   }
-  static constexpr uint32_t kind = gpu::PRIM_SPHERE;
+  static const std::vector<gpu::Sphere>& prims(const GpuGeometry& g) { return g.spheres; }
+  static const PrimitiveKindOps& ops() { return spherePrimitive(); }
 };
 
-// The callbacks; the geometry's user pointer is the primitive vector itself.
+// The callbacks; the geometry's user pointer is the GpuGeometry that holds the primitives.
 template <typename Shape, typename Prim>
 struct UserGeometry {
+  static const GpuGeometry& geometryOf(void* user) {
+    return *static_cast<const GpuGeometry*>(user);
+  }
   static const Prim& primOf(void* user, unsigned primID) {
-    return (*static_cast<const std::vector<Prim>*>(user))[primID];
+    return Shape::prims(geometryOf(user))[primID];
   }
 
   static void bounds(const RTCBoundsFunctionArguments* args) {
-    // The same conservative boxes as Curtain's builder (host/core/bvh.cpp).
-    Bounds3 b = boundsOf(primOf(args->geometryUserPtr, args->primID));
+    // The same conservative boxes as Curtain's builder (host/core/primitives/).
+    Bounds3 b = Shape::ops().bounds(geometryOf(args->geometryUserPtr), args->primID);
     args->bounds_o->lower_x = b.min.x;
     args->bounds_o->lower_y = b.min.y;
     args->bounds_o->lower_z = b.min.z;
     args->bounds_o->upper_x = b.max.x;
     args->bounds_o->upper_y = b.max.y;
     args->bounds_o->upper_z = b.max.z;
-  }
-
-  static Bounds3 boundsOf(const Prim& p) {
-    GpuGeometry g;
-    if constexpr (Shape::kind == gpu::PRIM_CONE) {
-      g.cones.push_back(p);
-    } else {
-      g.spheres.push_back(p);
-    }
-    return primitiveBounds(g, Shape::kind << gpu::PRIM_KIND_SHIFT);
   }
 
   // The oracle's rays have unit directions; t is rescaled for Embree's unnormalised direction.
@@ -110,7 +108,8 @@ struct UserGeometry {
       glm::dvec3 dir(RTCRayN_dir_x(ray, args->N, i), RTCRayN_dir_y(ray, args->N, i),
                      RTCRayN_dir_z(ray, args->N, i));
       double scale = 1.0;
-      if (hitOf(prim, org, dir, RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i), scale)) {
+      if (hitOf(prim, org, dir, RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i),
+                scale)) {
         RTCRayN_tfar(ray, args->N, i) = -std::numeric_limits<float>::infinity();
       }
     }
@@ -118,11 +117,11 @@ struct UserGeometry {
 };
 
 template <typename Shape, typename Prim>
-unsigned attach(RTCDevice device, RTCScene scene, const std::vector<Prim>& prims) {
+unsigned attach(RTCDevice device, RTCScene scene, const GpuGeometry& g) {
   using G = UserGeometry<Shape, Prim>;
   RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-  rtcSetGeometryUserPrimitiveCount(geom, unsigned(prims.size()));
-  rtcSetGeometryUserData(geom, const_cast<std::vector<Prim>*>(&prims));
+  rtcSetGeometryUserPrimitiveCount(geom, unsigned(Shape::prims(g).size()));
+  rtcSetGeometryUserData(geom, const_cast<GpuGeometry*>(&g));
   rtcSetGeometryBoundsFunction(geom, &G::bounds, nullptr);
   rtcSetGeometryIntersectFunction(geom, &G::intersect);
   rtcSetGeometryOccludedFunction(geom, &G::occluded);
@@ -134,12 +133,12 @@ unsigned attach(RTCDevice device, RTCScene scene, const std::vector<Prim>& prims
 
 }  // namespace
 
-unsigned attachCones(RTCDevice device, RTCScene scene, const std::vector<gpu::Cone>& cones) {
-  return attach<ConeShape>(device, scene, cones);
+unsigned attachCones(RTCDevice device, RTCScene scene, const GpuGeometry& geometry) {
+  return attach<ConeShape, gpu::Cone>(device, scene, geometry);
 }
 
-unsigned attachUserSpheres(RTCDevice device, RTCScene scene, const std::vector<gpu::Sphere>& spheres) {
-  return attach<SphereShape>(device, scene, spheres);
+unsigned attachUserSpheres(RTCDevice device, RTCScene scene, const GpuGeometry& geometry) {
+  return attach<SphereShape, gpu::Sphere>(device, scene, geometry);
 }
 
 }  // namespace curtain::embree

@@ -9,9 +9,10 @@
 
 namespace curtain::embree {
 
-// Attaches `cones` (which must outlive the scene) as one user geometry; returns its geomID.
-unsigned attachCones(RTCDevice device, RTCScene scene, const std::vector<gpu::Cone>& cones);
-// The same for spheres.
-unsigned attachUserSpheres(RTCDevice device, RTCScene scene, const std::vector<gpu::Sphere>& spheres);
+// Attaches the cones of `geometry` (which must outlive the scene) as one user geometry; returns
+// its geomID.
+unsigned attachCones(RTCDevice device, RTCScene scene, const GpuGeometry& geometry);
+// The same for its spheres.
+unsigned attachUserSpheres(RTCDevice device, RTCScene scene, const GpuGeometry& geometry);
 
 }  // namespace curtain::embree

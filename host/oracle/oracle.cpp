@@ -10,6 +10,7 @@
 #include "intersect.h"
 #include "lighting.h"
 #include "optics.h"
+#include "primitive_kinds.h"
 #include "scattering.h"
 #include "surface.h"
 #include "surface_textures.h"
@@ -119,38 +120,17 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
   double tBest = tMax;
   uint32_t best = gpu::INVALID_INDEX;
   glm::dvec2 bestBary(0.0);
-  for (uint32_t i = 0; i < world_.triangles.size(); ++i) {
-    uint32_t ref = makePrimRef(gpu::PRIM_TRIANGLE, i);
-    if (ref == ex.primRef) continue;
-    const WorldTriangle& tri = world_.triangles[i];
-    glm::dvec2 bary;
-    if (auto t = intersectTriangle(ray, tri.at(0, time), tri.at(1, time), tri.at(2, time), ex.tMin,
-                                   tBest, &bary)) {
-      tBest = *t;
-      best = ref;
-      bestBary = bary;
-    }
-  }
-  for (uint32_t i = 0; i < world_.spheres.size(); ++i) {
-    const WorldSphere& s = world_.spheres[i];
-    if (auto t = intersectSphere(ray, s.centerAt(time), s.radiusAt(time), ex.tMin, tBest)) {
-      tBest = *t;
-      best = makePrimRef(gpu::PRIM_SPHERE, i);
-    }
-  }
-  for (uint32_t i = 0; i < world_.cones.size(); ++i) {
-    const WorldCone& c = world_.cones[i];
-    if (auto t = intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tBest)) {
-      tBest = *t;
-      best = makePrimRef(gpu::PRIM_CONE, i);
-    }
-  }
-  // Not excluded by primRef when a ray leaves one: a curved field can meet itself again.
-  for (uint32_t i = 0; i < world_.heightfields.size(); ++i) {
-    if (auto h = intersectHeightfield(ray, world_.heightfields[i], ex.tMin, tBest)) {
-      tBest = h->t;
-      best = makePrimRef(gpu::PRIM_HEIGHTFIELD, i);
-      bestBary = glm::dvec2(h->cell);
+  for (const OracleKind& kind : oracleKinds()) {
+    const size_t n = kind.count(world_);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t ref = makePrimRef(kind.kind, i);
+      if (kind.skipsExcluded && ref == ex.primRef) continue;
+      glm::dvec2 bary(0.0);
+      if (auto t = kind.intersect(world_, i, ray, ex.tMin, tBest, time, &bary)) {
+        tBest = *t;
+        best = ref;
+        bestBary = bary;
+      }
     }
   }
   if (best == gpu::INVALID_INDEX) return Hit{};
@@ -159,21 +139,12 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
 
 bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax,
                                double time) const {
-  for (uint32_t i = 0; i < world_.triangles.size(); ++i) {
-    if (makePrimRef(gpu::PRIM_TRIANGLE, i) == ex.primRef) continue;
-    const WorldTriangle& tri = world_.triangles[i];
-    if (intersectTriangle(ray, tri.at(0, time), tri.at(1, time), tri.at(2, time), ex.tMin, tMax)) {
-      return true;
+  for (const OracleKind& kind : oracleKinds()) {
+    const size_t n = kind.count(world_);
+    for (uint32_t i = 0; i < n; ++i) {
+      if (kind.skipsExcluded && makePrimRef(kind.kind, i) == ex.primRef) continue;
+      if (kind.intersect(world_, i, ray, ex.tMin, tMax, time, nullptr)) return true;
     }
-  }
-  for (const WorldSphere& s : world_.spheres) {
-    if (intersectSphere(ray, s.centerAt(time), s.radiusAt(time), ex.tMin, tMax)) return true;
-  }
-  for (const WorldCone& c : world_.cones) {
-    if (intersectCone(ray, c.base, c.baseRadius, c.apex, c.apexRadius, ex.tMin, tMax)) return true;
-  }
-  for (const WorldHeightfield& f : world_.heightfields) {
-    if (intersectHeightfield(ray, f, ex.tMin, tMax)) return true;
   }
   return false;
 }
@@ -194,8 +165,7 @@ glm::dvec3 Oracle::radiance(const Ray& ray, const TraceOptions& options,
 
 glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
                                const glm::dvec3& view, const Material& m, const Exclusion& ex,
-                               uint32_t bounce, const SampleContext& sample,
-                               Stats& stats) const {
+                               uint32_t bounce, const SampleContext& sample, Stats& stats) const {
   glm::dvec3 sum(0.0);
   for (uint32_t k = 0; k < lights_.size(); ++k) {
     const Light& light = lights_[k];
@@ -261,12 +231,13 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
                          const SampleContext& sample, Stats& stats, double path) const {
   Hit hit = closestHitExcluding(ray, ex, kInfinity, sample.time);
   if (!hit.hit) {  // a miss is not attenuated
-    return environment_.kind() == gpu::ENV_NONE ? background_ : environment_.radiance(ray.direction);
+    return environment_.kind() == gpu::ENV_NONE ? background_
+                                                : environment_.radiance(ray.direction);
   }
   if (depth == 1) ++stats.cameraHits;
 
   Material m = materials_[hit.material];
-  if (!textures_.materials.empty() && primKind(hit.primRef) == gpu::PRIM_TRIANGLE && isGltf(m)) {
+  if (!textures_.materials.empty() && primKind(hit.primRef) == gpu::PRIM_TRIANGLE) {
     // docs/textures.md: the cone keeps the camera's per-pixel spread through every bounce.
     const WorldTriangle& tri = world_.triangles[primIndex(hit.primRef)];
     const double coneWidth = sample.pixelSpread * (path + hit.t);
@@ -332,11 +303,11 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
         worthTracing(w.transmission)) {
       ++stats.refractedRays;
       Ray r{p, glm::normalize(*w.refractedDirection)};
-      glm::dvec3 inside = w.thinWalled ? sigma
+      glm::dvec3 inside = w.thinWalled     ? sigma
                           : frame.entering ? glm::dvec3(m.absorption)
                                            : glm::dvec3(0.0);
-      l += w.transmission * trace(r, depth + 1, throughput * w.transmission, inside, spawn,
-                                  options, sample, stats, path + hit.t);
+      l += w.transmission * trace(r, depth + 1, throughput * w.transmission, inside, spawn, options,
+                                  sample, stats, path + hit.t);
     }
   }
   // Beer-Lambert over the segment just travelled (unit directions: t is a distance).
