@@ -100,8 +100,8 @@ TEST_F(StabilityCases, TotalInternalReflectionAndCameraInsideGlass) {
   tirCase(*this, 1000.0f, 0u);
 }
 
-// Was a known bug: the self-intersection of FacingMirrors2000Wide, inside a glass slab 2000 wide
-// (reflected and refracted paths died at the faces).
+// FacingMirrors2000Wide's self-intersection case inside a glass slab 2000 wide: reflected and
+// refracted paths must survive the faces.
 TEST_F(StabilityCases, TirInsideGlassSlab2000Wide) {
   tirCase(*this, 1000.0f, gpu::MATERIAL_FRESNEL_DIELECTRIC);
 }
@@ -179,9 +179,9 @@ TEST_F(StabilityCases, HighIndexAndThinSlabs) {
   thinSlabCase(*this, 1e-3f);
 }
 
-// Was a known bug: a pane 1e-5 thick at z = 2 was thinner than the old fixed origin offset (256
-// ulps of 2 = 6.1e-5), so the refracted ray started beyond the back face. The offset is now the
-// point's error bound (a few ulps of 2 for these axis-aligned faces, lib/offset.glsl).
+// A pane 1e-5 thick at z = 2, thinner than a fixed origin offset of 256 ulps of 2 (6.1e-5) would
+// be: the refracted ray must start before the back face. The offset is the point's error bound (a
+// few ulps of 2 for these axis-aligned faces, lib/offset.glsl).
 TEST_F(StabilityCases, ThinSlab1em5) { thinSlabCase(*this, 1e-5f); }
 
 void thinSlabCase(StabilityCases& t, float thickness) {
@@ -203,7 +203,7 @@ void mirrorsCase(StabilityCases& t, float halfWidth);
 
 TEST_F(StabilityCases, FacingMirrorsDeepTrees) { mirrorsCase(*this, 10.0f); }
 
-// Was a known bug, see mirrorsCase: self-intersection on triangles much larger than the offset.
+// Self-intersection on triangles much larger than the offset (mirrorsCase says why).
 TEST_F(StabilityCases, FacingMirrors2000Wide) { mirrorsCase(*this, 1000.0f); }
 
 void mirrorsCase(StabilityCases& t, float halfWidth) {
@@ -211,8 +211,8 @@ void mirrorsCase(StabilityCases& t, float halfWidth) {
   // sees emission * sum_{k<n} r^k, which bounds every pixel (energy never grows). The pending-ray
   // stack holds depth + 1 rays, so it must never overflow, and the GPU traces exactly as many
   // reflected rays as the oracle (the count check).
-  // Two widths: the analytic scene's mirrors are 2000 wide (where rays used to be lost, see
-  // below), and 20 wide.
+  // Two widths: the analytic scene's mirrors are 2000 wide (the hard case, see below), and 20
+  // wide.
   for (uint32_t depth : {64u, 128u}) {
     for (float refl : {1.0f, 0.9f}) {
       Scene s = oracle::facingMirrorsScene(glm::vec3(0.01f), glm::vec3(refl), 1.0f);
@@ -233,11 +233,11 @@ void mirrorsCase(StabilityCases& t, float halfWidth) {
       std::snprintf(name, sizeof name, "facing mirrors %.0f wide, depth %u, reflection %.1f",
                     2 * halfWidth, depth, refl);
       EXPECT_EQ(r.rays.reflected, r.oracleStats.reflectedRays) << name;
-      // The 2000-wide mirrors were a known bug: a reflected ray left z = 0 offset by 1/65536
-      // (|p.z| < 1/32), but re-intersecting a triangle whose vertices lie 1000 away carries a
-      // t error of ~eps * 1000 / cos = 6e-5 / cos for rays whose dominant axis lies in the mirror
-      // (Woop's edge functions are products of 1000-sized coordinates): the ray found its own
-      // mirror again and the path died. The offset now covers that error (lib/shading.glsl).
+      // The 2000-wide mirrors defeat a fixed offset: a reflected ray leaving z = 0 offset by 1/65536
+      // (|p.z| < 1/32) would find its own mirror again, since re-intersecting a triangle whose
+      // vertices lie 1000 away carries a t error of ~eps * 1000 / cos = 6e-5 / cos for rays whose
+      // dominant axis lies in the mirror (Woop's edge functions are products of 1000-sized
+      // coordinates). The offset covers that error (lib/shading.glsl).
       t.bounds = {2, 0.02, 3e-6};  // measured 0 diverged, mean up to 8.3e-7 (2000 wide, depth 128)
       t.finish(name, "max pixel <= emission * sum r^k (+1e-6 rel.), 0 stack overflows, reflected "
              "ray counts equal", r, worst <= bound * (1 + 1e-6) &&
@@ -366,7 +366,7 @@ TEST_F(StabilityCases, FarSmallSphereAndHugeGroundSphere) {
   hugeGroundCase(*this, 1e6f);
 }
 
-// Was a known bug, see hugeGroundCase: acne on a ground sphere of radius 1e4.
+// Acne on a ground sphere of radius 1e4 (hugeGroundCase says why).
 TEST_F(StabilityCases, HugeGroundSphere1e4) { hugeGroundCase(*this, 1e4f); }
 
 void hugeGroundCase(StabilityCases& t, float radius) {
@@ -391,10 +391,10 @@ void hugeGroundCase(StabilityCases& t, float radius) {
                   "the ball)", acne);
     char name[80];
     std::snprintf(name, sizeof name, "huge sphere (r %.0e) as a ground plane", radius);
-    // At r = 1e4 this was a known bug: the hit point is rebuilt as centre + r n, whose float
-    // error is eps * r (6e-4), while the old origin offset there was 1/65536 (|p_y| < 1/32):
-    // shadow rays started inside the ground sphere and met its surface again (acne on the far
-    // ground). The offset now grows until the sphere test sees the origin outside
+    // At r = 1e4 the hit point is rebuilt as centre + r n, whose float error is eps * r (6e-4),
+    // far more than a fixed origin offset of 1/65536 there (|p_y| < 1/32): shadow rays would start
+    // inside the ground sphere and meet its surface again (acne on the far ground). The offset
+    // grows until the sphere test sees the origin outside
     // (lib/shading.glsl, spawnOrigin); at r = 1e6 float rounding puts most points exactly on the
     // sphere, where no offset is needed, and a bound-sized one (~0.7) would move the ball's shadow.
     // Measured 0 diverged; mean |diff| 3.3e-5 at r = 1e4, 6.1e-5 at r = 1e6 (float positions of

@@ -88,7 +88,7 @@ TEST_F(StabilityScale, PlaneAndSphereScale1e4) {
   // Measured: vs oracle 0 diverged, mean 2.0e-8; vs scale 1 0, 2.7e-8; oracle vs oracle 0, 8.3e-10.
   checkConfig("scale 1e4", 1e4f, 0.0f, {{2, 0.02, 2e-7}, {2, 0.02, 3e-7}, {0, 0.0, 1e-8}});
 }
-// Was a known bug: the same ratio of offset to size as PlaneAndSphereMoved1e5.
+// The same ratio of offset to size as PlaneAndSphereMoved1e5.
 TEST_F(StabilityScale, PlaneAndSphereScale1e4Moved1e9) {
   // The scene's float coordinates at 1e9 are themselves another scene (positions rounded to 64
   // units, 0.6% of the sphere): measured vs oracle 0 diverged, mean 2.0e-8; against the scale-1
@@ -98,19 +98,18 @@ TEST_F(StabilityScale, PlaneAndSphereScale1e4Moved1e9) {
               {{2, 0.02, 2e-7}, {32, 0.3, 3e-4}, {32, 0.3, 3e-4}});
 }
 
-// Was a known bug: the near-origin branch of the old offsetRayOrigin offset by a fixed 1/65536 per
-// unit normal whenever |p_i| < 1/32: for a scene 1e-4 across that is 15% of the sphere's radius,
-// so shadow rays started far off the surface and the contact shadow shifted. Offsets now scale
-// with the point's error bound, with no absolute floor (lib/offset.glsl).
+// A scene 1e-4 across: a fixed near-origin offset (1/65536 per unit normal whenever |p_i| < 1/32)
+// would be 15% of the sphere's radius, start shadow rays far off the surface and shift the contact
+// shadow. Offsets scale with the point's error bound, with no absolute floor (lib/offset.glsl).
 TEST_F(StabilityScale, PlaneAndSphereScale1em4) {
   // Measured: vs oracle 0 diverged, mean 2.1e-8; vs scale 1 0, 2.6e-8; oracle vs oracle 0, 2.5e-9.
   checkConfig("scale 1e-4", 1e-4f, 0.0f, {{2, 0.02, 2e-7}, {2, 0.02, 3e-7}, {0, 0.0, 2.5e-8}});
 }
 
-// Was a known bug: moved 1e5 away, 256 ulps of a coordinate of 5e4 are 1.0 scene unit (the
-// sphere's radius): shadow rays from the plane near the contact point started inside the sphere
-// and were blocked (acne), and float positions there are only good to eps * 1e5 ~ 0.006. The GPU
-// now works in camera-relative coordinates (render/gpu_scene.h: the scene is translated by
+// Moved 1e5 away, 256 ulps of a coordinate of 5e4 are 1.0 scene unit (the sphere's radius): a
+// fixed-ulp offset would start shadow rays from the plane near the contact point inside the
+// sphere (acne), and float positions there are only good to eps * 1e5 ~ 0.006. The GPU works in
+// camera-relative coordinates (render/gpu_scene.h: the scene is translated by
 // -camera.position in double before upload), so it sees the scene as the scale-1 one.
 TEST_F(StabilityScale, PlaneAndSphereMoved1e5) {
   // Positions rounded to 1/128 at 1e5: measured vs oracle 0 diverged, mean 2.1e-8; against the
