@@ -129,11 +129,11 @@ const DimensionPair kPairs[] = {
     {gpu::SAMPLE_DIM_LENS, gpu::SAMPLE_DIM_TIME, "lens-time"},
 };
 
-// The defect of issue 4 and its fix: read in table order (with the same shifts), the stratified
-// tables pair their strata and the chi-square is far above independence; read through
-// samplePoint it is near the independent value of ~9 for every pair. The bound, 12, is above the
-// mean of 256 tables of expectation 9 (standard deviation about 0.3) by far, and below the
-// table-order values by far (printed).
+// What samplePoint's per-dimension index shuffle (docs/distribution.md) prevents: read in table
+// order (with the same shifts), the stratified tables pair their strata and the chi-square is far
+// above independence; read through samplePoint it is near the independent value of ~9 for every
+// pair. The bound, 12, is above the mean of 256 tables of expectation 9 (standard deviation about
+// 0.3) by far, and below the table-order values by far (printed).
 TEST(StratifiedSampleOrder, DimensionsArePairedIndependently) {
   const SampleTables t = makeSampleTables(SamplerKind::Stratified, 3, everyDimension());
   auto shuffled = [&](uint32_t dim, uint32_t x, uint32_t y, uint32_t s) {
@@ -155,13 +155,13 @@ TEST(StratifiedSampleOrder, DimensionsArePairedIndependently) {
   EXPECT_GT(pairingChiSquare(tableOrder, gpu::SAMPLE_DIM_PIXEL, gpu::SAMPLE_DIM_LIGHT), 30.0);
 }
 
-// The consequence that issue 4 measured on the soft-shadow scene (the stratified error stopped
-// near 8e-4 from 1024 spp on), on a 2D integrand whose integral is known: f(pixel.x, light.x) =
-// [pixel.x + light.x < 1], mean 1/2, an edge across both dimensions like a penumbra's. RMSE over
-// 256 pixels of the per-pixel estimate. Paired by index (table order) the estimate is biased per
-// pixel, so the error stops falling; independently paired, the interaction part of f converges
-// at least like random points, N^-1/2: 4x the samples, at least 2x less error in expectation
-// (1.6 allows the 256 pixels' spread, about 5% per RMSE).
+// What table-order pairing does to an estimate (on the soft-shadow scene the stratified error
+// stops falling past about 1024 spp), on a 2D integrand whose integral is known:
+// f(pixel.x, light.x) = [pixel.x + light.x < 1], mean 1/2, an edge across both dimensions like a
+// penumbra's. RMSE over 256 pixels of the per-pixel estimate. Paired by index (table order) the
+// estimate is biased per pixel, so the error stops falling; independently paired, the interaction
+// part of f converges at least like random points, N^-1/2: 4x the samples, at least 2x less error
+// in expectation (1.6 allows the 256 pixels' spread, about 5% per RMSE).
 TEST(StratifiedSampleOrder, ErrorKeepsFallingPast1024Samples) {
   const SampleTables t = makeSampleTables(SamplerKind::Stratified, 3, everyDimension());
   auto rmse = [&](uint32_t n, bool tableOrder) {

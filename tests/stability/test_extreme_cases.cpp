@@ -233,10 +233,10 @@ void mirrorsCase(StabilityCases& t, float halfWidth) {
       std::snprintf(name, sizeof name, "facing mirrors %.0f wide, depth %u, reflection %.1f",
                     2 * halfWidth, depth, refl);
       EXPECT_EQ(r.rays.reflected, r.oracleStats.reflectedRays) << name;
-      // The 2000-wide mirrors defeat a fixed offset: a reflected ray leaving z = 0 offset by 1/65536
-      // (|p.z| < 1/32) would find its own mirror again, since re-intersecting a triangle whose
-      // vertices lie 1000 away carries a t error of ~eps * 1000 / cos = 6e-5 / cos for rays whose
-      // dominant axis lies in the mirror (Woop's edge functions are products of 1000-sized
+      // The 2000-wide mirrors defeat a fixed offset: a reflected ray leaving z = 0 offset by
+      // 1/65536 (|p.z| < 1/32) would find its own mirror again, since re-intersecting a triangle
+      // whose vertices lie 1000 away carries a t error of ~eps * 1000 / cos = 6e-5 / cos for rays
+      // whose dominant axis lies in the mirror (Woop's edge functions are products of 1000-sized
       // coordinates). The offset covers that error (lib/shading.glsl).
       t.bounds = {2, 0.02, 3e-6};  // measured 0 diverged, mean up to 8.3e-7 (2000 wide, depth 128)
       t.finish(name, "max pixel <= emission * sum r^k (+1e-6 rel.), 0 stack overflows, reflected "
