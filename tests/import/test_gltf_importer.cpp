@@ -612,7 +612,7 @@ TEST(GltfImporterErrors, MissingFile) {
 TEST(GltfImporterErrors, MalformedJsonIncludesTinygltfText) {
   auto path = test::writeTextFile("broken.gltf", "{ \"asset\": { \"version\": \"2.0\" ");
   EXPECT_EQ(loadError(path),
-            "broken.gltf: malformed glTF: [json.exception.parse_error.101] parse error at line 1, "
+            "broken.gltf: malformed glTF: parse error at line 1, "
             "column 31: syntax error while parsing object - unexpected end of input; expected '}'");
 }
 

@@ -4,12 +4,18 @@
 #include <tinyexr.h>
 
 #include <algorithm>
+#include <climits>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
+
+#include "../texture/image_limits.h"
 
 namespace curtain {
 namespace {
@@ -60,17 +66,19 @@ Result<EnvironmentMap> fromFloats(const std::string& path, const float* data, in
   return map;
 }
 
-Result<EnvironmentMap> loadHdr(const std::string& path) {
+Result<EnvironmentMap> decodeHdr(const std::vector<unsigned char>& bytes, const std::string& path) {
+  const auto* p = bytes.data();
+  const int size = int(bytes.size());
+  if (!stbi_is_hdr_from_memory(p, size)) return makeError(path, "not a Radiance HDR (RGBE) file");
   int w = 0, h = 0, n = 0;
-  if (!stbi_is_hdr(path.c_str())) {
-    return makeError(path, "not a Radiance HDR (RGBE) file");
-  }
-  if (!stbi_info(path.c_str(), &w, &h, &n)) {
+  if (!stbi_info_from_memory(p, size, &w, &h, &n)) {
     return makeError(path, std::string("cannot read the Radiance HDR header: ") +
                                stbi_failure_reason());
   }
   CURTAIN_TRY(checkSize(path, w, h));
-  float* data = stbi_loadf(path.c_str(), &w, &h, &n, 3);
+  CURTAIN_TRY(checkImageDimensions(w, h, bytes.size(), kEnvironmentMaxWidth,
+                                   kEnvironmentMaxHeight, path));
+  float* data = stbi_loadf_from_memory(p, size, &w, &h, &n, 3);
   if (!data) {
     return makeError(path, std::string("cannot decode the Radiance HDR file: ") +
                                stbi_failure_reason());
@@ -80,24 +88,34 @@ Result<EnvironmentMap> loadHdr(const std::string& path) {
   return map;
 }
 
-Result<EnvironmentMap> loadExr(const std::string& path) {
+Result<EnvironmentMap> decodeExr(const std::vector<unsigned char>& bytes, const std::string& path) {
   EXRVersion version;
-  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) {
+  if (ParseEXRVersionFromMemory(&version, bytes.data(), bytes.size()) != TINYEXR_SUCCESS) {
     return makeError(path, "not an OpenEXR file (no valid version header)");
   }
   EXRHeader header;
   InitEXRHeader(&header);
   const char* err = nullptr;
-  if (ParseEXRHeaderFromFile(&header, &version, path.c_str(), &err) != TINYEXR_SUCCESS) {
+  if (ParseEXRHeaderFromMemory(&header, &version, bytes.data(), bytes.size(), &err) !=
+      TINYEXR_SUCCESS) {
+    FreeEXRHeader(&header);  // tinyexr fills (allocates) the header even when it fails
     return makeError(path, "cannot read the OpenEXR header: " + tinyexrReason(err));
   }
   long long hw = (long long)header.data_window.max_x - header.data_window.min_x + 1;
   long long hh = (long long)header.data_window.max_y - header.data_window.min_y + 1;
   FreeEXRHeader(&header);
   CURTAIN_TRY(checkSize(path, hw, hh));
+  CURTAIN_TRY(checkImageDimensions(hw, hh, bytes.size(), kEnvironmentMaxWidth,
+                                   kEnvironmentMaxHeight, path));
   float* data = nullptr;
   int w = 0, h = 0;
-  if (LoadEXR(&data, &w, &h, path.c_str(), &err) != TINYEXR_SUCCESS) {
+  int rc = TINYEXR_ERROR_INVALID_DATA;
+  try {  // tinyexr allocates with std::vector inside
+    rc = LoadEXRFromMemory(&data, &w, &h, bytes.data(), bytes.size(), &err);
+  } catch (const std::exception& e) {
+    return makeError(path, std::string("cannot decode the OpenEXR file: ") + e.what());
+  }
+  if (rc != TINYEXR_SUCCESS) {
     return makeError(path, "cannot decode the OpenEXR file: " + tinyexrReason(err));
   }
   Status size = checkSize(path, w, h);
@@ -108,6 +126,16 @@ Result<EnvironmentMap> loadExr(const std::string& path) {
   Result<EnvironmentMap> map = fromFloats(path, data, w, h, 4);
   std::free(data);
   return map;
+}
+
+Result<std::vector<unsigned char>> readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError(path, "cannot open file");
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
+  if (in.bad()) return makeError(path, "cannot read file");
+  if (bytes.size() > size_t(INT_MAX)) return makeError(path, "files of 2 GiB or more are not read");
+  return bytes;
 }
 
 // Builds a CDF over `weights` (each > 0 or all zero is not allowed here): out[0] = 0,
@@ -168,10 +196,18 @@ Result<EnvironmentMap> loadEnvironmentMap(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) return makeError(path, "is a folder, not a file");
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".hdr") return loadHdr(path);
-  if (ext == ".exr") return loadExr(path);
-  return makeError(path, "unsupported environment map extension '" + ext +
-                             "' (use .hdr or .exr)");
+  if (ext != ".hdr" && ext != ".exr") {
+    return makeError(path, "unsupported environment map extension '" + ext +
+                               "' (use .hdr or .exr)");
+  }
+  Result<std::vector<unsigned char>> bytes = readBytes(path);
+  if (!bytes) return bytes.error();
+  return decodeEnvironmentMap(bytes.value(), ext == ".exr", path);
+}
+
+Result<EnvironmentMap> decodeEnvironmentMap(const std::vector<unsigned char>& bytes, bool exr,
+                                            const std::string& name) {
+  return exr ? decodeExr(bytes, name) : decodeHdr(bytes, name);
 }
 
 EnvironmentGpuData makeEnvironmentGpuData(const EnvironmentMap& map, glm::vec3 scale,

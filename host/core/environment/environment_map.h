@@ -41,6 +41,11 @@ struct EnvironmentMap {
 // Negative components are set to 0 and counted in clampedNegativeComponents.
 Result<EnvironmentMap> loadEnvironmentMap(const std::string& path);
 
+// The same decode from a file's bytes: OpenEXR when `exr`, else Radiance HDR; `name` prefixes the
+// messages. The header's size is checked before the decoder allocates (texture/image_limits.h).
+Result<EnvironmentMap> decodeEnvironmentMap(const std::vector<unsigned char>& bytes, bool exr,
+                                            const std::string& name);
+
 // What the GPU reads: the struct (embedded in the frame's uniform block) and the two buffers,
 // exactly as shaders/shared/environment.h lays them out.
 struct EnvironmentGpuData {

@@ -9,6 +9,8 @@
 #include <memory>
 #include <sstream>
 
+#include "../texture/image_limits.h"
+
 namespace curtain {
 
 namespace {
@@ -109,9 +111,17 @@ Result<HeightSamples> parsePgm(const std::string& bytes, const std::string& file
   out.width = w.value();
   out.height = h.value();
   const size_t count = size_t(out.width) * out.height;
-  out.heights.resize(count);
+  // The header's count is checked against the data before it sizes the samples: a P2 sample
+  // takes at least 2 bytes (a digit and a separator); P5's raster is checked below.
+  const size_t left = bytes.size() - std::min(r.pos(), bytes.size());
+  if (magic == "P2" && count > (left + 1) / 2) {
+    return r.errorAtLine(std::to_string(out.width) + " x " + std::to_string(out.height) +
+                         " samples cannot fit in the " + std::to_string(left) +
+                         " bytes left in the file");
+  }
   const float scale = 1.0f / float(maxval.value());
   if (magic == "P2") {
+    out.heights.resize(count);
     for (size_t i = 0; i < count; ++i) {
       std::string what = "sample " + std::to_string(i) + " (x " + std::to_string(i % out.width) +
                          ", z " + std::to_string(i / out.width) + ")";
@@ -131,6 +141,7 @@ Result<HeightSamples> parsePgm(const std::string& bytes, const std::string& file
                                std::to_string(available) + " of " + std::to_string(count) +
                                " samples (" + std::to_string(bytesPer * 8) + "-bit)");
   }
+  out.heights.resize(count);
   const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start);
   for (size_t i = 0; i < count; ++i) {
     const uint32_t v = bytesPer == 1 ? p[i] : (uint32_t(p[2 * i]) << 8) | p[2 * i + 1];
@@ -155,6 +166,9 @@ Result<HeightSamples> loadPng16(const std::filesystem::path& path) {
   if (!bytes) return bytes.error();
   const std::string& b = bytes.value();
   int w = 0, h = 0, channels = 0;
+  // The header's size is checked before stb_image allocates for it (texture/image_limits.h).
+  CURTAIN_TRY(checkStbImageHeader(reinterpret_cast<const stbi_uc*>(b.data()), b.size(),
+                                  kMaxHeightfieldSide, kMaxHeightfieldSide, path.string()));
   std::unique_ptr<stbi_us, void (*)(void*)> data(
       stbi_load_16_from_memory(reinterpret_cast<const stbi_uc*>(b.data()), int(b.size()), &w, &h,
                                &channels, 1),

@@ -47,7 +47,18 @@ Result<ElementView> makeView(const tinygltf::Model& model, int bufferView, size_
     return makeError(where, "unsupported component type " + std::to_string(componentType));
   }
   const size_t elementSize = static_cast<size_t>(componentSize) * static_cast<size_t>(components);
-  if (bufferView < 0) return view;  // spec §3.6.2.3: no bufferView means all zeros
+  if (bufferView < 0) {  // spec §3.6.2.3: no bufferView means all zeros
+    // No data backs the count, so it is bounded by the file's own size (kMaxUnbackedAccessorBytes).
+    size_t bufferBytes = 0;
+    for (const tinygltf::Buffer& b : model.buffers) bufferBytes += b.data.size();
+    const size_t limit = std::max(bufferBytes, kMaxUnbackedAccessorBytes);
+    if (count > limit / elementSize) {
+      return makeError(where, "has no bufferView and " + std::to_string(count) + " elements of " +
+                                  std::to_string(elementSize) + " bytes, more than the " +
+                                  std::to_string(limit) + " bytes allowed for zeros");
+    }
+    return view;
+  }
   if (static_cast<size_t>(bufferView) >= model.bufferViews.size()) {
     return makeError(where, "bufferView " + std::to_string(bufferView) + " is out of range (" +
                                 std::to_string(model.bufferViews.size()) + " buffer views)");

@@ -14,6 +14,11 @@
 
 namespace curtain {
 
+// An accessor without a bufferView is all zeros (spec §3.6.2.3, before sparse substitution); its
+// count * element size may be at most the larger of this and the bytes of all the file's buffers,
+// so that a count no data backs (2^32 - 1) cannot size an allocation.
+inline constexpr size_t kMaxUnbackedAccessorBytes = size_t(1) << 20;
+
 // The accessor's elements as `components` floats each (VEC3: 3), densely packed. Integer component
 // types are converted to float, divided to [0, 1] or [-1, 1] when the accessor is `normalized`
 // (spec §3.11 "Animations" table of normalised integers, also used by KHR_mesh_quantization).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "gltf_accessor.h"
 #include "gltf_animation.h"
+#include "gltf_file.h"
 #include "gltf_material.h"
 #include "gltf_primitive.h"
 #include "gltf_textures.h"
@@ -53,18 +55,24 @@ Result<tinygltf::Model> readModel(const std::filesystem::path& path, const std::
                                    std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) return makeError(path.string(), "cannot read file");
 
+  CURTAIN_TRY(checkGltfBytes(bytes, file));
+
   tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(gltfFileCallbacks());
   loader.SetImageLoader(decodeGltfImage, &failures);
   tinygltf::Model model;
   std::string err, warn;
   const std::string baseDir = path.parent_path().string();
-  // A .glb starts with the magic "glTF" (spec §4.4.2); decide by content, not by the extension.
-  const bool binary = bytes.size() >= 4 && std::equal(bytes.begin(), bytes.begin() + 4, "glTF");
-  bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                                 static_cast<unsigned int>(bytes.size()), baseDir)
-                   : loader.LoadASCIIFromString(&model, &err, &warn,
-                                                reinterpret_cast<const char*>(bytes.data()),
-                                                static_cast<unsigned int>(bytes.size()), baseDir);
+  bool ok = false;
+  try {
+    ok = isGlb(bytes) ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                                   static_cast<unsigned int>(bytes.size()), baseDir)
+                      : loader.LoadASCIIFromString(&model, &err, &warn,
+                                                   reinterpret_cast<const char*>(bytes.data()),
+                                                   static_cast<unsigned int>(bytes.size()), baseDir);
+  } catch (const std::exception& e) {  // tinygltf throws on some malformed input it misses
+    return makeError(file, std::string("malformed glTF: tinygltf failed: ") + e.what());
+  }
   if (!ok) {
     std::string reason = trimmed(err);
     return makeError(file, "malformed glTF: " + (reason.empty() ? "unknown error" : reason));
@@ -100,7 +108,7 @@ class GltfImport {
       : model_(model), failures_(failures), scene_(scene), file_(std::move(file)),
         transform_{transform},
         meshCache_(model.meshes.size()), meshConverted_(model.meshes.size(), false),
-        onPath_(model.nodes.size(), false) {}
+        onPath_(model.nodes.size(), false), visited_(model.nodes.size(), false) {}
 
   Status run() {
     CURTAIN_TRY(checkExtensions());
@@ -196,9 +204,16 @@ class GltfImport {
                                   std::to_string(model_.nodes.size()) + " nodes)");
     }
     const size_t i = static_cast<size_t>(index);
-    // The spec requires a strict tree (§3.5.1); a cycle would recurse forever.
+    // The spec requires a strict tree (§3.5.1): a cycle would recurse forever, and a node shared
+    // by several parents (or listed twice) could multiply the instances exponentially.
     if (onPath_[i]) return makeError(file_, "node " + std::to_string(index) + " is its own ancestor");
+    if (visited_[i]) {
+      return makeError(file_, referrer + ": node " + std::to_string(index) +
+                                  " is reached a second time (glTF nodes form a strict tree: one "
+                                  "parent each)");
+    }
     onPath_[i] = true;
+    visited_[i] = true;
     const tinygltf::Node& node = model_.nodes[i];
     const std::vector<glm::dmat4> local = localKeys(node, index);
     std::vector<glm::dmat4> world(std::max(parent.size(), local.size()));
@@ -394,6 +409,7 @@ class GltfImport {
   std::vector<std::vector<uint32_t>> meshCache_;
   std::vector<bool> meshConverted_;
   std::vector<bool> onPath_;
+  std::vector<bool> visited_;
   size_t skippedPrimitives_ = 0;
   std::optional<Camera> camera_;
 };
@@ -416,6 +432,8 @@ Result<Scene> loadGltf(const std::filesystem::path& path) {
   if (!model) return model.error();
   GltfImport import(model.value(), failures, scene, file, glm::dmat4(1.0));
   CURTAIN_TRY(import.run());
+  // Before framing walks every instance's vertices (validateScene checks it again).
+  CURTAIN_TRY(checkFlattenedSize(scene, hostMemoryLimitBytes()));
   if (size_t n = orthographicCameras(model.value()); n > 0) {
     scene.warnings.push_back(file + ": ignoring " + std::to_string(n) +
                              " orthographic camera(s) (only perspective cameras are supported)");
@@ -437,7 +455,8 @@ Status appendGltf(Scene& scene, const std::filesystem::path& path, const glm::ma
   Result<tinygltf::Model> model = readModel(path, file, scene.warnings, failures);
   if (!model) return model.error();
   GltfImport import(model.value(), failures, scene, file, glm::dmat4(transform));
-  return import.run();
+  CURTAIN_TRY(import.run());
+  return checkFlattenedSize(scene, hostMemoryLimitBytes());
 }
 
 }  // namespace curtain

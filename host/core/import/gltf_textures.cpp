@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <memory>
 
+#include "../texture/image_limits.h"
+
 namespace curtain {
 namespace {
 
@@ -74,6 +76,14 @@ bool decodeGltfImage(tinygltf::Image* image, int imageIndex, std::string*, std::
                      const unsigned char* bytes, int size, void* userData) {
   auto* failures = static_cast<GltfImageFailures*>(userData);
   image->image.clear();
+  // The header's size is checked before stb_image allocates for it (image_limits.h).
+  Status header = bytes && size > 0 ? checkStbImageHeader(bytes, size_t(size), gpu::TEXTURE_MAX_SIZE,
+                                                          gpu::TEXTURE_MAX_SIZE, "")
+                                    : Status(Error{"no image data"});
+  if (!header) {
+    if (failures) failures->reasons[imageIndex] = header.error().message;
+    return true;
+  }
   int w = 0, h = 0, channels = 0;
   std::vector<unsigned char> rgba;
   if (stbi_is_16_bit_from_memory(bytes, size)) {

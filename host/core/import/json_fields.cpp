@@ -1,5 +1,6 @@
 #include "json_fields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,10 +18,44 @@ Error JsonNode::error(const std::string& what) const {
   return makeError(pointer.empty() ? file : file + ": " + pointer, what);
 }
 
+namespace {
+
+// Appends at most `budget` characters of `value`'s JSON text to `out` and returns false when it
+// stopped short. Never dumps more than it quotes: a container is walked element by element, so a
+// value nested 10^5 deep costs at most `budget` levels of recursion.
+bool appendJsonPrefix(const Json& value, size_t budget, std::string& out) {
+  const size_t start = out.size();
+  auto room = [&] { return start + budget > out.size() ? start + budget - out.size() : 0; };
+  auto put = [&](const std::string& text) {
+    const size_t n = std::min(text.size(), room());
+    out.append(text, 0, n);
+    return n == text.size();
+  };
+  if (value.is_array() || value.is_object()) {
+    if (!put(value.is_array() ? "[" : "{")) return false;
+    bool first = true;
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      if (!first && !put(",")) return false;
+      first = false;
+      if (value.is_object() && !put(Json(it.key()).dump() + ":")) return false;
+      if (room() == 0 || !appendJsonPrefix(*it, room(), out)) return false;
+    }
+    return put(value.is_array() ? "]" : "}");
+  }
+  if (value.is_string()) {
+    // Only the quoted part of a long string is escaped.
+    const std::string& s = value.get_ref<const std::string&>();
+    return put(Json(s.substr(0, budget)).dump()) && s.size() <= budget;
+  }
+  return put(value.dump());  // a number, true, false or null: short
+}
+
+}  // namespace
+
 std::string describeJson(const Json& value) {
-  std::string text = value.dump();
   constexpr size_t limit = 40;
-  if (text.size() > limit) text = text.substr(0, limit) + "...";
+  std::string text;
+  if (!appendJsonPrefix(value, limit, text)) text += "...";
   return text;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "gltf_importer.h"
+#include "json_document.h"
 #include "json_fields.h"
 #include "json_heightfield.h"
 #include "json_motion.h"
@@ -285,23 +286,14 @@ class JsonSceneParser {
   bool moves_ = false;  // some "velocity" is not zero, or something has a "motion"
 };
 
-// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
-std::string parseErrorText(const std::string& what) {
-  const size_t close = what.find("] ");
-  return close == std::string::npos ? what : what.substr(close + 2);
-}
-
 }  // namespace
 
 Result<Scene> parseJsonScene(const std::string& text, const std::string& nameForErrors,
                              const std::filesystem::path& baseDir) {
-  Json document;
-  try {
-    // Comments are allowed: scenes are written and annotated by hand.
-    document = Json::parse(text, nullptr, true, true);
-  } catch (const Json::parse_error& e) {
-    return makeError(nameForErrors, "malformed JSON: " + parseErrorText(e.what()));
-  }
+  // Comments are allowed: scenes are written and annotated by hand.
+  Result<Json> parsed = parseJsonDocument(text, nameForErrors, true);
+  if (!parsed) return parsed.error();
+  const Json& document = parsed.value();
   Scene scene;
   scene.source = nameForErrors;
   JsonSceneParser parser(scene, nameForErrors, baseDir);

@@ -49,6 +49,9 @@ class Lexer {
 
   int tokenLine() const { return tokenLine_; }
 
+  // Bytes not yet read: an upper bound on what the rest of the file can still hold.
+  size_t remaining() const { return static_cast<size_t>(end_ - p_); }
+
  private:
   static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
@@ -381,6 +384,12 @@ class NffParser {
     if (!parseCount(lex_.next(), count)) return fail(line, "expected a vertex count after '" + kw + "'");
     if (count < 3) return fail(line, "'" + kw + "' needs at least 3 vertices, got " + std::to_string(count));
     const size_t per = withNormals ? 6 : 3;
+    // The count sizes the vertex arrays, so it is checked against the data first: a vertex takes
+    // more than one byte (a short file that passes this fails below, naming what is missing).
+    if (count > lex_.remaining()) {
+      return fail(line, "'" + kw + " " + std::to_string(count) + "' gives more vertices than the " +
+                            std::to_string(lex_.remaining()) + " bytes left in the file can hold");
+    }
     polyPositions_.resize(count);
     polyNormals_.resize(withNormals ? count : 0);
     for (uint32_t i = 0; i < count; ++i) {

@@ -5,6 +5,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -70,7 +71,43 @@ struct CornerHash {
   }
 };
 
+// tinyobjloader resolves relative (negative) indices but only warns about those out of range and
+// passes them on: every corner is checked here before it indexes the attribute arrays.
+Status checkCornerIndices(const tinyobj::attrib_t& attrib, const tinyobj::shape_t& shape,
+                          const std::string& file) {
+  const std::vector<tinyobj::index_t>& idx = shape.mesh.indices;
+  if (idx.size() < 3 * shape.mesh.material_ids.size()) {
+    return makeError(file, "shape '" + shape.name + "': " +
+                               std::to_string(shape.mesh.material_ids.size()) + " faces but " +
+                               std::to_string(idx.size()) + " corners");
+  }
+  const size_t vertices = attrib.vertices.size() / 3, normals = attrib.normals.size() / 3,
+               uvs = attrib.texcoords.size() / 2;
+  auto bad = [&](size_t c, const char* what, int index, size_t count) {
+    // OBJ numbers from 1 (tinyobjloader from 0, negative indices already counted back).
+    return makeError(file, "shape '" + shape.name + "': face " + std::to_string(c / 3 + 1) +
+                               ": " + what + " " + std::to_string(int64_t(index) + 1) +
+                               " does not exist (the file has " + std::to_string(count) +
+                               ", numbered from 1)");
+  };
+  for (size_t c = 0; c < idx.size(); ++c) {
+    const tinyobj::index_t& i = idx[c];
+    if (i.vertex_index < 0 || size_t(i.vertex_index) >= vertices) {
+      return bad(c, "vertex", i.vertex_index, vertices);
+    }
+    // -1 means "none" for normals and uvs; anything else must exist.
+    if (i.normal_index < -1 || (i.normal_index >= 0 && size_t(i.normal_index) >= normals)) {
+      return bad(c, "normal", i.normal_index, normals);
+    }
+    if (i.texcoord_index < -1 || (i.texcoord_index >= 0 && size_t(i.texcoord_index) >= uvs)) {
+      return bad(c, "texture coordinate", i.texcoord_index, uvs);
+    }
+  }
+  return {};
+}
+
 // One Mesh from the faces of `shape` that use `material` (faces are triangles after loading).
+// The shape's indices have passed checkCornerIndices.
 Mesh buildMesh(const tinyobj::attrib_t& attrib, const tinyobj::shape_t& shape, int material,
                uint32_t sceneMaterial, std::vector<std::string>& warnings, const std::string& file) {
   Mesh mesh;
@@ -143,7 +180,13 @@ Result<Scene> loadObj(const std::filesystem::path& path) {
   config.vertex_color = false;
   config.mtl_search_path = path.parent_path().string();
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(file, config)) {
+  bool parsed = false;
+  try {
+    parsed = reader.ParseFromFile(file, config);
+  } catch (const std::exception& e) {  // tinyobjloader may throw (std::bad_alloc, std::length_error)
+    return makeError(file, std::string("cannot parse the OBJ file: ") + e.what());
+  }
+  if (!parsed) {
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
     return makeError(file, why.empty() ? "cannot read file" : why);
@@ -163,6 +206,7 @@ Result<Scene> loadObj(const std::filesystem::path& path) {
   uint32_t defaultMaterial = 0xFFFFFFFFu;  // for faces without (or with an unknown) usemtl
 
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    CURTAIN_TRY(checkCornerIndices(reader.GetAttrib(), shape, file));
     std::vector<int> order;  // materials in order of first use, so meshes follow the file
     for (int m : shape.mesh.material_ids) {
       if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);

@@ -1,6 +1,10 @@
 #include "scene_validation.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -120,8 +124,53 @@ Status validateMesh(const Mesh& mesh, size_t materialCount, const std::string& w
   return checkMaterialIndex(mesh.material, materialCount, where);
 }
 
+FlattenedSize estimateFlattenedSize(const Scene& scene) {
+  bool normals = false, colors = false;
+  for (const Mesh& m : scene.meshes) {
+    normals = normals || !m.normals.empty();
+    colors = colors || !m.colors.empty();
+  }
+  const uint64_t perTriangle = sizeof(gpu::Triangle) + (normals ? sizeof(gpu::TriangleNormals) : 0) +
+                               (colors || !scene.textures.empty() ? sizeof(gpu::TriangleAttributes) : 0) +
+                               kBvhBuildBytesPerTriangle;
+  FlattenedSize size;
+  for (const MeshInstance& inst : scene.instances) {
+    if (inst.mesh >= scene.meshes.size()) continue;  // validateScene reports it
+    const uint64_t n = scene.meshes[inst.mesh].indices.size() / 3;
+    size.triangles += n;
+    size.bytes += n * (perTriangle + inst.motionKeys.size() * sizeof(gpu::TriangleMotion));
+  }
+  return size;
+}
+
+uint64_t hostMemoryLimitBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+  uint64_t limit = pages > 0 && pageSize > 0 ? uint64_t(pages) * uint64_t(pageSize) : UINT64_MAX;
+  if (const char* mb = std::getenv("CURTAIN_HOST_MEMORY_MB")) {
+    const unsigned long long v = std::strtoull(mb, nullptr, 10);
+    if (v > 0 && v < limit / (1024 * 1024)) limit = uint64_t(v) * 1024 * 1024;
+  }
+  return limit;
+}
+
+Status checkFlattenedSize(const Scene& scene, uint64_t limitBytes) {
+  const FlattenedSize size = estimateFlattenedSize(scene);
+  if (size.bytes <= limitBytes) return {};
+  auto gb = [](uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.1f GB", double(bytes) / 1e9);
+    return std::string(text);
+  };
+  return makeError(sourceDisplayName(scene.source),
+                   "flattening " + std::to_string(scene.instances.size()) + " instances gives " +
+                       std::to_string(size.triangles) + " triangles, about " + gb(size.bytes) +
+                       " in host memory, more than the " + gb(limitBytes) +
+                       " there is (host memory limit)");
+}
+
 Status validateScene(const Scene& scene) {
   const std::string file = sourceDisplayName(scene.source);
+  CURTAIN_TRY(checkFlattenedSize(scene, hostMemoryLimitBytes()));
   const size_t materialCount = scene.materials.size();
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     std::string name = i < scene.materialNames.size() ? " '" + scene.materialNames[i] + "'" : "";

@@ -30,11 +30,32 @@ Status validateVertices(const Mesh& mesh, const std::string& where);
 // mesh.material < materialCount.
 Status validateMesh(const Mesh& mesh, size_t materialCount, const std::string& where);
 
-// The whole scene: every mesh (named "mesh <i> '<name>'"), instance (mesh index, finite
+// The whole scene: checkFlattenedSize against hostMemoryLimitBytes(), then every mesh (named "mesh <i> '<name>'"), instance (mesh index, finite
 // transform), sphere (finite centre, positive finite radius, material), cone, material (finite
 // weights, positive ior) and light (finite position, direction, intensity). Messages start with
 // the file name of scene.source, e.g. "scene.json: sphere 2: radius -1 is not positive".
 Status validateScene(const Scene& scene);
+
+// What the renderer's flattening of every instance into world-space triangles (gpu_geometry.h)
+// and its BVH build would hold in host memory: per triangle its gpu::Triangle (48 bytes), the
+// normals (36) when any mesh has them, the attributes (144) when the scene has textures or
+// colours, 36 per motion key, and kBvhBuildBytesPerTriangle of BVH build state.
+struct FlattenedSize {
+  uint64_t triangles = 0;
+  uint64_t bytes = 0;
+};
+// BuildPrim (40 bytes, held twice while a node is split), BVH nodes (32 bytes per 2 leaves) and
+// references (4): rounded up.
+inline constexpr uint64_t kBvhBuildBytesPerTriangle = 128;
+FlattenedSize estimateFlattenedSize(const Scene& scene);
+
+// The host memory a scene may use: the machine's physical memory, or CURTAIN_HOST_MEMORY_MB
+// (mebibytes) when that is set to a smaller positive number (tests and the fuzz targets set it).
+uint64_t hostMemoryLimitBytes();
+
+// "<file>: flattening 10000 instances gives 800000000 triangles, about 170.2 GB in host memory,
+// more than the 135.1 GB there is (host memory limit)": refused before anything is allocated.
+Status checkFlattenedSize(const Scene& scene, uint64_t limitBytes);
 
 // The file-name part of scene.source used as the prefix of validation messages.
 std::string sourceDisplayName(const std::string& source);
