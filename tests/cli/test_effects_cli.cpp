@@ -2,16 +2,15 @@
 // plumbing into the render, and what --stats and the summary say about the sample tables), and
 // the sample dimensions `curtain info` lists for the effect scenes in scenes/.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "support/test_support.h"
 
@@ -56,8 +55,11 @@ TEST(CliEffects, HelpListsTheOptions) {
 
 TEST(CliEffects, StatsNameTheSamplerFilterAndTables) {
   const std::string stats = outPath("bluenoise.json");
+  const auto start = std::chrono::steady_clock::now();
   RunResult r = runCurtain("render " + scene("soft_shadows.json") + " -o " + outPath("bluenoise.png") +
                            " --size 32x24 --spp 4 --sampler bluenoise --filter tent --stats " + stats);
+  const double wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.exitCode, 0) << r.output;
   // The text summary on stderr.
   EXPECT_NE(r.output.find("sampling: bluenoise sampler, tent filter; 2 tables of 1024 points, built in "),
@@ -70,7 +72,17 @@ TEST(CliEffects, StatsNameTheSamplerFilterAndTables) {
   EXPECT_EQ(s.at("tables").at("count"), 2);
   EXPECT_EQ(s.at("tables").at("size"), 1024);  // best candidate is O(N^2): smaller tables
   EXPECT_EQ(s.at("tables").at("dimensions"), nlohmann::json({"pixel", "light[0]"}));
-  EXPECT_GE(s.at("tables").at("build_seconds").get<double>(), 0.0);
+  // A measured time: positive (best candidate over 2 x 1024 points takes milliseconds), inside
+  // the whole command's wall time, and the figure the summary printed ("built in %.3f s").
+  const double buildSeconds = s.at("tables").at("build_seconds").get<double>();
+  const size_t at = r.output.find("points, built in ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double printed = std::stod(r.output.substr(at + 17));
+  std::printf("[cli] sample tables built in %.6f s (printed %.3f s) of a %.3f s command\n",
+              buildSeconds, printed, wallSeconds);
+  EXPECT_GT(buildSeconds, 0.0);
+  EXPECT_LT(buildSeconds, wallSeconds);
+  EXPECT_NEAR(printed, buildSeconds, 0.0005 + 1e-9);  // %.3f rounds to half a millisecond
 }
 
 TEST(CliEffects, DefaultsAreStratifiedAndBox) {
