@@ -12,6 +12,10 @@ endif()
 set(CURTAIN_SCENES_DIR "${CMAKE_SOURCE_DIR}/../shared/scenes" CACHE PATH
     "Folder with the shared third-party scenes (spd/, gltf/, cornell-box/, meshes/)")
 option(CURTAIN_REQUIRE_SCENES "Fail (not skip) tests whose shared scenes are missing (CI)" OFF)
+if(CURTAIN_REQUIRE_SCENES AND NOT IS_DIRECTORY "${CURTAIN_SCENES_DIR}/spd")
+  message(FATAL_ERROR "CURTAIN_REQUIRE_SCENES is ON but ${CURTAIN_SCENES_DIR} holds no shared "
+                      "scenes (spd/, gltf/, cornell-box/, meshes/): set CURTAIN_SCENES_DIR")
+endif()
 
 find_package(Vulkan REQUIRED)
 find_package(glm REQUIRED)

@@ -5,6 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-render}
+# The test suite requires ../shared/scenes: a missing scene fails the run, never skips (design.md §2).
+if [ "$mode" = test ]; then export CURTAIN_REQUIRE_SCENES=ON; fi
 tools/setup.sh build
 # Mesa's WSI warns without a runtime folder; give it one when the environment has none.
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}

@@ -27,7 +27,8 @@ if ((${#missing[@]})); then
 fi
 
 # CI always has ../shared/scenes: there a missing scene is a failure, not a skip (design.md §2).
-REQUIRE_SCENES=OFF
+# tools/quickstart.sh test (what .ci/run runs) asks for it through CURTAIN_REQUIRE_SCENES=ON.
+REQUIRE_SCENES=${CURTAIN_REQUIRE_SCENES:-OFF}
 if [ "${CI:-}" = "true" ]; then REQUIRE_SCENES=ON; fi
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCURTAIN_REQUIRE_SCENES=$REQUIRE_SCENES

@@ -29,8 +29,7 @@ bool splittable(const GpuGeometry& g, uint32_t ref) {
 
 // Spatial splits may cut a triangle or a cone over several leaves, but together those leaves
 // cover all of it: every point of a grid on its surface (exact in double) lies in one of them.
-void checkCovered(const GpuGeometry& g, uint32_t ref,
-                  const std::vector<const gpu::BvhNode*>& leaves) {
+void checkCovered(const GpuGeometry& g, uint32_t ref, const std::vector<const BvhNode*>& leaves) {
   std::vector<glm::dvec3> points;
   const int n = 8;
   if ((ref >> gpu::PRIM_KIND_SHIFT) == gpu::PRIM_TRIANGLE) {
@@ -60,7 +59,7 @@ void checkCovered(const GpuGeometry& g, uint32_t ref,
   for (const glm::dvec3& p : points) {
     bool found = false;
     const glm::dvec3 slack = 1e-9 * (glm::abs(p) + 1.0);
-    for (const gpu::BvhNode* leaf : leaves) {
+    for (const BvhNode* leaf : leaves) {
       found = found || glm::all(glm::greaterThanEqual(p + slack, glm::dvec3(leaf->boundsMin)) &&
                                 glm::lessThanEqual(p - slack, glm::dvec3(leaf->boundsMax)));
     }
@@ -74,7 +73,7 @@ void checkInvariants(const GpuGeometry& g, const Bvh& bvh,
   size_t expected = g.spheres.size() + g.cones.size() + g.heightfields.size();
   for (const gpu::Triangle& t : g.triangles) expected += !isDegenerate(t);
   std::vector<int> seen(bvh.primRefs.size(), 0);
-  std::map<uint32_t, std::vector<const gpu::BvhNode*>> leavesOf;
+  std::map<uint32_t, std::vector<const BvhNode*>> leavesOf;
   uint32_t maxDepth = 0;
   // Walk from the root, checking containment and recording the leaf ranges.
   std::vector<std::pair<uint32_t, uint32_t>> stack{{0u, 0u}};
@@ -84,7 +83,7 @@ void checkInvariants(const GpuGeometry& g, const Bvh& bvh,
     stack.pop_back();
     ++visited;
     maxDepth = std::max(maxDepth, depth);
-    const gpu::BvhNode& n = bvh.nodes[index];
+    const BvhNode& n = bvh.nodes[index];
     if (n.primCount > 0) {
       ASSERT_LE(n.leftOrFirst + n.primCount, bvh.primRefs.size());
       EXPECT_LE(n.primCount, gpu::BVH_MAX_LEAF_SIZE);
@@ -105,7 +104,7 @@ void checkInvariants(const GpuGeometry& g, const Bvh& bvh,
     }
     ASSERT_LT(n.leftOrFirst + 1, bvh.nodes.size());
     for (uint32_t c : {n.leftOrFirst, n.leftOrFirst + 1}) {
-      const gpu::BvhNode& child = bvh.nodes[c];
+      const BvhNode& child = bvh.nodes[c];
       EXPECT_TRUE(inside(Bounds3{child.boundsMin, child.boundsMax}, n.boundsMin, n.boundsMax));
       stack.push_back({c, depth + 1});
     }
@@ -233,7 +232,7 @@ TEST(Bvh, LeafSizeBeyondThePackedCountIsAnError) {
   o.maxLeafSize = 15;
   auto bvh = buildBinnedSahBvh(g, o);
   ASSERT_TRUE(bvh.ok()) << bvh.error().message;
-  for (const gpu::BvhNode& n : bvh->nodes) EXPECT_LE(n.primCount, 15u);
+  for (const BvhNode& n : bvh->nodes) EXPECT_LE(n.primCount, 15u);
 }
 
 // Long, thin, parallel triangles on a diagonal: their boxes overlap almost entirely though the
@@ -349,7 +348,7 @@ TEST(Bvh, SharedScenesInvariants) {
   for (const char* rel : {"spd/balls-s3.nff", "spd/tree-s4.nff", "spd/gears-s2.nff",
                           "spd/rings-s2.nff", "meshes/stanford-bunny/stanford-bunny.obj"}) {
     std::filesystem::path path = sharedScene(rel);
-    if (!haveSharedScene(path)) continue;
+    CURTAIN_REQUIRE_SHARED_SCENE(path);
     Result<Scene> s = loadScene(path);
     ASSERT_TRUE(s.ok()) << s.error().message;
     GpuGeometry g = flattenGeometry(s.value());

@@ -46,7 +46,7 @@ TEST_F(SpdStatistics, RayCountsMatchTheDatabaseAnalysisTable) {
   std::printf("| database | eye hits (SPD) | reflected (SPD) | refracted (SPD) | shadow (SPD) |\n");
   for (const SpdRow& row : kTable) {
     std::filesystem::path path = sharedScene(row.file);
-    if (!haveSharedScene(path)) continue;
+    CURTAIN_REQUIRE_SHARED_SCENE(path);
     Result<Scene> s = loadScene(path);
     ASSERT_TRUE(s.ok()) << s.error().message;
     RenderOptions o;

@@ -180,8 +180,8 @@ TEST_F(StabilityWatertight, WatertightMeshesNeverLeak) {
     cases.push_back({"cube (12 triangles, off-centre)", s, true, glm::vec3(0.3f, 0.1f, -0.6f), 150000});
   }
   std::filesystem::path bunny = sharedScene("meshes/stanford-bunny/stanford-bunny.obj");
-  bool haveBunny = haveSharedScene(bunny);
-  if (haveBunny) {
+  CURTAIN_REQUIRE_SHARED_SCENE(bunny);
+  {
     Result<Scene> s = loadScene(bunny);
     ASSERT_TRUE(s.ok()) << s.error().message;
     cases.push_back({"Stanford bunny (69k triangles, open)", s.value(), false, glm::vec3(0.0f), 450000});
@@ -225,9 +225,8 @@ TEST_F(StabilityWatertight, WatertightMeshesNeverLeak) {
     figures += buf;
     EXPECT_EQ(misses, 0u) << c.name;
   }
-  if (!haveBunny) figures += "bunny not found (skipped); ";
   figures += std::to_string(total) + " rays in all, " + std::to_string(totalMisses) + " misses";
-  EXPECT_GE(total, haveBunny ? 1000000u : 600000u);
+  EXPECT_GE(total, 1000000u);
   reportCase("watertightness", "rays aimed exactly at shared edges and vertices never miss (0 misses)",
              figures, totalMisses == 0 && !HasFailure());
 }
