@@ -8,7 +8,7 @@
 #include "lib/frame.glsl"
 #include "lib/shading.glsl"
 #include "lib/optics.glsl"
-#include "lib/sampling.glsl"
+#include "lib/sample_values.glsl"
 #include "lib/camera.glsl"
 #include "lib/environment.glsl"
 #include "lib/surface_textures.glsl"

@@ -233,7 +233,7 @@ int main(int argc, char** argv) {
     st.curtainBuild +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - collapseStart).count();
     st.wideNodes = wide.ok() ? wide->nodeCount : 0;
-    const size_t wideBytes = wide.ok() ? wide->texels.size() * sizeof(glm::uvec4) : 0;
+    const size_t wideBytes = wide.ok() ? wide->nodes.size() * sizeof(gpu::WideBvhNode) : 0;
     const double primBytes = double(g.triangles.size() * sizeof(gpu::Triangle) +
                                     g.spheres.size() * sizeof(gpu::Sphere) + g.cones.size() * sizeof(gpu::Cone));
     const double prims = double(std::max<size_t>(1, st.primitives));

@@ -26,10 +26,6 @@ struct BuildPrim {
   uint32_t ref;
 };
 
-// Empty on any axis (Bounds3::empty looks at x only, enough for boxes grown from points; an
-// intersection of two boxes can be inverted on y or z alone).
-bool emptyOnAnAxis(const Bounds3& b) { return glm::any(glm::greaterThan(b.min, b.max)); }
-
 // The cheapest plane between bins by the SAH: the left part holds the references entering in
 // bins < b, the right part those leaving in bins >= b (for object binning both are the bin's
 // count); `extraLimit` bounds the references a plane may add (spatial splits' budget).
@@ -74,7 +70,7 @@ class Builder {
     out_.nodes.push_back({});
     if (prims.empty()) {
       // An empty scene: one empty leaf whose inverted box no ray can enter.
-      out_.nodes[0] = gpu::BvhNode{glm::vec3(1e30f), 0u, glm::vec3(-1e30f), 0u};
+      out_.nodes[0] = BvhNode{glm::vec3(1e30f), 0u, glm::vec3(-1e30f), 0u};
       return {};
     }
     Bounds3 root;
@@ -99,7 +95,7 @@ class Builder {
     Bounds3 slab = p.bounds;
     slab.min[axis] = std::max(slab.min[axis], lo);
     slab.max[axis] = std::min(slab.max[axis], hi);
-    if (emptyOnAnAxis(slab) || !splittable(p)) return slab;
+    if (slab.empty() || !splittable(p)) return slab;
     const PrimitiveKindOps& kind = primitiveKindOf(p.ref);
     return intersectBounds(kind.clip(geometry_, p.ref & gpu::PRIM_INDEX_MASK, axis, lo, hi, exact),
                            slab);
@@ -108,7 +104,7 @@ class Builder {
   Status makeLeaf(uint32_t nodeIndex, const Bounds3& bounds, const std::vector<BuildPrim>& prims) {
     const uint32_t first = uint32_t(out_.primRefs.size());
     for (const BuildPrim& p : prims) out_.primRefs.push_back(p.ref);
-    out_.nodes[nodeIndex] = gpu::BvhNode{bounds.min, first, bounds.max, uint32_t(prims.size())};
+    out_.nodes[nodeIndex] = BvhNode{bounds.min, first, bounds.max, uint32_t(prims.size())};
     return {};
   }
 
@@ -219,8 +215,8 @@ class Builder {
         } else {
           const Bounds3 l = clip(p, spatialAxis, -INFINITY, spatialPlane, true);
           const Bounds3 r = clip(p, spatialAxis, spatialPlane, INFINITY, true);
-          if (!emptyOnAnAxis(l)) left.push_back(BuildPrim{l, l.center(), p.ref});
-          if (!emptyOnAnAxis(r)) right.push_back(BuildPrim{r, r.center(), p.ref});
+          if (!l.empty()) left.push_back(BuildPrim{l, l.center(), p.ref});
+          if (!r.empty()) right.push_back(BuildPrim{r, r.center(), p.ref});
         }
       }
       if (left.empty() || right.empty()) {
@@ -248,7 +244,7 @@ class Builder {
     uint32_t leftNode = uint32_t(out_.nodes.size());
     out_.nodes.push_back({});
     out_.nodes.push_back({});
-    out_.nodes[nodeIndex] = gpu::BvhNode{bounds.min, leftNode, bounds.max, 0u};
+    out_.nodes[nodeIndex] = BvhNode{bounds.min, leftNode, bounds.max, 0u};
     CURTAIN_TRY(buildNode(leftNode, std::move(left), depth + 1));
     CURTAIN_TRY(buildNode(leftNode + 1, std::move(right), depth + 1));
     return {};
@@ -265,13 +261,11 @@ void computeStats(Bvh& bvh, const BvhBuildOptions& options) {
   BvhStats& s = bvh.stats;
   s.nodeCount = bvh.nodes.size();
   s.referenceCount = bvh.primRefs.size();
-  const auto area = [](const gpu::BvhNode& n) {
-    return halfArea(Bounds3{n.boundsMin, n.boundsMax});
-  };
+  const auto area = [](const BvhNode& n) { return halfArea(Bounds3{n.boundsMin, n.boundsMax}); };
   const float rootArea = std::max(area(bvh.nodes[0]), 1e-30f);
   double cost = 0.0;
   s.minLeafSize = UINT32_MAX;
-  for (const gpu::BvhNode& n : bvh.nodes) {
+  for (const BvhNode& n : bvh.nodes) {
     double rel = area(n) / rootArea;
     if (n.primCount > 0) {
       ++s.leafCount;
@@ -302,12 +296,12 @@ void computeOcclusionPriority(const GpuGeometry& g, Bvh& bvh, float traversalCos
   std::vector<double> hit(n, 0.0), cost(n, 0.0);
   bvh.occlusionPriority.assign(n, 0.0f);
   auto boxArea = [&](uint32_t i) {
-    const gpu::BvhNode& node = bvh.nodes[i];
+    const BvhNode& node = bvh.nodes[i];
     return std::max(double(halfArea(Bounds3{node.boundsMin, node.boundsMax})) * 2.0, 1e-300);
   };
   // Children are stored after their parent, so a reverse sweep sees them first.
   for (size_t i = n; i-- > 0;) {
-    const gpu::BvhNode& node = bvh.nodes[i];
+    const BvhNode& node = bvh.nodes[i];
     const double box = boxArea(uint32_t(i));
     if (node.primCount > 0) {
       double miss = 1.0;

@@ -1,7 +1,7 @@
 // Binned SAH BVH over every primitive of a GpuGeometry (Wald 2007, "On fast Construction of
 // SAH-based Bounding Volume Hierarchies", binned on all three axes) with spatial splits of
 // triangles and cones where object splits overlap (Stich et al. 2009, within a reference budget),
-// flattened into the shared BvhNode layout: children of an interior node are adjacent, the root
+// flattened into BvhNode below: children of an interior node are adjacent, the root
 // is node 0. Measured against Embree on the same rays: bench/results.md.
 #pragma once
 
@@ -25,8 +25,18 @@ struct BvhStats {
   double buildSeconds = 0.0;
 };
 
+// A node of the binary SAH tree, 32 bytes (the GPU traverses its 4-wide collapse,
+// core/bvh_wide.h). Interior: primCount == 0 and the children are nodes[leftOrFirst] and
+// nodes[leftOrFirst + 1]. Leaf: primCount > 0 primitives at primRefs[leftOrFirst ...].
+struct BvhNode {
+  glm::vec3 boundsMin;
+  uint32_t leftOrFirst;
+  glm::vec3 boundsMax;
+  uint32_t primCount;
+};
+
 struct Bvh {
-  std::vector<gpu::BvhNode> nodes;
+  std::vector<BvhNode> nodes;
   std::vector<uint32_t> primRefs;  // (kind << PRIM_KIND_SHIFT) | index, in leaf order
   // Per node, for any-hit rays (Ize & Hansen 2011, "RTSAH Traversal Order for Occlusion Rays"):
   // the chance that a ray entering the node's box hits something in it, per unit of its expected

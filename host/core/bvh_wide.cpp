@@ -8,7 +8,7 @@ namespace curtain {
 
 namespace {
 
-float halfArea(const gpu::BvhNode& n) {
+float halfArea(const BvhNode& n) {
   const glm::vec3 e = glm::max(n.boundsMax - n.boundsMin, glm::vec3(0.0f));
   return e.x * e.y + e.y * e.z + e.z * e.x;
 }
@@ -17,7 +17,7 @@ float halfArea(const gpu::BvhNode& n) {
 
 Result<WideBvh> collapseToWide(const Bvh& bvh) {
   CURTAIN_CHECK(!bvh.nodes.empty());
-  const std::vector<gpu::BvhNode>& nodes = bvh.nodes;
+  const std::vector<BvhNode>& nodes = bvh.nodes;
   auto isLeaf = [&](uint32_t i) { return nodes[i].primCount > 0; };
   WideBvh w;
   // Wide node i opens binary node order[i]; `depth` is the stack entries its path can hold above
@@ -33,7 +33,7 @@ Result<WideBvh> collapseToWide(const Bvh& bvh) {
     } else {
       kids = {nodes[b].leftOrFirst, nodes[b].leftOrFirst + 1};
     }
-    while (kids.size() < 4) {
+    while (kids.size() < gpu::WIDE_NODE_CHILDREN) {
       auto open = kids.end();
       for (auto it = kids.begin(); it != kids.end(); ++it) {
         if (!isLeaf(*it) && (open == kids.end() || halfArea(nodes[*it]) > halfArea(nodes[*open])))
@@ -50,22 +50,23 @@ Result<WideBvh> collapseToWide(const Bvh& bvh) {
         return bvh.occlusionPriority[a] > bvh.occlusionPriority[b];
       });
     }
-    glm::uvec4 t[7];
-    for (uint32_t k = 0; k < 4; ++k) {
+    gpu::WideBvhNode wide{};
+    glm::uvec4* const boxMin[3] = {&wide.minX, &wide.minY, &wide.minZ};
+    glm::uvec4* const boxMax[3] = {&wide.maxX, &wide.maxY, &wide.maxZ};
+    for (uint32_t k = 0; k < gpu::WIDE_NODE_CHILDREN; ++k) {
       if (k >= kids.size()) {
-        for (int a = 0; a < 6; ++a) t[a][k] = 0u;
-        t[6][k] = gpu::BVH_WIDE_EMPTY;
+        wide.children[k] = gpu::BVH_WIDE_EMPTY;  // its box stays all zero bits
         continue;
       }
-      const gpu::BvhNode& n = nodes[kids[k]];
+      const BvhNode& n = nodes[kids[k]];
       for (int a = 0; a < 3; ++a) {
-        t[a][k] = std::bit_cast<uint32_t>(n.boundsMin[a]);
-        t[3 + a][k] = std::bit_cast<uint32_t>(n.boundsMax[a]);
+        (*boxMin[a])[k] = std::bit_cast<uint32_t>(n.boundsMin[a]);
+        (*boxMax[a])[k] = std::bit_cast<uint32_t>(n.boundsMax[a]);
       }
       if (isLeaf(kids[k])) {
-        t[6][k] = n.leftOrFirst | (n.primCount << gpu::BVH_PACKED_COUNT_SHIFT);
+        wide.children[k] = n.leftOrFirst | (n.primCount << gpu::BVH_PACKED_COUNT_SHIFT);
       } else {
-        t[6][k] = uint32_t(order.size());
+        wide.children[k] = uint32_t(order.size());
         order.push_back(kids[k]);
         // The traversal descends into one child and pushes the others (at most kids - 1).
         depth.push_back(depth[i] + uint32_t(kids.size()) - 1);
@@ -73,7 +74,7 @@ Result<WideBvh> collapseToWide(const Bvh& bvh) {
     }
     const uint32_t pathDepth = depth[i] + uint32_t(std::max<size_t>(kids.size(), 1)) - 1;
     w.maxStackDepth = std::max(w.maxStackDepth, pathDepth);
-    w.texels.insert(w.texels.end(), std::begin(t), std::end(t));
+    w.nodes.push_back(wide);
   }
   w.nodeCount = uint32_t(order.size());
   if (w.maxStackDepth > gpu::BVH_STACK_SIZE) {

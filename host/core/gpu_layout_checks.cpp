@@ -11,10 +11,15 @@ namespace curtain::gpu {
 
 static_assert(sizeof(vec3) == 12 && alignof(vec3) == 4, "glm::vec3 must be 12 bytes, 4-aligned");
 
-static_assert(sizeof(BvhNode) == 32);
-static_assert(offsetof(BvhNode, leftOrFirst) == 12);
-static_assert(offsetof(BvhNode, boundsMax) == 16);
-static_assert(offsetof(BvhNode, primCount) == 28);
+static_assert(sizeof(WideBvhNode) == WIDE_NODE_TEXELS * sizeof(uvec4));
+static_assert(offsetof(WideBvhNode, minY) == 16 && offsetof(WideBvhNode, maxX) == 48);
+static_assert(offsetof(WideBvhNode, children) == 96);
+static_assert(WIDE_NODE_CHILDREN == sizeof(uvec4) / sizeof(uint));
+
+// The texel strides lib/scene_buffers.glsl fetches with (RGBA32UI 16 bytes, RG32UI 8 bytes).
+static_assert(sizeof(Triangle) == TRIANGLE_TEXELS * 16);
+static_assert(sizeof(Sphere) == SPHERE_TEXELS * 8);
+static_assert(sizeof(Cone) == CONE_TEXELS * 8);
 
 static_assert(sizeof(Triangle) == 48);
 static_assert(offsetof(Triangle, material) == 12);

@@ -175,7 +175,8 @@ struct Bounds3 {
   glm::vec3 max{-1e30f};
   void extend(glm::vec3 p) { min = glm::min(min, p); max = glm::max(max, p); }
   void extend(const Bounds3& b) { min = glm::min(min, b.min); max = glm::max(max, b.max); }
-  bool empty() const { return min.x > max.x; }
+  // Inverted on any axis (an intersection of two boxes can be empty on y or z alone).
+  bool empty() const { return glm::any(glm::greaterThan(min, max)); }
   glm::vec3 center() const { return 0.5f * (min + max); }
   glm::vec3 extent() const { return max - min; }
 };

@@ -54,7 +54,7 @@ RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
   }
   for (float& h : r.geometry.heightfieldHeights) h = relative(h, o.y);  // world heights
   for (glm::vec2& m : r.geometry.heightfieldMinMax) relativeInterval(m.x, m.y, o.y);
-  for (gpu::BvhNode& n : r.bvh.nodes) relativeBox(n.boundsMin, n.boundsMax, o);
+  for (BvhNode& n : r.bvh.nodes) relativeBox(n.boundsMin, n.boundsMax, o);
   for (gpu::Light& l : r.lights) l.position = relative(l.position, o);
   return r;
 }
@@ -74,8 +74,8 @@ Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, con
 }  // namespace
 
 void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
-  // Texel strides in lib/scene_buffers.glsl: a 4-wide node 7 x 16 bytes (core/bvh_wide.h), Triangle
-  // 3 x 16, Sphere 3 x 8, Cone 5 x 8 (sizes asserted in core/gpu_layout_checks.cpp).
+  // The formats whose texel sizes make the strides WIDE_NODE_TEXELS, TRIANGLE_TEXELS, SPHERE_TEXELS
+  // and CONE_TEXELS of shared/gpu_types.h (asserted in core/gpu_layout_checks.cpp).
   kernel.bindTexels(gpu::BINDING_NODES, g.bound(g.nodes), VK_FORMAT_R32G32B32A32_UINT);
   kernel.bindTexels(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs), VK_FORMAT_R32_UINT);
   kernel.bindTexels(gpu::BINDING_TRIANGLES, g.bound(g.triangles), VK_FORMAT_R32G32B32A32_UINT);
@@ -118,7 +118,7 @@ std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g,
                                             const Bvh& bvh) {
   Result<WideBvh> w = collapseToWide(bvh);  // 0 bytes if it cannot be made: uploadScene says why
-  return bufferSizes(scene, g, bvh, w.ok() ? w->texels.size() * sizeof(glm::uvec4) : 0);
+  return bufferSizes(scene, g, bvh, w.ok() ? w->nodes.size() * sizeof(gpu::WideBvhNode) : 0);
 }
 
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
@@ -138,7 +138,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   const struct {
     const char* what;
     uint64_t texels;
-  } views[] = {{"4-wide BVH nodes", wide->texels.size()},
+  } views[] = {{"4-wide BVH nodes", wide->nodes.size() * gpu::WIDE_NODE_TEXELS},
                {"primitive references", bvh.primRefs.size()},
                {"triangles", 3ull * g.triangles.size()},
                {"spheres", 3ull * g.spheres.size()},
@@ -157,7 +157,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
     if (!b.ok()) return b.error();                       \
     s.field = std::move(b.value());                      \
   }
-  CURTAIN_UPLOAD(nodes, wide->texels, "BVH nodes")
+  CURTAIN_UPLOAD(nodes, wide->nodes, "BVH nodes")
   CURTAIN_UPLOAD(primRefs, bvh.primRefs, "primitive references")
   CURTAIN_UPLOAD(triangles, g.triangles, "triangles")
   CURTAIN_UPLOAD(triangleNormals, g.triangleNormals, "triangle normals")
@@ -191,7 +191,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
       vk::MemoryKind::DeviceLocal, "placeholder");
   if (!placeholder.ok()) return placeholder.error();
   s.placeholder = std::move(placeholder.value());
-  s.bufferSizes = bufferSizes(scene, g, bvh, wide->texels.size() * sizeof(glm::uvec4));
+  s.bufferSizes = bufferSizes(scene, g, bvh, wide->nodes.size() * sizeof(gpu::WideBvhNode));
   return s;
 }
 

@@ -9,7 +9,7 @@
 // the lanes disagree; with the nested loops the lanes at interior nodes keep descending together.
 // The measurements behind this and the node layout are in bench/results.md.
 //
-// Nodes: a wide node is 7 RGBA32UI texels, one coordinate of its four child boxes per texel and
+// Nodes (WideBvhNode, shared/gpu_types.h): a wide node is 7 RGBA32UI texels, one coordinate of its four child boxes per texel and
 // then the four child words, so one descent step tests four boxes with vec4 arithmetic and the ray
 // carries and stacks child words, never reading a node twice. The wide tree has about a third as
 // many levels as the binary one, which on lavapipe means fewer loop rounds that the slowest lane
@@ -29,7 +29,7 @@ uint packedFirst(uint packed) { return packed & BVH_PACKED_FIRST_MASK; }
 // missed or an empty slot), and the children's words. The six box texels hold one coordinate of
 // all four boxes each, so the four slab tests run as vec4 operations.
 void wideChildren(SlabRay slab, uint n, float tMax, out vec4 d, out uvec4 word) {
-  int base = int(7u * n);
+  int base = int(WIDE_NODE_TEXELS * n);  // the members of WideBvhNode in order
   vec4 minX = uintBitsToFloat(texelFetch(nodeTexels, base));
   vec4 minY = uintBitsToFloat(texelFetch(nodeTexels, base + 1));
   vec4 minZ = uintBitsToFloat(texelFetch(nodeTexels, base + 2));

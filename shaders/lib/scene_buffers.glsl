@@ -11,11 +11,11 @@
 #ifndef CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #define CURTAIN_LIB_SCENE_BUFFERS_GLSL
 #include "lib/common.glsl"
-layout(binding = BINDING_NODES) uniform usamplerBuffer nodeTexels;         // RGBA32UI, 7 per 4-wide node
+layout(binding = BINDING_NODES) uniform usamplerBuffer nodeTexels;         // RGBA32UI, WideBvhNode
 layout(binding = BINDING_PRIM_REFS) uniform usamplerBuffer primRefTexels;  // R32UI
-layout(binding = BINDING_TRIANGLES) uniform usamplerBuffer triangleTexels;  // RGBA32UI, 3 per triangle
-layout(binding = BINDING_SPHERES) uniform usamplerBuffer sphereTexels;      // RG32UI, 3 per sphere
-layout(binding = BINDING_CONES) uniform usamplerBuffer coneTexels;          // RG32UI, 5 per cone
+layout(binding = BINDING_TRIANGLES) uniform usamplerBuffer triangleTexels;  // RGBA32UI, Triangle
+layout(binding = BINDING_SPHERES) uniform usamplerBuffer sphereTexels;      // RG32UI, Sphere
+layout(binding = BINDING_CONES) uniform usamplerBuffer coneTexels;          // RG32UI, Cone
 layout(scalar, binding = BINDING_TRIANGLE_NORMALS) readonly buffer TriangleNormalBuffer { TriangleNormals triangleNormals[]; };
 layout(scalar, binding = BINDING_SPHERE_MOTION) readonly buffer SphereMotionBuffer { SphereMotion sphereMotion[]; };
 layout(scalar, binding = BINDING_TRIANGLE_MOTION) readonly buffer TriangleMotionBuffer { TriangleMotion triangleMotion[]; };
@@ -29,25 +29,25 @@ uint primRefAt(uint i) { return texelFetch(primRefTexels, int(i)).x; }
 
 // Fields a caller does not use are dead code: their fetches are removed by the compiler.
 Triangle triangleAt(uint i) {
-  uvec4 a = texelFetch(triangleTexels, int(3u * i));
-  uvec4 b = texelFetch(triangleTexels, int(3u * i + 1u));
-  uvec4 c = texelFetch(triangleTexels, int(3u * i + 2u));
+  uvec4 a = texelFetch(triangleTexels, int(TRIANGLE_TEXELS * i));
+  uvec4 b = texelFetch(triangleTexels, int(TRIANGLE_TEXELS * i + 1u));
+  uvec4 c = texelFetch(triangleTexels, int(TRIANGLE_TEXELS * i + 2u));
   return Triangle(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w, uintBitsToFloat(c.xyz), c.w);
 }
 
 Sphere sphereAt(uint i) {
-  uvec2 a = texelFetch(sphereTexels, int(3u * i)).xy;
-  uvec2 b = texelFetch(sphereTexels, int(3u * i + 1u)).xy;
-  uvec2 c = texelFetch(sphereTexels, int(3u * i + 2u)).xy;
+  uvec2 a = texelFetch(sphereTexels, int(SPHERE_TEXELS * i)).xy;
+  uvec2 b = texelFetch(sphereTexels, int(SPHERE_TEXELS * i + 1u)).xy;
+  uvec2 c = texelFetch(sphereTexels, int(SPHERE_TEXELS * i + 2u)).xy;
   return Sphere(uintBitsToFloat(uvec3(a, b.x)), uintBitsToFloat(b.y), c.x, c.y);
 }
 
 Cone coneAt(uint i) {
-  uvec2 a = texelFetch(coneTexels, int(5u * i)).xy;
-  uvec2 b = texelFetch(coneTexels, int(5u * i + 1u)).xy;
-  uvec2 c = texelFetch(coneTexels, int(5u * i + 2u)).xy;
-  uvec2 d = texelFetch(coneTexels, int(5u * i + 3u)).xy;
-  uvec2 e = texelFetch(coneTexels, int(5u * i + 4u)).xy;
+  uvec2 a = texelFetch(coneTexels, int(CONE_TEXELS * i)).xy;
+  uvec2 b = texelFetch(coneTexels, int(CONE_TEXELS * i + 1u)).xy;
+  uvec2 c = texelFetch(coneTexels, int(CONE_TEXELS * i + 2u)).xy;
+  uvec2 d = texelFetch(coneTexels, int(CONE_TEXELS * i + 3u)).xy;
+  uvec2 e = texelFetch(coneTexels, int(CONE_TEXELS * i + 4u)).xy;
   return Cone(uintBitsToFloat(uvec3(a, b.x)), uintBitsToFloat(b.y), uintBitsToFloat(uvec3(c, d.x)),
               uintBitsToFloat(d.y), e.x, e.y);
 }

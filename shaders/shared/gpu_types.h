@@ -18,15 +18,29 @@ CURTAIN_CONST(uint, PRIM_CONE, 2u);
 CURTAIN_CONST(uint, PRIM_HEIGHTFIELD, 3u);
 CURTAIN_CONST(uint, INVALID_INDEX, 0xFFFFFFFFu);
 
-// A node of the binary SAH tree the host builds, 32 bytes (the GPU traverses its 4-wide collapse,
-// core/bvh_wide.h). Interior: primCount == 0 and the children are nodes[leftOrFirst]
-// and nodes[leftOrFirst + 1]. Leaf: primCount > 0 primitives at primRefs[leftOrFirst ...].
-struct BvhNode {
-  vec3 boundsMin;
-  uint leftOrFirst;
-  vec3 boundsMax;
-  uint primCount;
+// A node of the 4-wide BVH the traversal reads (lib/bvh.glsl; built by core/bvh_wide.h from the
+// host's binary tree), 112 bytes, read as WIDE_NODE_TEXELS RGBA32UI texels. Component k of each
+// member belongs to child slot k: the six box coordinates as float bits, SoA so that one fetch gives
+// one coordinate of all four boxes; then the child words: an interior child's wide node index
+// (count bits 0), a leaf's packed (first | count << BVH_PACKED_COUNT_SHIFT) over the primitive
+// references, or BVH_WIDE_EMPTY for an unused slot. Node 0 is the root.
+struct WideBvhNode {
+  uvec4 minX;
+  uvec4 minY;
+  uvec4 minZ;
+  uvec4 maxX;
+  uvec4 maxY;
+  uvec4 maxZ;
+  uvec4 children;
 };
+CURTAIN_CONST(uint, WIDE_NODE_TEXELS, 7u);  // RGBA32UI texels per WideBvhNode
+CURTAIN_CONST(uint, WIDE_NODE_CHILDREN, 4u);
+
+// Texel strides of the primitives the traversal reads through texel views (lib/scene_buffers.glsl):
+// a Triangle is 3 RGBA32UI texels, a Sphere 3 RG32UI texels, a Cone 5 RG32UI texels.
+CURTAIN_CONST(uint, TRIANGLE_TEXELS, 3u);
+CURTAIN_CONST(uint, SPHERE_TEXELS, 3u);
+CURTAIN_CONST(uint, CONE_TEXELS, 5u);
 
 // A world-space triangle, 48 bytes. Vertices (not edges) are stored because the watertight test
 // (Woop, Benthin & Wald 2013) needs them to decide shared edges identically from both sides.

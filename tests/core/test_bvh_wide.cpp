@@ -21,24 +21,24 @@ struct Box {
 Box childBox(const WideBvh& w, uint32_t node, uint32_t k) {
   Box b;
   for (int a = 0; a < 3; ++a) {
-    b.min[a] = std::bit_cast<float>(w.texels[7 * node + a][k]);
-    b.max[a] = std::bit_cast<float>(w.texels[7 * node + 3 + a][k]);
+    b.min[a] = std::bit_cast<float>((&w.nodes[node].minX)[a][k]);
+    b.max[a] = std::bit_cast<float>((&w.nodes[node].maxX)[a][k]);
   }
   return b;
 }
 
 uint32_t childWord(const WideBvh& w, uint32_t node, uint32_t k) {
-  return w.texels[7 * node + 6][k];
+  return w.nodes[node].children[k];
 }
 
 void checkCollapse(const Bvh& bvh, const WideBvh& w) {
-  ASSERT_EQ(w.texels.size(), 7u * w.nodeCount);
+  ASSERT_EQ(w.nodes.size(), size_t(w.nodeCount));
   EXPECT_LE(w.maxStackDepth, gpu::BVH_STACK_SIZE);
   // Binary leaves by their (first, count): each must appear once among the wide leaf words.
   std::map<std::pair<uint32_t, uint32_t>, Box> binaryLeaves;
   std::map<std::pair<uint32_t, uint32_t>, float> leafPriority;
   for (size_t i = 0; i < bvh.nodes.size(); ++i) {
-    const gpu::BvhNode& n = bvh.nodes[i];
+    const BvhNode& n = bvh.nodes[i];
     if (n.primCount == 0) continue;
     binaryLeaves[{n.leftOrFirst, n.primCount}] = {n.boundsMin, n.boundsMax};
     leafPriority[{n.leftOrFirst, n.primCount}] = bvh.occlusionPriority.at(i);

@@ -86,7 +86,7 @@ std::vector<std::vector<uint32_t>> pathsByRef(const Bvh& bvh, size_t triangles, 
   while (!stack.empty()) {
     std::vector<uint32_t> path = stack.back();
     stack.pop_back();
-    const gpu::BvhNode& n = bvh.nodes[path.back()];
+    const BvhNode& n = bvh.nodes[path.back()];
     if (n.primCount == 0) {
       for (uint32_t c : {n.leftOrFirst, n.leftOrFirst + 1}) {
         stack.push_back(path);
@@ -158,7 +158,7 @@ TEST(MotionBvh, EveryPrimitiveInsideItsNodesAtEveryTime) {
             const glm::dvec3& p = points[which];
             ASSERT_TRUE(contains(pb.min, pb.max, p)) << "triangle " << tri << " at u " << u;
             for (uint32_t node : paths[tri]) {
-              const gpu::BvhNode& n = bvh->nodes[node];
+              const BvhNode& n = bvh->nodes[node];
               ASSERT_TRUE(contains(n.boundsMin, n.boundsMax, p)) << "triangle " << tri << " node " << node;
             }
           }

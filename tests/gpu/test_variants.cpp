@@ -1,5 +1,5 @@
-// Issue 5: the specialised kernel variant renders exactly what the full one renders, for every
-// scene, and no scene ever gets a variant that lacks something it uses.
+// The specialised kernel variant renders exactly what the full one renders, for every scene, and no
+// scene ever gets a variant that lacks something it uses.
 //
 // Tolerance: bit-exact. Specialisation only removes branches whose condition is constant; the
 // arithmetic that remains is the same SPIR-V in the same order, and lavapipe compiles it without
@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "core/default_scene.h"
 #include "core/scene_loader.h"
@@ -26,11 +28,11 @@ std::vector<std::pair<std::string, Scene>> variantScenes() {
     EXPECT_TRUE(s.ok()) << s.error().message;
     if (s.ok()) scenes.emplace_back(entry.path().filename().string(), std::move(s.value()));
   }
-  for (const char* rel : {"spd/balls-s1.nff", "spd/rings-s1.nff", "spd/mount-s1.nff",
-                          "cornell-box/CornellBox-Sphere.obj",
-                          "gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb",
-                          "gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb",
-                          "gltf/SpecularTest/glTF-Binary/SpecularTest.glb"}) {
+  for (const char* rel :
+       {"spd/balls-s1.nff", "spd/rings-s1.nff", "spd/mount-s1.nff",
+        "cornell-box/CornellBox-Sphere.obj", "gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb",
+        "gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb",
+        "gltf/SpecularTest/glTF-Binary/SpecularTest.glb"}) {
     std::filesystem::path p = sharedScene(rel);
     if (!haveSharedScene(p)) continue;
     Result<Scene> s = loadScene(p);
@@ -76,10 +78,51 @@ TEST_F(Variants, SpecialisedEqualsFullOnEveryScene) {
   }
 }
 
-// For every feature one at a time: if taking it out of the full variant changes the image, the
-// scene uses it, and its FeatureSet must say so. (The test above takes every absent feature out at
-// once, on every scene.) Each variant is a pipeline compile (~0.5 s on lavapipe), so this runs on
-// four scenes that together use most features; the features they lack are covered by the first.
+// The features among `candidates` whose removal from the full variant changes `full`, the full
+// variant's image. Found by halving: a group whose removal changes nothing is cleared whole, one
+// that changes the image is split, so a scene whose analysis is right costs one pipeline compile
+// (several seconds each on lavapipe for the full kernel) instead of one per feature bit. A group
+// that matters while neither half does (features that only matter together) is reported whole.
+template <typename RenderFn>
+std::vector<uint32_t> featuresThatMatter(RenderFn&& renderWithout, const LinearImage& full,
+                                         const std::vector<uint32_t>& candidates) {
+  if (candidates.empty()) return {};
+  uint32_t group = 0;
+  for (uint32_t f : candidates) group |= f;
+  if (differingPixels(renderWithout(group), full) == 0) return {};
+  if (candidates.size() == 1) return candidates;
+  const auto middle = candidates.begin() + std::ptrdiff_t(candidates.size() / 2);
+  std::vector<uint32_t> found =
+      featuresThatMatter(renderWithout, full, std::vector<uint32_t>(candidates.begin(), middle));
+  std::vector<uint32_t> rest =
+      featuresThatMatter(renderWithout, full, std::vector<uint32_t>(middle, candidates.end()));
+  found.insert(found.end(), rest.begin(), rest.end());
+  return found.empty() ? std::vector<uint32_t>{group} : found;
+}
+
+std::string featureNames(const std::vector<uint32_t>& features) {
+  std::string names;
+  for (uint32_t group : features) {
+    names += " ";
+    for (uint32_t bit = 0; bit < gpu::FEATURE_COUNT; ++bit) {
+      if (group & (1u << bit))
+        names += std::string(names.back() == ' ' ? "" : "+") + featureName(1u << bit);
+    }
+  }
+  return names.empty() ? " none" : names;
+}
+
+std::vector<uint32_t> absentFeatures(const FeatureSet& f) {
+  std::vector<uint32_t> absent;
+  for (uint32_t bit = 0; bit < gpu::FEATURE_COUNT; ++bit) {
+    if (!f.has(1u << bit)) absent.push_back(1u << bit);
+  }
+  return absent;
+}
+
+// No feature that a scene's FeatureSet leaves out changes its image when taken out of the full
+// variant, alone or with the others (the test above takes them all out at once, on every scene;
+// this one names the culprit). Four scenes that together use most features.
 TEST_F(Variants, NoSceneLacksAFeatureItUses) {
   for (const auto& [name, scene] : variantScenes()) {
     if (name != "built-in whitted" && name != "spd/rings-s1.nff" &&
@@ -87,20 +130,39 @@ TEST_F(Variants, NoSceneLacksAFeatureItUses) {
         name != "gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb") {
       continue;
     }
-    FeatureSet f = analyzeScene(scene, scene.settings.maxDepth);
-    LinearImage full = render(scene, true);
-    std::string mattered;
-    for (uint32_t bit = 0; bit < gpu::FEATURE_COUNT; ++bit) {
-      const uint32_t feature = 1u << bit;
-      if (f.has(feature)) continue;  // in the variant by construction
-      if (differingPixels(render(scene, true, gpu::FEATURE_ALL & ~feature), full) == 0) continue;
-      mattered += std::string(" ") + featureName(feature);
-      EXPECT_TRUE(f.has(feature)) << name << " uses " << featureName(feature)
-                                  << " but its FeatureSet leaves it out";
-    }
-    std::printf("[variant] %-58s %zu absent features checked one by one; wrongly absent:%s\n",
-                name.c_str(), f.absent().size(), mattered.empty() ? " none" : mattered.c_str());
+    const FeatureSet f = analyzeScene(scene, scene.settings.maxDepth);
+    const LinearImage full = render(scene, true);
+    const std::vector<uint32_t> wrong = featuresThatMatter(
+        [&](uint32_t without) { return render(scene, true, gpu::FEATURE_ALL & ~without); }, full,
+        absentFeatures(f));
+    std::printf("[variant] %-58s %zu absent features checked; wrongly absent:%s\n", name.c_str(),
+                f.absent().size(), featureNames(wrong).c_str());
+    EXPECT_TRUE(wrong.empty()) << name << " uses" << featureNames(wrong)
+                               << " but its FeatureSet leaves it out";
   }
+}
+
+// The search above finds a feature that is wrongly left out: the Cornell box with spheres
+// uses FEATURE_SPHERES, so among the absent features plus that one, the search must name exactly
+// FEATURE_SPHERES (a search that cannot find anything would pass the test above).
+TEST_F(Variants, FeatureSearchFindsAWronglyAbsentFeature) {
+  for (const auto& [name, scene] : variantScenes()) {
+    if (name != "cornell-box/CornellBox-Sphere.obj") continue;
+    const FeatureSet f = analyzeScene(scene, scene.settings.maxDepth);
+    ASSERT_TRUE(f.has(gpu::FEATURE_SPHERES));
+    std::vector<uint32_t> candidates = absentFeatures(f);
+    candidates.insert(candidates.begin() + std::ptrdiff_t(candidates.size() / 2),
+                      gpu::FEATURE_SPHERES);
+    const LinearImage full = render(scene, true);
+    const std::vector<uint32_t> found = featuresThatMatter(
+        [&](uint32_t without) { return render(scene, true, gpu::FEATURE_ALL & ~without); }, full,
+        candidates);
+    std::printf("[variant] search among %zu candidates found:%s\n", candidates.size(),
+                featureNames(found).c_str());
+    EXPECT_EQ(found, std::vector<uint32_t>{gpu::FEATURE_SPHERES});
+    return;
+  }
+  GTEST_SKIP() << "the Cornell box with spheres is not in the shared scenes";
 }
 
 TEST(FeatureSetAnalysis, DepthOneWithoutSecondaryRays) {
