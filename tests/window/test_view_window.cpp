@@ -2,6 +2,8 @@
 // renderer, scripted camera input, a resize under the validation layer, and the no-display error.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "support/test_support.h"
 #include "window/window_test_support.h"
 
@@ -10,13 +12,17 @@ namespace {
 
 // Both paths trace the same sample indices with the same kernel, so the accumulations agree up to
 // float summation order (a frame's samples are summed in one dispatch, the headless schedule
-// groups them differently); after 8-bit rounding that is at most one level, in few pixels.
+// groups them differently); after 8-bit rounding that is at most one level, in few pixels
+// (support/image_compare.h, in 8-bit levels).
 void expectSameRender(const Rgba8& window, const Rgba8& headless) {
   ASSERT_GT(window.width, 0u);
   ASSERT_GT(headless.width, 0u);
-  ImageDiff d = compareImages(window, headless);
-  EXPECT_LE(d.maxDiff, 1) << "mean abs diff " << d.meanAbsDiff;
-  EXPECT_LE(d.fractionDiffering, 0.01);
+  const ImageDiff d = compareImages(window, headless, 0.5);  // any level differs
+  std::printf("[window] against the headless render, in levels: %s\n", describe(d).c_str());
+  // Measured identical in every test (0 pixels differ by any level, max 0): bounds at most 1
+  // level anywhere, in at most 2 pixels (summed error 2 levels, mean 1e-4 levels).
+  EXPECT_LE(d.maxAbs, 1.0);
+  EXPECT_TRUE(withinBounds(d, {2, 2.0, 1e-4}));
 }
 
 std::string validationFree(const RunResult& r) {
@@ -84,16 +90,21 @@ screenshot dollied.png
   // An orbit of 60 pixels (0.3 rad), 0.2 s of flying forward (10% of the way to the target) and
   // three scroll steps each move the spheres: much of the image changes.
   for (const char* moved : {"orbited.png", "flown.png", "dollied.png"}) {
-    ImageDiff d = compareImages(start, readPng8(dir / moved));
-    EXPECT_GT(d.fractionOver2, 0.2) << moved << ", mean abs diff " << d.meanAbsDiff;
-    EXPECT_GT(d.meanAbsDiff, 5.0) << moved << ", pixels > 2 levels apart " << d.fractionOver2;
+    const ImageDiff d = compareImages(start, readPng8(dir / moved), 2.0);
+    std::printf("[window] %s against start.png (> 2 levels): %s\n", moved, describe(d).c_str());
+    // Measured 35% to 62% of the pixels more than 2 levels off, mean 13 to 30 levels.
+    EXPECT_GT(d.fractionDiverged(), 0.2) << moved << ": " << describe(d);
+    EXPECT_GT(d.meanAbs, 5.0) << moved << ": " << describe(d);
   }
   // Orbiting back lands on the same camera up to rounding of the recomputed position: only
   // pixels a sub-ulp shift can flip (on silhouettes) may differ. Home restores it exactly.
-  ImageDiff back = compareImages(start, readPng8(dir / "back.png"));
-  EXPECT_LT(back.fractionOver2, 0.01) << "max diff " << back.maxDiff << ", mean " << back.meanAbsDiff;
+  const ImageDiff back = compareImages(start, readPng8(dir / "back.png"), 2.0);
+  std::printf("[window] back.png against start.png (> 2 levels): %s\n", describe(back).c_str());
+  // Measured 0 pixels more than 2 levels off (one pixel 1 level off: mean 1.7e-5, max 1):
+  // bounds 2 flipped silhouette pixels of up to 100 levels (summed 200, mean 0.02).
+  EXPECT_TRUE(withinBounds(back, {2, 200.0, 0.02}));
   expectSameRender(start, readPng8(dir / "home.png"));
-  EXPECT_EQ(compareImages(start, readPng8(dir / "home.png")).maxDiff, 0);
+  EXPECT_EQ(compareImages(start, readPng8(dir / "home.png"), 0.5).maxAbs, 0.0);
 }
 
 TEST(ViewWindow, ResizeUnderValidationLayers) {

@@ -102,31 +102,21 @@ Rgba8 readPng8(const std::filesystem::path& path) {
   return img;
 }
 
-ImageDiff compareImages(const Rgba8& a, const Rgba8& b) {
-  ImageDiff d;
+ImageDiff compareImages(const Rgba8& a, const Rgba8& b, double thresholdLevels) {
   const size_t pixels = size_t(a.width) * a.height;
   if (a.width != b.width || a.height != b.height || pixels == 0) {
-    ADD_FAILURE() << "image sizes differ: " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
-    d.maxDiff = 255;
-    return d;
+    ADD_FAILURE() << "image sizes differ: " << a.width << "x" << a.height << " vs " << b.width
+                  << "x" << b.height;
+    return {};
   }
-  size_t differing = 0, over2 = 0;
-  double sum = 0.0;
-  for (size_t i = 0; i < pixels; ++i) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) {
-      int diff = std::abs(int(a.pixels[4 * i + c]) - int(b.pixels[4 * i + c]));
-      worst = std::max(worst, diff);
-      sum += diff;
+  auto levels = [pixels](const Rgba8& image) {
+    std::vector<glm::dvec3> out(pixels);
+    for (size_t i = 0; i < pixels; ++i) {
+      out[i] = glm::dvec3(image.pixels[4 * i], image.pixels[4 * i + 1], image.pixels[4 * i + 2]);
     }
-    d.maxDiff = std::max(d.maxDiff, worst);
-    differing += worst > 0;
-    over2 += worst > 2;
-  }
-  d.fractionDiffering = double(differing) / pixels;
-  d.fractionOver2 = double(over2) / pixels;
-  d.meanAbsDiff = sum / (3.0 * pixels);
-  return d;
+    return out;
+  };
+  return compareImages(levels(a), levels(b), thresholdLevels);
 }
 
 void writeText(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }

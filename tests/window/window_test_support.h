@@ -3,11 +3,13 @@
 // CTest runs never collide; it dies with the test process (PR_SET_PDEATHSIG) even after a crash.
 #pragma once
 
-#include "support/test_support.h"
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "support/image_compare.h"
+#include "support/test_support.h"
 
 namespace curtain::test {
 
@@ -25,13 +27,10 @@ struct Rgba8 {
 };
 Rgba8 readPng8(const std::filesystem::path& path);  // width 0 if unreadable
 
-struct ImageDiff {
-  int maxDiff = 0;            // largest |a - b| over all pixels and RGB channels, in 8-bit levels
-  double fractionDiffering = 0.0;  // pixels with any channel differing
-  double fractionOver2 = 0.0;      // pixels with some channel differing by more than 2 levels
-  double meanAbsDiff = 0.0;        // over RGB channels
-};
-ImageDiff compareImages(const Rgba8& a, const Rgba8& b);  // same size required
+// The shared comparison (support/image_compare.h) of two 8-bit images, in levels (0..255): a
+// pixel diverges where some RGB channel differs by more than `thresholdLevels`. A size mismatch
+// is a test failure and returns an ImageDiff of 0 pixels (which no bound accepts).
+ImageDiff compareImages(const Rgba8& a, const Rgba8& b, double thresholdLevels);
 
 void writeText(const std::filesystem::path& path, const std::string& text);
 
