@@ -33,6 +33,38 @@ glm::dvec4 slotValue(const gpu::TextureSlot& slot, const TextureGpuData& texture
   return sampleTexture(textures, slot.texture, uv, lod, srgb);
 }
 
+// Roughness r's Phong exponent, as docs/textures.md defines it for classic materials:
+// 2 / alpha^2 - 2 with alpha = max(r^2, 1e-3), kept in [1, 10000].
+double phongExponentOfRoughness(double r) {
+  const double alpha = std::max(r * r, 1e-3);
+  return std::clamp(2.0 / (alpha * alpha) - 2.0, 1.0, 10000.0);
+}
+
+// A classic material's maps (docs/textures.md): only the slots it has; no vertex colours.
+Material texturedClassicMaterial(const Material& m, const gpu::MaterialTextures& slots,
+                                 const TextureGpuData& textures, const WorldTriangle& tri,
+                                 double time, double b1, double b2, double coneWidth,
+                                 const glm::dvec3& dir) {
+  Material out = m;
+  auto has = [&](uint32_t slot) { return slots.slots[slot].texture != gpu::INVALID_INDEX; };
+  auto value = [&](uint32_t slot, bool srgb) {
+    return slotValue(slots.slots[slot], textures, tri, time, b1, b2, coneWidth, dir, srgb);
+  };
+  if (has(gpu::TEXTURE_SLOT_BASE_COLOR)) {
+    out.diffuse = glm::vec3(glm::dvec3(m.diffuse) *
+                            glm::dvec3(value(gpu::TEXTURE_SLOT_BASE_COLOR, true)));
+  }
+  if (has(gpu::TEXTURE_SLOT_EMISSIVE)) {
+    out.emission = glm::vec3(glm::dvec3(m.emission) *
+                             glm::dvec3(value(gpu::TEXTURE_SLOT_EMISSIVE, true)));
+  }
+  if (has(gpu::TEXTURE_SLOT_METALLIC_ROUGHNESS)) {
+    out.phongExponent =
+        float(phongExponentOfRoughness(value(gpu::TEXTURE_SLOT_METALLIC_ROUGHNESS, false).g));
+  }
+  return out;
+}
+
 }  // namespace
 
 double pixelSpreadAngle(const Camera& c, uint32_t height) {
@@ -48,6 +80,9 @@ double pixelSpreadAngle(const Camera& c, uint32_t height) {
 Material texturedMaterial(const Material& m, const gpu::MaterialTextures& slots,
                           const TextureGpuData& textures, const WorldTriangle& tri, double time,
                           double b1, double b2, double coneWidth, const glm::dvec3& dir) {
+  if ((m.flags & gpu::MATERIAL_GLTF) == 0u) {
+    return texturedClassicMaterial(m, slots, textures, tri, time, b1, b2, coneWidth, dir);
+  }
   auto value = [&](uint32_t slot, bool srgb) {
     return slotValue(slots.slots[slot], textures, tri, time, b1, b2, coneWidth, dir, srgb);
   };

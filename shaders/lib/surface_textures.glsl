@@ -61,18 +61,14 @@ Material texturedClassicMaterial(Material m, MaterialTextures mt, Triangle tri,
   return m;
 }
 
-// m at the hit. MATERIAL_GLTF: base colour x COLOR_0 x baseColorTexture (sRGB), roughness x G and
-// metallic x B of metallicRoughnessTexture, emission x emissiveTexture (sRGB), transmission x R of
-// transmissionTexture, specularWeight x A of specularTexture, specular colour x
-// specularColorTexture (sRGB). Any other material: texturedClassicMaterial.
-Material texturedMaterial(Material m, uint material, uint triangle, float b1, float b2,
-                          float coneWidth, vec3 dir, vec3 ng) {
+// A MATERIAL_GLTF material at the hit: base colour x COLOR_0 x baseColorTexture (sRGB), roughness
+// x G and metallic x B of metallicRoughnessTexture, emission x emissiveTexture (sRGB),
+// transmission x R of transmissionTexture, specularWeight x A of specularTexture, specular colour
+// x specularColorTexture (sRGB).
+Material texturedGltfMaterial(Material m, uint material, uint triangle, float b1, float b2,
+                              float coneWidth, vec3 dir, vec3 ng) {
   Triangle tri = triangleAt(triangle);
   TriangleAttributes a = triangleAttributes[triangle];
-  if ((m.flags & MATERIAL_GLTF) == 0u) {
-    return texturedClassicMaterial(m, materialTextures[material], tri, a, b1, b2, coneWidth, dir,
-                                   ng);
-  }
   vec4 colour = (1.0 - b1 - b2) * a.color[0] + b1 * a.color[1] + b2 * a.color[2];
   m.diffuse *= colour.rgb;
   MaterialTextures mt = materialTextures[material];
@@ -85,6 +81,16 @@ Material texturedMaterial(Material m, uint material, uint triangle, float b1, fl
   m.specularWeight *= sampleSlot(mt, TEXTURE_SLOT_SPECULAR, tri, a, b1, b2, coneWidth, dir, ng, false).a;
   m.specular *= sampleSlot(mt, TEXTURE_SLOT_SPECULAR_COLOR, tri, a, b1, b2, coneWidth, dir, ng, true).rgb;
   return m;
+}
+
+// m at the hit: texturedGltfMaterial for MATERIAL_GLTF, else texturedClassicMaterial.
+Material texturedMaterial(Material m, uint material, uint triangle, float b1, float b2,
+                          float coneWidth, vec3 dir, vec3 ng) {
+  if ((m.flags & MATERIAL_GLTF) != 0u) {
+    return texturedGltfMaterial(m, material, triangle, b1, b2, coneWidth, dir, ng);
+  }
+  return texturedClassicMaterial(m, materialTextures[material], triangleAt(triangle),
+                                 triangleAttributes[triangle], b1, b2, coneWidth, dir, ng);
 }
 
 // The unit shading normal ns (as interpolated, not faced) with the material's normal texture

@@ -1,11 +1,14 @@
 // MTL texture maps (core/import/obj_textures.h) on a small OBJ + MTL + PNGs written to a test
 // folder: map_Kd and map_Ke as sRGB colour, map_Ns baked to roughness, bump baked to a normal
-// map, norm kept, -clamp, and a missing map's exact warning.
+// map, norm kept (its -bm as the normal scale), -clamp, -o and -s as the slot's transform, and the
+// exact warnings for a missing map, maps and options that are not applied.
 #include <gtest/gtest.h>
 
 #include <stb_image_write.h>
 
 #include <cmath>
+#include <algorithm>
+#include <array>
 #include <fstream>
 
 #include "core/import/obj_importer.h"
@@ -34,7 +37,8 @@ std::filesystem::path writeObjScene(const std::string& mtl) {
 
 TEST(ObjTextures, MapsIntoSlots) {
   auto path = writeObjScene(
-      "newmtl Tiles\nKd 1 1 1\nNs 98\nmap_Kd kd.png\nmap_Ke -clamp on kd.png\nmap_Ns ns.png\n"
+      "newmtl Tiles\nKd 1 1 1\nKe 1 1 1\nNs 98\nmap_Kd kd.png\nmap_Ke -clamp on kd.png\n"
+      "map_Ns ns.png\n"
       "bump -bm 2 bump.png\n");
   Result<Scene> loaded = loadObj(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
@@ -79,6 +83,80 @@ TEST(ObjTextures, MissingMapWarnsNamingMtlAndMap) {
       << (scene.warnings.empty() ? "no warnings" : scene.warnings[0]);
   EXPECT_FALSE(scene.materialTextures[0].baseColor.present());
   EXPECT_TRUE(scene.textures.empty());
+}
+
+bool hasWarning(const Scene& scene, const std::string& expected) {
+  return std::find(scene.warnings.begin(), scene.warnings.end(), expected) != scene.warnings.end();
+}
+
+std::string allWarnings(const Scene& scene) {
+  std::string all;
+  for (const std::string& w : scene.warnings) all += w + "\n";
+  return all.empty() ? "no warnings" : all;
+}
+
+TEST(ObjTextures, OffsetAndScaleBecomeTheSlotTransform) {
+  auto path = writeObjScene("newmtl Tiles\nKd 1 1 1\nmap_Kd -o 0.25 0.5 0 -s 2 4 1 kd.png\n");
+  Result<Scene> loaded = loadObj(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Scene& scene = loaded.value();
+  EXPECT_TRUE(scene.warnings.empty()) << allWarnings(scene);
+  const TextureRef& ref = scene.materialTextures[0].baseColor;
+  ASSERT_TRUE(ref.present());
+  // MTL's (2 u + 0.25, 4 v + 0.5) with v up is, in the stored v' = 1 - v, offset
+  // (0.25, 1 - 4 - 0.5) and scale (2, 4).
+  EXPECT_EQ(ref.scale, glm::vec2(2.0f, 4.0f));
+  EXPECT_EQ(ref.offset, glm::vec2(0.25f, -3.5f));
+  // Check the mapping at one corner: OBJ (u, v) = (1, 1), stored (1, 0), must reach MTL's
+  // (2.25, 4.5), i.e. (2.25, 1 - 4.5) in the v-down texture.
+  const std::array<glm::vec3, 2> rows = textureTransformRows(ref);
+  const glm::vec3 h(1.0f, 0.0f, 1.0f);
+  EXPECT_FLOAT_EQ(glm::dot(rows[0], h), 2.25f);
+  EXPECT_FLOAT_EQ(glm::dot(rows[1], h), -3.5f);
+}
+
+TEST(ObjTextures, NormalMapScaleAndUnusedBump) {
+  auto path = writeObjScene("newmtl Tiles\nKd 1 1 1\nnorm -bm 0.5 kd.png\nbump bump.png\n");
+  Result<Scene> loaded = loadObj(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Scene& scene = loaded.value();
+  EXPECT_EQ(scene.materialTextures[0].normalScale, 0.5f);
+  EXPECT_TRUE(hasWarning(scene, "quad.mtl: material 'Tiles': bump 'bump.png': not applied "
+                                "(norm is used instead)"))
+      << allWarnings(scene);
+}
+
+TEST(ObjTextures, MapsAndOptionsNotAppliedWarn) {
+  auto path = writeObjScene(
+      "newmtl Tiles\nKd 1 1 1\nmap_Kd -t 1 0 0 -mm 0.1 2 kd.png\nmap_Ke kd.png\n"
+      "map_d kd.png\nmap_Ks kd.png\nmap_Ns -imfchan g ns.png\n");
+  Result<Scene> loaded = loadObj(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Scene& scene = loaded.value();
+  const std::string m = "quad.mtl: material 'Tiles': ";
+  for (const std::string& expected :
+       {m + "map_Kd 'kd.png': option -t is not applied",
+        m + "map_Kd 'kd.png': option -mm is not applied",
+        m + "map_Ke 'kd.png': Ke is 0 (or absent), so the map multiplies nothing",
+        m + "map_d 'kd.png': not applied (alpha is not textured)",
+        m + "map_Ks 'kd.png': not applied (Ks is not textured)",
+        m + "map_Ns 'ns.png': option -imfchan g is not applied"}) {
+    EXPECT_TRUE(hasWarning(scene, expected)) << expected << "\nin\n" << allWarnings(scene);
+  }
+  EXPECT_EQ(scene.warnings.size(), 6u) << allWarnings(scene);
+  // Still read: the base colour, emissive and map_Ns slots.
+  EXPECT_TRUE(scene.materialTextures[0].baseColor.present());
+  EXPECT_TRUE(scene.materialTextures[0].emissive.present());
+  EXPECT_TRUE(scene.materialTextures[0].metallicRoughness.present());
+}
+
+TEST(ObjTextures, LinearColourSpaceOption) {
+  auto path = writeObjScene("newmtl Tiles\nKd 1 1 1\nmap_Kd -colorspace linear kd.png\n");
+  Result<Scene> loaded = loadObj(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Scene& scene = loaded.value();
+  ASSERT_TRUE(scene.materialTextures[0].baseColor.present());
+  EXPECT_FALSE(scene.textures[size_t(scene.materialTextures[0].baseColor.texture)].srgb);
 }
 
 }  // namespace

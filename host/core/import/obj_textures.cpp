@@ -44,12 +44,43 @@ Texture readImage(const std::filesystem::path& folder, const std::string& name,
   return t;
 }
 
-TextureRef add(Texture t, Scene& scene) {
+// The slot of texture t (none when it could not be read) with the map's -o and -s options as
+// its transform: MTL maps (u, v) with v up to (s_u u + o_u, s_v v + o_v), and the importer stores
+// v' = 1 - v, so in the slot's v-down uvs it is offset (o_u, 1 - s_v - o_v), scale (s_u, s_v).
+TextureRef add(Texture t, const tinyobj::texture_option_t& option, Scene& scene) {
   TextureRef ref;
   if (t.rgba.empty()) return ref;
   ref.texture = int32_t(scene.textures.size());
+  ref.scale = glm::vec2(option.scale[0], option.scale[1]);
+  ref.offset = glm::vec2(option.origin_offset[0],
+                         1.0f - option.scale[1] - option.origin_offset[1]);
   scene.textures.push_back(std::move(t));
   return ref;
+}
+
+// Warnings for a map's options that are not applied: -type, -t, -mm, -imfchan other than the
+// map's default or r (the bakes read the red channel), and w components of -o and -s are not
+// meaningful for 2D maps and are ignored without a word.
+void warnUnappliedOptions(const tinyobj::texture_option_t& o, const std::string& map,
+                          const std::string& name, char defaultChannel, const std::string& where,
+                          Scene& scene) {
+  auto warn = [&](const std::string& option) {
+    scene.warnings.push_back(where + map + " '" + name + "': option " + option +
+                             " is not applied");
+  };
+  if (o.type != tinyobj::TEXTURE_TYPE_NONE) warn("-type");
+  if (o.turbulence[0] != 0.0f || o.turbulence[1] != 0.0f || o.turbulence[2] != 0.0f) warn("-t");
+  if (o.brightness != 0.0f || o.contrast != 1.0f) warn("-mm");
+  if (o.imfchan != defaultChannel && o.imfchan != 'r') {
+    warn(std::string("-imfchan ") + o.imfchan);
+  }
+}
+
+// A map this importer does not read: one warning naming it.
+void warnUnreadMap(const std::string& texname, const std::string& map, const std::string& why,
+                   const std::string& where, Scene& scene) {
+  if (texname.empty()) return;
+  scene.warnings.push_back(where + map + " '" + texname + "': not applied (" + why + ")");
 }
 
 uint8_t unitByte(double v) { return uint8_t(std::floor(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5)); }
@@ -101,32 +132,56 @@ MaterialTextures readObjMaterialTextures(const tinyobj::material_t& mtl,
   out.metallicFactor = 0.0f;
   out.emissiveFactor = glm::vec3(mtl.emission[0], mtl.emission[1], mtl.emission[2]);
   if (!mtl.diffuse_texname.empty()) {
-    out.baseColor = add(readImage(folder, mtl.diffuse_texname, mtl.diffuse_texopt, true,
-                                  where + "map_Kd", scene), scene);
+    const tinyobj::texture_option_t& o = mtl.diffuse_texopt;
+    warnUnappliedOptions(o, "map_Kd", mtl.diffuse_texname, 'm', where, scene);
+    out.baseColor = add(readImage(folder, mtl.diffuse_texname, o, o.colorspace != "linear",
+                                  where + "map_Kd", scene), o, scene);
   }
   if (!mtl.emissive_texname.empty()) {
-    out.emissive = add(readImage(folder, mtl.emissive_texname, mtl.emissive_texopt, true,
-                                 where + "map_Ke", scene), scene);
+    const tinyobj::texture_option_t& o = mtl.emissive_texopt;
+    warnUnappliedOptions(o, "map_Ke", mtl.emissive_texname, 'm', where, scene);
+    out.emissive = add(readImage(folder, mtl.emissive_texname, o, o.colorspace != "linear",
+                                 where + "map_Ke", scene), o, scene);
+    if (out.emissive.present() && out.emissiveFactor == glm::vec3(0.0f)) {
+      scene.warnings.push_back(where + "map_Ke '" + mtl.emissive_texname +
+                               "': Ke is 0 (or absent), so the map multiplies nothing");
+    }
   }
   if (!mtl.specular_highlight_texname.empty()) {
-    Texture t = readImage(folder, mtl.specular_highlight_texname, mtl.specular_highlight_texopt,
-                          false, where + "map_Ns", scene);
+    const tinyobj::texture_option_t& o = mtl.specular_highlight_texopt;
+    warnUnappliedOptions(o, "map_Ns", mtl.specular_highlight_texname, 'm', where, scene);
+    Texture t = readImage(folder, mtl.specular_highlight_texname, o, false, where + "map_Ns",
+                          scene);
     if (!t.rgba.empty()) {
       bakeRoughness(t, mtl.shininess);
       out.roughnessFactor = 1.0f;
-      out.metallicRoughness = add(std::move(t), scene);
+      out.metallicRoughness = add(std::move(t), o, scene);
     }
   }
   if (!mtl.normal_texname.empty()) {
-    out.normal = add(readImage(folder, mtl.normal_texname, mtl.normal_texopt, false,
-                               where + "norm", scene), scene);
+    const tinyobj::texture_option_t& o = mtl.normal_texopt;
+    warnUnappliedOptions(o, "norm", mtl.normal_texname, 'm', where, scene);
+    out.normal = add(readImage(folder, mtl.normal_texname, o, false, where + "norm", scene), o,
+                     scene);
+    out.normalScale = o.bump_multiplier;
+    warnUnreadMap(mtl.bump_texname, "bump", "norm is used instead", where, scene);
   } else if (!mtl.bump_texname.empty()) {
-    Texture t = readImage(folder, mtl.bump_texname, mtl.bump_texopt, false, where + "bump", scene);
+    const tinyobj::texture_option_t& o = mtl.bump_texopt;
+    warnUnappliedOptions(o, "bump", mtl.bump_texname, 'l', where, scene);
+    Texture t = readImage(folder, mtl.bump_texname, o, false, where + "bump", scene);
     if (!t.rgba.empty()) {
-      bakeNormals(t, mtl.bump_texopt.bump_multiplier);
-      out.normal = add(std::move(t), scene);
+      bakeNormals(t, o.bump_multiplier);
+      out.normal = add(std::move(t), o, scene);
     }
   }
+  warnUnreadMap(mtl.ambient_texname, "map_Ka", "there is no ambient light", where, scene);
+  warnUnreadMap(mtl.specular_texname, "map_Ks", "Ks is not textured", where, scene);
+  warnUnreadMap(mtl.alpha_texname, "map_d", "alpha is not textured", where, scene);
+  warnUnreadMap(mtl.displacement_texname, "disp", "no displacement", where, scene);
+  warnUnreadMap(mtl.reflection_texname, "refl", "no reflection maps", where, scene);
+  warnUnreadMap(mtl.roughness_texname, "map_Pr", "not read", where, scene);
+  warnUnreadMap(mtl.metallic_texname, "map_Pm", "not read", where, scene);
+  warnUnreadMap(mtl.sheen_texname, "map_Ps", "not read", where, scene);
   return out;
 }
 

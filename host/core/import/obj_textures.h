@@ -10,9 +10,13 @@
 //                  normalize((-bm dh/dx, -bm dh/dy, 1)) by central differences in texel units
 //                  (wrapped), with bm the -bm option (default 1), stored as n / 2 + 1/2.
 // Files are read with stb_image relative to the .obj's folder (RGBA8; as for glTF, grey becomes
-// grey RGB and missing alpha 255); -clamp on gives CLAMP_TO_EDGE both ways, else REPEAT. A map
-// that cannot be read is a warning naming the .mtl, the material and the map, and the slot stays
-// empty.
+// grey RGB and missing alpha 255); -clamp on gives CLAMP_TO_EDGE both ways, else REPEAT; -o and -s
+// (u and v) become the slot's transform; norm's -bm is the normal scale; -colorspace linear reads
+// map_Kd or map_Ke as linear. Warnings, each naming the .mtl, the material and the map: a map
+// that cannot be read (the slot stays empty); an option that is not applied (-type, -t, -mm,
+// -imfchan other than the default or r); map_Ke under a zero Ke; bump beside norm; and the maps
+// not read at all (map_Ka, map_Ks, map_d, disp, refl, map_Pr, map_Pm, map_Ps). Classic materials
+// sample the slots as docs/textures.md says.
 #pragma once
 
 #include <filesystem>
