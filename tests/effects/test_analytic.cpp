@@ -1,9 +1,11 @@
 // Distribution effects against closed forms (design.md §4, analytic scenes), rendered by the trace
-// kernel: the irradiance of a disk light, the thin lens's circle of confusion and a motion streak.
+// kernel: the irradiance of a disk light and of a sphere light, the thin lens's circle of confusion
+// and a motion streak.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
 
 #include "../gpu/gpu_fixture.h"
@@ -81,6 +83,55 @@ BatchStats renderBatches(vk::Context& ctx, const Scene& scene, const RenderOptio
   return out;
 }
 
+// Every pixel of a 32x32 view (random sampler, 64 batches of 16 samples) of a grey Lambertian
+// plane at y = 0 against albedo / pi * E(p), E the closed-form irradiance at the plane point p,
+// averaged over the pixel's own sample positions (so only the light samples are random). Each
+// pixel's t = (mean - expected) / se over the 64 batches must stay within the Bonferroni-style
+// bound: |t| > 4.5 has probability ~3e-5 per pixel under Student's t with 63 degrees of freedom,
+// so at most 2 of 1024 pixels (P(>= 3) ~ 5e-6); and the mean t, ~N(0, 1/1024) when unbiased,
+// must stay within 4 / sqrt(1024).
+void expectPixelsMatchIrradiance(vk::Context& ctx, const Scene& scene, const char* name,
+                                 double albedo,
+                                 const std::function<double(glm::dvec3)>& irradiance) {
+  const uint32_t batches = 64, perBatch = 16;
+  RenderOptions ro;
+  ro.sampler = sampling::SamplerKind::Random;
+  ro.seed = 5;
+  ro.width = ro.height = 32;
+  BatchStats b = renderBatches(ctx, scene, ro, batches, perBatch);
+  ASSERT_FALSE(b.mean.empty());
+  auto cam = oracle::makeCameraModel(scene.camera, ro.width, ro.height);
+  ASSERT_TRUE(cam.ok());
+  const uint32_t spp = batches * perBatch;
+  uint32_t outliers = 0;
+  double sumT = 0.0, worstT = 0.0, worstRel = 0.0;
+  for (uint32_t y = 0; y < ro.height; ++y) {
+    for (uint32_t x = 0; x < ro.width; ++x) {
+      double expected = 0.0;
+      for (uint32_t s = 0; s < spp; ++s) {
+        glm::dvec2 sub(samplePoint(b.tables, gpu::SAMPLE_DIM_PIXEL, 0, 0, x, y, s));
+        oracle::Ray ray = *oracle::cameraRay(cam.value(), x, y, sub, glm::dvec2(0.5));
+        glm::dvec3 p = ray.origin - (ray.origin.y / ray.direction.y) * ray.direction;
+        expected += irradiance(p);
+      }
+      expected *= albedo / kPi / spp;
+      const size_t i = size_t(y) * ro.width + x;
+      const double t = (b.mean[i] - expected) / b.standardError[i];
+      sumT += t;
+      worstT = std::max(worstT, std::abs(t));
+      worstRel = std::max(worstRel, std::abs(b.mean[i] / expected - 1.0));
+      outliers += std::abs(t) > 4.5;
+    }
+  }
+  const double meanT = sumT / (ro.width * ro.height);
+  std::printf(
+      "[analytic] %s: mean t %+.3f, worst |t| %.2f, %u pixels with |t| > 4.5, worst "
+      "relative pixel error %.2e at %u spp\n",
+      name, meanT, worstT, outliers, worstRel, spp);
+  EXPECT_LE(outliers, 2u) << name;
+  EXPECT_LT(std::abs(meanT), 4.0 / 32.0) << name;
+}
+
 class Analytic : public GpuTest {};
 
 TEST_F(Analytic, DiskLightIrradiance) {
@@ -113,48 +164,29 @@ TEST_F(Analytic, DiskLightIrradiance) {
     EXPECT_LT(se / expected, 2e-3);  // the test has the power to see a 1% error
   }
 
-  // (2) Off the axis, every pixel of a 32x32 view of |x|, |z| < 0.6: the expected pixel is the
-  // exact off-axis formula averaged over the pixel's own sample positions (so only the light
-  // samples are random), and each pixel's t = (mean - expected) / se over 64 batches must stay
-  // within the Bonferroni-style bound: |t| > 4.5 has probability ~3e-5 per pixel under
-  // Student's t with 63 degrees of freedom, so at most 2 of 1024 pixels (P(>= 3) ~ 5e-6); and the
-  // mean t, ~N(0, 1/1024) when unbiased, must stay within 4 / sqrt(1024).
-  {
-    const double tanHalf = 0.12;
-    ro.width = ro.height = 32;
-    Scene scene = diskLitPlane(albedo, L, r, h, tanHalf);
-    BatchStats b = renderBatches(ctx(), scene, ro, batches, perBatch);
-    ASSERT_FALSE(b.mean.empty());
-    auto cam = oracle::makeCameraModel(scene.camera, ro.width, ro.height);
-    ASSERT_TRUE(cam.ok());
-    const uint32_t spp = batches * perBatch;
-    uint32_t outliers = 0;
-    double sumT = 0.0, worstT = 0.0, worstRel = 0.0;
-    for (uint32_t y = 0; y < ro.height; ++y) {
-      for (uint32_t x = 0; x < ro.width; ++x) {
-        double expected = 0.0;
-        for (uint32_t s = 0; s < spp; ++s) {
-          glm::dvec2 sub(samplePoint(b.tables, gpu::SAMPLE_DIM_PIXEL, 0, 0, x, y, s));
-          oracle::Ray ray = *oracle::cameraRay(cam.value(), x, y, sub, glm::dvec2(0.5));
-          glm::dvec3 p = ray.origin - (ray.origin.y / ray.direction.y) * ray.direction;
-          expected += diskIrradiance(L, r, h, std::hypot(p.x, p.z));
-        }
-        expected *= albedo / kPi / spp;
-        const size_t i = size_t(y) * ro.width + x;
-        const double t = (b.mean[i] - expected) / b.standardError[i];
-        sumT += t;
-        worstT = std::max(worstT, std::abs(t));
-        worstRel = std::max(worstRel, std::abs(b.mean[i] / expected - 1.0));
-        outliers += std::abs(t) > 4.5;
-      }
-    }
-    const double meanT = sumT / (ro.width * ro.height);
-    std::printf("[analytic] disk light off the axis (rho < 0.85): mean t %+.3f, worst |t| %.2f, "
-                "%u pixels with |t| > 4.5, worst relative pixel error %.2e at %u spp\n",
-                meanT, worstT, outliers, worstRel, spp);
-    EXPECT_LE(outliers, 2u);
-    EXPECT_LT(std::abs(meanT), 4.0 / 32.0);
-  }
+  // (2) Off the axis, every pixel of a 32x32 view of |x|, |z| < 0.6.
+  expectPixelsMatchIrradiance(
+      ctx(), diskLitPlane(albedo, L, r, h, 0.12), "disk light off the axis", albedo,
+      [&](glm::dvec3 p) { return diskIrradiance(L, r, h, std::hypot(p.x, p.z)); });
+}
+
+// Irradiance at a point of a plane from a uniform sphere of radiance L and radius r whose centre
+// lies at distance d, at angle theta from the plane's normal, while the whole sphere is above
+// the horizon (d cos theta >= r): the sphere subtends a cone of half-angle asin(r / d), whose
+// projected solid angle is pi (r / d)^2 cos theta (Howell's catalog, element to sphere), so
+// E = pi L (r / d)^2 cos theta. Independent of the area-light pdf of docs/distribution.md.
+TEST_F(Analytic, SphereLightIrradiance) {
+  // Centre 1.5 to the side at height 1.2 (every plane point sees the whole sphere, h > r), out
+  // of the camera's view of |x|, |z| < 0.6.
+  const double albedo = 0.6, L = 2.0, r = 0.4, h = 1.2, side = 1.5;
+  Scene scene = diskLitPlane(albedo, L, r, h, 0.12);
+  scene.lights[0] = makeAreaLight(gpu::LIGHT_SPHERE, {float(side), float(h), 0.0f}, float(r),
+                                  glm::vec3(float(L)));
+  expectPixelsMatchIrradiance(ctx(), scene, "sphere light", albedo, [&](glm::dvec3 p) {
+    const glm::dvec3 toCentre = glm::dvec3(side, h, 0.0) - p;
+    const double d = glm::length(toCentre);
+    return kPi * L * (r / d) * (r / d) * (toCentre.y / d);
+  });
 }
 
 // Intensity moments of an image about its centroid, in pixel units (pixel centres at i + 0.5).
@@ -273,6 +305,95 @@ TEST_F(Analytic, MotionStreakLength) {
   EXPECT_NEAR(std::sqrt(m.yy), b / 2.0, 0.05 * b / 2.0);
   EXPECT_NEAR(m.cx, width / 2.0, 0.25);
   EXPECT_NEAR(m.cy, height / 2.0, 0.25);
+}
+
+// Known directions through each all-around projection. An emitter (angular radius 0.1 rad, a
+// few pixels) placed in a chosen direction from a camera at the origin looking down -z with +y
+// up (so right = +x) must be seen in that direction: the mean of the pixels' directions, each
+// weighted by its radiance times the solid angle it covers, is the axis of the emitter's cap.
+// Each pixel's direction comes from the projection's own geometry, written here: equidistant
+// fisheye and dome, angle theta = r (fov / 2) from the forward axis at r of the image's
+// half-height, azimuth phi about it; equirectangular, phi = 2 pi (u - 1/2) about up from forward
+// and theta = pi v from up.
+struct Projection {
+  uint32_t kind;
+  double fov;  // fisheye and dome: full field of view
+  uint32_t width, height;
+  // The direction through continuous pixel coordinates (px, py) (0..width, 0..height).
+  glm::dvec3 direction(double px, double py) const {
+    const glm::dvec3 forward(0, 0, -1), right(1, 0, 0), up(0, 1, 0);
+    if (kind == gpu::CAMERA_EQUIRECTANGULAR) {
+      const double phi = 2 * kPi * (px / width - 0.5), theta = kPi * py / height;
+      return std::sin(theta) * std::sin(phi) * right + std::cos(theta) * up +
+             std::sin(theta) * std::cos(phi) * forward;
+    }
+    const double x = (2 * px / width - 1) * double(width) / height, y = 1 - 2 * py / height;
+    const double theta = std::hypot(x, y) * fov / 2, phi = std::atan2(y, x);
+    return std::cos(theta) * forward +
+           std::sin(theta) * (std::cos(phi) * right + std::sin(phi) * up);
+  }
+  // Solid angle of the pixel around (px, py), from the derivatives of direction().
+  double solidAngle(double px, double py) const {
+    const glm::dvec3 dx = direction(px + 0.5, py) - direction(px - 0.5, py);
+    const glm::dvec3 dy = direction(px, py + 0.5) - direction(px, py - 0.5);
+    return glm::length(glm::cross(dx, dy));
+  }
+};
+
+TEST_F(Analytic, AllAroundProjectionsSeeKnownDirections) {
+  struct Case {
+    const char* name;
+    Projection projection;
+    double theta, phi;  // the emitter's direction: angle from the forward axis and azimuth
+  };
+  const double deg = kPi / 180.0;
+  for (const Case& c :
+       {Case{"fisheye 220, 60 deg off axis",
+             {gpu::CAMERA_FISHEYE, 220 * deg, 64, 64},
+             60 * deg,
+             30 * deg},
+        Case{"fisheye 220, 100 deg off axis",
+             {gpu::CAMERA_FISHEYE, 220 * deg, 64, 64},
+             100 * deg,
+             -140 * deg},
+        Case{"dome, 45 deg off axis", {gpu::CAMERA_DOME, kPi, 64, 64}, 45 * deg, 120 * deg},
+        Case{"equirectangular",
+             {gpu::CAMERA_EQUIRECTANGULAR, kPi, 128, 64},
+             70 * deg,
+             -120 * deg}}) {
+    const Projection& p = c.projection;
+    const glm::dvec3 forward(0, 0, -1), right(1, 0, 0), up(0, 1, 0);
+    const glm::dvec3 d =
+        p.kind == gpu::CAMERA_EQUIRECTANGULAR
+            // theta from up, phi about up from forward
+            ? std::sin(c.theta) * std::sin(c.phi) * right + std::cos(c.theta) * up +
+                  std::sin(c.theta) * std::cos(c.phi) * forward
+            : std::cos(c.theta) * forward +
+                  std::sin(c.theta) * (std::cos(c.phi) * right + std::sin(c.phi) * up);
+    Scene scene = emitterScene(glm::vec3(10.0 * d), 1.0f, glm::vec3(0.0f), 1.0);
+    scene.camera.projection = p.kind;
+    scene.camera.fisheyeFovRadians = float(p.fov);
+    RenderOptions ro;
+    ro.width = p.width;
+    ro.height = p.height;
+    GpuRender g = renderGpu(ctx(), scene, ro, 64, 64);
+    ASSERT_FALSE(g.image.pixels.empty());
+    glm::dvec3 sum(0.0);
+    for (uint32_t y = 0; y < p.height; ++y) {
+      for (uint32_t x = 0; x < p.width; ++x) {
+        const double v = g.image.pixels[size_t(y) * p.width + x].x;
+        if (v > 0.0) sum += v * p.solidAngle(x + 0.5, y + 0.5) * p.direction(x + 0.5, y + 0.5);
+      }
+    }
+    const double pixelAngle = std::sqrt(p.solidAngle(p.width / 2.0, p.height / 2.0));
+    const double angle = std::acos(std::min(1.0, glm::dot(glm::normalize(sum), d)));
+    std::printf("[analytic] %-32s seen %.2e rad from its direction (%.3f of a pixel's %.3f rad)\n",
+                c.name, angle, angle / pixelAngle, pixelAngle);
+    // Measured 0.005 to 0.010 of a pixel's angle (dome, fisheye, equirectangular); bound 0.05:
+    // a fisheye field of view 1% off moves the 60 degree direction by ~0.17 of a pixel.
+    EXPECT_GT(glm::length(sum), 0.0) << c.name;
+    EXPECT_LT(angle, 0.05 * pixelAngle) << c.name;
+  }
 }
 
 }  // namespace
