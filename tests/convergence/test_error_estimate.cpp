@@ -1,8 +1,8 @@
 // The renderer's own error estimate (two interleaved half-buffers, Renderer::estimateError) against
 // the true error, measured with a reference, on two scenes whose noise has different sources: the
 // built-in Whitted scene (point lights: only the pixel footprint is sampled, edges and mirrored or
-// refracted edges) and scenes/soft_shadows.json (three area lights: penumbrae). And `--target-error`
-// (HeadlessOptions::targetError) stops where the true error is near the target.
+// refracted edges) and scenes/soft_shadows.json (three area lights: penumbrae). And
+// `--target-error` (HeadlessOptions::targetError) stops where the true error is near the target.
 //
 // What the factor must be (renderer.h). For independent samples (the random sampler) the estimate
 // is unbiased: estimate / true is 1 in expectation. Its spread is large, though: every pixel of a
@@ -11,17 +11,19 @@
 // table's luck moves all pixels together (measured per seed: 0.65 to 2.3). Pooled over 4 seeds
 // the ratio must lie in [0.5, 2]. For stratified and blue-noise samples the full set is better
 // than either half, so the estimate is an upper bound that grows looser with N (measured 2x to
-// 30x at 16-64 spp): only the lower side, 0.7, is asserted, with the noise allowance of the
-// random case. The stratified sampler's index shuffle (docs/distribution.md) left these ratios
-// where they were: pooled MSE ratio on soft_shadows 7.71 -> 7.68 at 16 spp, 22.8 -> 22.8 at 64
-// (relMSE 4.40 -> 3.52, 6.96 -> 6.80); blue noise 4.61, 6.22 and random 1.21, 1.11 unchanged;
-// whitted (pixel dimension only, which keeps table order) identical. relMSE divides by the image's own noisy mean^2 instead of the reference's, which
-// biases it low where a few samples hit something bright (soft_shadows' visible lights: 0.75), so
-// its lower bound is 0.5. Separately, the estimate must keep falling with N (the halves must
-// converge to the same image): the regression test of the half-buffer split (trace.comp).
-// The true error of an image x against a reference r rendered independently (other seed) is
-// MSE(x - r) - MSE(r); MSE(r) is the reference's own estimate, unbiased because the reference uses
-// random samples, and 1/16 of the smallest MSE measured here.
+// 30x at 16-64 spp): both sides are asserted around the pooled ratio measured for each scene,
+// sampler and count (written where checkScene is called), within a factor 2 either way (the
+// noise allowance of the random case), and never below 0.7 (0.5 for relMSE). The stratified
+// sampler's index shuffle (docs/distribution.md) left these ratios where they were: pooled MSE
+// ratio on soft_shadows 7.71 -> 7.68 at 16 spp, 22.8 -> 22.8 at 64 (relMSE 4.40 -> 3.52, 6.96
+// -> 6.80); blue noise 4.61, 6.22 and random 1.21, 1.11 unchanged; whitted (pixel dimension only,
+// which keeps table order) identical. relMSE divides by the image's own noisy mean^2 instead of the
+// reference's, which biases it low where a few samples hit something bright (soft_shadows' visible
+// lights: 0.75), so its lower bound is 0.5. Separately, the estimate must keep falling with N (the
+// halves must converge to the same image): the regression test of the half-buffer split
+// (trace.comp). The true error of an image x against a reference r rendered independently (other
+// seed) is MSE(x - r) - MSE(r); MSE(r) is the reference's own estimate, unbiased because the
+// reference uses random samples, and 1/16 of the smallest MSE measured here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,9 +66,17 @@ RenderOptions smallOptions(const Scene& scene, SamplerKind kind, uint32_t seed) 
   return o;
 }
 
+// Pooled ratios estimate / true measured on lavapipe (seeds 7-10) at 16 and 64 spp.
+struct MeasuredRatios {
+  double mse16, rel16, mse64, rel64;
+};
+struct SceneRatios {
+  MeasuredRatios stratified, blueNoise;
+};
+
 class HalfBufferEstimate : public GpuTest {
  protected:
-  void checkScene(const Scene& scene, const char* name) {
+  void checkScene(const Scene& scene, const char* name, const SceneRatios& measured) {
     constexpr uint32_t kMaxSpp = 64, kReferenceSpp = 16 * kMaxSpp;
     Result<GpuReference> ref =
         renderGpuReference(ctx(), scene, smallOptions(scene, SamplerKind::Random, 0xC0FFEE), kReferenceSpp);
@@ -103,8 +113,13 @@ class HalfBufferEstimate : public GpuTest {
           EXPECT_GT(ratioRel, 0.5) << name << " " << kindName << " " << spp;
           EXPECT_LT(ratioRel, 2.0) << name << " " << kindName << " " << spp;
         } else {
-          EXPECT_GT(ratioMse, 0.7) << name << " " << kindName << " " << spp;
-          EXPECT_GT(ratioRel, 0.5) << name << " " << kindName << " " << spp;
+          const MeasuredRatios& m =
+              kind == SamplerKind::Stratified ? measured.stratified : measured.blueNoise;
+          const double mse = spp == 16 ? m.mse16 : m.mse64, rel = spp == 16 ? m.rel16 : m.rel64;
+          EXPECT_GT(ratioMse, std::max(0.7, mse / 2)) << name << " " << kindName << " " << spp;
+          EXPECT_LT(ratioMse, 2 * mse) << name << " " << kindName << " " << spp;
+          EXPECT_GT(ratioRel, std::max(0.5, rel / 2)) << name << " " << kindName << " " << spp;
+          EXPECT_LT(ratioRel, 2 * rel) << name << " " << kindName << " " << spp;
         }
       }
     }
@@ -112,12 +127,20 @@ class HalfBufferEstimate : public GpuTest {
   static constexpr std::array<uint32_t, 4> kSeeds = {7, 8, 9, 10};
 };
 
-TEST_F(HalfBufferEstimate, TracksTrueErrorOnWhittedScene) { checkScene(makeWhittedScene(), "whitted"); }
+TEST_F(HalfBufferEstimate, TracksTrueErrorOnWhittedScene) {
+  // Measured pooled ratios MSE, relMSE: stratified 4.66, 4.22 (16 spp) and 20.99, 18.85 (64);
+  // blue noise 4.08, 3.59 and 6.43, 5.86. Bounds: a factor 2 either way.
+  checkScene(makeWhittedScene(), "whitted",
+             {{4.659, 4.216, 20.989, 18.848}, {4.076, 3.588, 6.426, 5.860}});
+}
 
 TEST_F(HalfBufferEstimate, TracksTrueErrorOnSoftShadows) {
   Result<Scene> scene = loadScene(sourceDir() / "scenes/soft_shadows.json");
   ASSERT_TRUE(scene.ok()) << scene.error().message;
-  checkScene(scene.value(), "soft_shadows");
+  // Measured pooled ratios MSE, relMSE: stratified 7.68, 3.52 (16 spp) and 22.84, 6.80 (64);
+  // blue noise 4.61, 2.10 and 6.22, 2.28. Bounds: a factor 2 either way.
+  checkScene(scene.value(), "soft_shadows",
+             {{7.678, 3.524, 22.842, 6.800}, {4.613, 2.098, 6.223, 2.281}});
 }
 
 // The halves converge to the same image for every sampler: from 16 to 256 spp the estimate falls
