@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -88,44 +89,105 @@ Result<EnvironmentMap> decodeHdr(const std::vector<unsigned char>& bytes, const 
   return map;
 }
 
+// The header and image of one EXR file, freed however decoding ends (tinyexr 1.0.1's LoadEXR
+// leaks both on its error paths, so its lower-level calls are used instead).
+struct ExrFile {
+  EXRHeader header;
+  EXRImage image;
+  bool imageLoaded = false;
+  ExrFile() {
+    InitEXRHeader(&header);
+    InitEXRImage(&image);
+  }
+  ~ExrFile() {
+    if (imageLoaded) FreeEXRImage(&image);
+    FreeEXRHeader(&header);  // tinyexr fills (allocates) the header even when parsing fails
+  }
+};
+
+// The channel named `name`, or -1.
+int exrChannel(const EXRHeader& header, const char* name) {
+  for (int c = 0; c < header.num_channels; ++c) {
+    if (std::strcmp(header.channels[c].name, name) == 0) return c;
+  }
+  return -1;
+}
+
 Result<EnvironmentMap> decodeExr(const std::vector<unsigned char>& bytes, const std::string& path) {
   EXRVersion version;
   if (ParseEXRVersionFromMemory(&version, bytes.data(), bytes.size()) != TINYEXR_SUCCESS) {
     return makeError(path, "not an OpenEXR file (no valid version header)");
   }
-  EXRHeader header;
-  InitEXRHeader(&header);
+  if (version.multipart || version.non_image) {
+    return makeError(path, "multi-part and deep OpenEXR files are not supported");
+  }
+  ExrFile exr;
   const char* err = nullptr;
-  if (ParseEXRHeaderFromMemory(&header, &version, bytes.data(), bytes.size(), &err) !=
+  if (ParseEXRHeaderFromMemory(&exr.header, &version, bytes.data(), bytes.size(), &err) !=
       TINYEXR_SUCCESS) {
-    FreeEXRHeader(&header);  // tinyexr fills (allocates) the header even when it fails
     return makeError(path, "cannot read the OpenEXR header: " + tinyexrReason(err));
   }
-  long long hw = (long long)header.data_window.max_x - header.data_window.min_x + 1;
-  long long hh = (long long)header.data_window.max_y - header.data_window.min_y + 1;
-  FreeEXRHeader(&header);
-  CURTAIN_TRY(checkSize(path, hw, hh));
-  CURTAIN_TRY(checkImageDimensions(hw, hh, bytes.size(), kEnvironmentMaxWidth,
+  const EXRHeader& header = exr.header;
+  const long long w = (long long)header.data_window.max_x - header.data_window.min_x + 1;
+  const long long h = (long long)header.data_window.max_y - header.data_window.min_y + 1;
+  CURTAIN_TRY(checkSize(path, w, h));
+  CURTAIN_TRY(checkImageDimensions(w, h, bytes.size(), kEnvironmentMaxWidth,
                                    kEnvironmentMaxHeight, path));
-  float* data = nullptr;
-  int w = 0, h = 0;
+  // R, G, B; a file with one channel (whatever its name) is grey.
+  int rgb[3] = {exrChannel(header, "R"), exrChannel(header, "G"), exrChannel(header, "B")};
+  if (header.num_channels == 1) rgb[0] = rgb[1] = rgb[2] = 0;
+  if (rgb[0] < 0 || rgb[1] < 0 || rgb[2] < 0) {
+    return makeError(path, "the OpenEXR file has no R, G and B channels (and more than one)");
+  }
+  for (int c = 0; c < header.num_channels; ++c) {
+    header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
+  }
   int rc = TINYEXR_ERROR_INVALID_DATA;
   try {  // tinyexr allocates with std::vector inside
-    rc = LoadEXRFromMemory(&data, &w, &h, bytes.data(), bytes.size(), &err);
+    rc = LoadEXRImageFromMemory(&exr.image, &exr.header, bytes.data(), bytes.size(), &err);
   } catch (const std::exception& e) {
     return makeError(path, std::string("cannot decode the OpenEXR file: ") + e.what());
   }
   if (rc != TINYEXR_SUCCESS) {
     return makeError(path, "cannot decode the OpenEXR file: " + tinyexrReason(err));
   }
-  Status size = checkSize(path, w, h);
-  if (!size) {
-    std::free(data);
-    return size.error();
+  exr.imageLoaded = true;
+  const EXRImage& image = exr.image;
+  if (image.width != w || image.height != h) {
+    return makeError(path, "the decoded image is " + sizeText(image.width, image.height) +
+                               ", its header says " + sizeText(w, h));
   }
-  Result<EnvironmentMap> map = fromFloats(path, data, w, h, 4);
-  std::free(data);
-  return map;
+  // RGBA floats, as fromFloats reads them; tiles are placed by their offsets, clipped to the image.
+  std::vector<float> rgba(size_t(w) * size_t(h) * 4, 0.0f);
+  auto put = [&](const unsigned char* const* channels, size_t src, long long x, long long y) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    for (int k = 0; k < 3; ++k) {
+      rgba[4 * (size_t(y) * size_t(w) + size_t(x)) + size_t(k)] =
+          reinterpret_cast<const float*>(channels[rgb[k]])[src];
+    }
+  };
+  if (header.tiled) {
+    if (!image.tiles) return makeError(path, "the tiled OpenEXR file has no tiles");
+    for (int t = 0; t < image.num_tiles; ++t) {
+      const EXRTile& tile = image.tiles[t];
+      if (tile.width > header.tile_size_x || tile.height > header.tile_size_y || !tile.images) {
+        return makeError(path, "OpenEXR tile " + std::to_string(t) + " is larger than the tile size");
+      }
+      for (int j = 0; j < tile.height; ++j) {
+        for (int i = 0; i < tile.width; ++i) {
+          put(tile.images, size_t(j) * size_t(header.tile_size_x) + size_t(i),
+              (long long)tile.offset_x * header.tile_size_x + i,
+              (long long)tile.offset_y * header.tile_size_y + j);
+        }
+      }
+    }
+  } else {
+    if (!image.images) return makeError(path, "the OpenEXR file has no image data");
+    for (long long y = 0; y < h; ++y) {
+      for (long long x = 0; x < w; ++x) put(image.images, size_t(y * w + x), x, y);
+    }
+  }
+  return fromFloats(path, rgba.data(), int(w), int(h), 4);
 }
 
 Result<std::vector<unsigned char>> readBytes(const std::string& path) {

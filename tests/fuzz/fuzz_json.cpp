@@ -1,0 +1,3 @@
+// libFuzzer target: Curtain JSON scenes through loadScene.
+#define CURTAIN_FUZZ_TARGET curtain::fuzz::Target::Json
+#include "fuzz_target.h"
