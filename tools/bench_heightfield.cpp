@@ -20,14 +20,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/heightfield/heightfield_generators.h"
+#include "core/parse_number.h"
 #include "render/camera_params.h"
 #include "render/ray_batch_tracer.h"
 #include "vk/context.h"
+#include "tool_options.h"
 
 using namespace curtain;
+using curtain::tools::valueOrExit;
 
 namespace {
 
@@ -53,12 +57,12 @@ Args parseArgs(int argc, char** argv) {
       return argv[++i];
     };
     if (s == "--max-side") {
-      a.maxSide = uint32_t(std::stoul(next()));
+      a.maxSide = valueOrExit("bench_heightfield", parseUnsigned(s, next(), 64, 1u << 14));
     } else if (s == "--size") {
-      std::string v = next();
-      if (std::sscanf(v.c_str(), "%ux%u", &a.width, &a.height) != 2) usage("--size wants WxH");
+      std::tie(a.width, a.height) = valueOrExit("bench_heightfield", parseSize(s, next()));
+      if (!a.width || !a.height) usage("--size: width and height must be at least 1");
     } else if (s == "--reps") {
-      a.reps = std::max(1u, uint32_t(std::stoul(next())));
+      a.reps = valueOrExit("bench_heightfield", parseUnsigned(s, next(), 1, 100000));
     } else if (s == "--device") {
       a.device = next();
     } else {
