@@ -17,6 +17,10 @@ case "$mode" in
     ;;
   test)
     ctest --test-dir build --output-on-failure -j2 --timeout 900
+    # Hostile input (issue 18): every fuzz target for a bounded time, the kept inputs replayed,
+    # and the ASan + UBSan build of the CPU test groups (README, "Hostile input").
+    tools/fuzz.sh "${CURTAIN_FUZZ_SECONDS:-20}"
+    tools/sanitize.sh
     ;;
   *)
     echo "usage: tools/quickstart.sh render|test" >&2

@@ -13,6 +13,7 @@ PACKAGES=(
   libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libtinyexr-dev libtinyobjloader-dev
   googletest libgtest-dev libglfw3-dev libembree-dev
   xvfb xauth python3-venv
+  clang libfuzzer-14-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
