@@ -62,6 +62,15 @@ RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
 template <typename T>
 Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what) {
   if (data.empty()) return vk::Buffer{};  // left out: see gpu_scene.h
+  // A storage descriptor covers the whole buffer, so the buffer must fit the device's range
+  // (the Vulkan minimum is 2^27 bytes; lavapipe and most GPUs allow 2^32 - 1 or more).
+  const uint64_t bytes = uint64_t(data.size()) * sizeof(T);
+  const uint64_t range = ctx.properties().limits.maxStorageBufferRange;
+  if (bytes > range) {
+    return Error{std::string("the scene's ") + what + " buffer needs " + std::to_string(bytes) +
+                 " bytes, more than this device's " + std::to_string(range) +
+                 " (maxStorageBufferRange)"};
+  }
   // Texel usage too: the traversal may read nodes, references and triangles through texel views.
   Result<vk::Buffer> b = vk::Buffer::create(
       ctx, data.size() * sizeof(T),
