@@ -80,7 +80,7 @@ TEST(JsonSceneErrors, RootMustBeAnObject) {
 TEST(JsonSceneErrors, UnknownTopLevelKey) {
   EXPECT_EQ(parseError(R"({"sphere": []})"),
             "scene.json: /sphere: unknown key (allowed: camera, settings, background, ambient, "
-            "materials, lights, spheres, cones, meshes, gltf, heightfields)");
+            "materials, lights, spheres, cones, meshes, gltf, heightfields, environment)");
 }
 
 TEST(JsonSceneErrors, ListsMustBeArrays) {

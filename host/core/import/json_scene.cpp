@@ -7,6 +7,7 @@
 
 #include "gltf_importer.h"
 #include "json_document.h"
+#include "json_environment.h"
 #include "json_fields.h"
 #include "json_heightfield.h"
 #include "json_motion.h"
@@ -25,7 +26,8 @@ class JsonSceneParser {
   Status parse(const Json& document) {
     JsonNode root{document, "", file_};
     CURTAIN_TRY(checkKeys(root, {"camera", "settings", "background", "ambient", "materials",
-                                 "lights", "spheres", "cones", "meshes", "gltf", "heightfields"}));
+                                 "lights", "spheres", "cones", "meshes", "gltf", "heightfields",
+                                 "environment"}));
     if (root.has("settings")) {
       Result<RenderSettings> s = parseJsonSettings(root.child("settings"), scene_.settings);
       if (!s) return s.error();
@@ -33,6 +35,11 @@ class JsonSceneParser {
     }
     if (root.has("background")) CURTAIN_TRY(readInto(root.child("background"), scene_.background));
     if (root.has("ambient")) CURTAIN_TRY(readInto(root.child("ambient"), scene_.ambient));
+    if (root.has("environment")) {
+      Result<EnvironmentDesc> env = parseJsonEnvironment(root.child("environment"), baseDir_);
+      if (!env) return env.error();
+      scene_.environment = env.value();
+    }
     // The camera before the geometry: motion is sampled over its shutter.
     if (root.has("camera")) {
       Result<Camera> camera = parseJsonCamera(root.child("camera"));
