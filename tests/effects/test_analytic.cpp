@@ -396,5 +396,54 @@ TEST_F(Analytic, AllAroundProjectionsSeeKnownDirections) {
   }
 }
 
+// The tent filter's footprint (docs/distribution.md: each sub-pixel coordinate warped to a tent of
+// radius one pixel). A straight vertical edge of an emitter (radiance 1 for x > edge, black
+// elsewhere) in front of a pinhole camera: a pixel whose centre lies e pixels left of the edge
+// sees the fraction of its samples beyond it, P(t > e) for t of density 1 - |t| on [-1, 1]:
+// (1 - e)^2 / 2 for 0 <= e <= 1 and 1 - (1 + e)^2 / 2 for -1 <= e < 0, so the edge spreads over
+// three columns; the box filter's footprint, a ramp over one column, must fail the same check.
+TEST_F(Analytic, TentFilterFootprintAcrossAnEdge) {
+  const uint32_t w = 32, h = 4, spp = 256;
+  const double tanHalf = 0.25, aspect = double(w) / h, depth = 2.0;
+  const double edgePixel = 16.05;  // where the edge falls, in pixel units from the left
+  const double edgeX = ((2.0 * edgePixel / w) - 1.0) * tanHalf * aspect * depth;
+  Scene scene = emitterScene(glm::vec3(0.0f, 0.0f, -100.0f), 0.001f, glm::vec3(0.0f), tanHalf);
+  scene.spheres.clear();
+  oracle::addQuad(scene, glm::vec3(float(edgeX), -5.0f, float(-depth)), glm::vec3(10, 0, 0),
+                  glm::vec3(0, 10, 0), 0);
+  auto tent = [](double e) {
+    if (e >= 1.0) return 0.0;
+    if (e <= -1.0) return 1.0;
+    return e >= 0.0 ? (1.0 - e) * (1.0 - e) / 2.0 : 1.0 - (1.0 + e) * (1.0 + e) / 2.0;
+  };
+  for (uint32_t filter : {gpu::FILTER_TENT, gpu::FILTER_BOX}) {
+    RenderOptions ro;
+    ro.width = w;
+    ro.height = h;
+    ro.pixelFilter = filter;
+    GpuRender g = renderGpu(ctx(), scene, ro, spp, 64);
+    ASSERT_FALSE(g.image.pixels.empty());
+    double worst = 0.0;
+    for (uint32_t y = 0; y < h; ++y) {
+      for (uint32_t x = 0; x < w; ++x) {
+        const double expected = tent(edgePixel - (x + 0.5));
+        worst = std::max(worst, std::abs(g.image.pixels[size_t(y) * w + x].x - expected));
+      }
+    }
+    const bool isTent = filter == gpu::FILTER_TENT;
+    std::printf(
+        "[analytic] %s filter across an edge: worst |pixel - tent footprint| %.2e at %u "
+        "spp\n",
+        isTent ? "tent" : "box", worst, spp);
+    // Measured: tent 2.8e-3 (stratified samples, 256 per pixel), bound 0.01; the box filter's
+    // ramp 0.104 off the tent's footprint, required above 0.05.
+    if (isTent) {
+      EXPECT_LT(worst, 0.01);
+    } else {
+      EXPECT_GT(worst, 0.05);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace curtain::test
