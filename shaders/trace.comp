@@ -5,6 +5,8 @@
 // throughput * (local lighting) to the pixel, so the order of expansion does not matter.
 // Distribution effects (docs/distribution.md) draw their sample values from host-made tables.
 #include "lib/common.glsl"
+// The traversal tests glTF alpha masks (lib/alpha_mask.glsl): this kernel binds the textures.
+#define CURTAIN_TRAVERSAL_ALPHA
 #include "lib/frame.glsl"
 #include "lib/shading.glsl"
 #include "lib/optics.glsl"
@@ -121,7 +123,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     Material m = materials[s.material];
     // The full variant also runs scenes without textures, whose slot buffer is the 16-byte
     // placeholder: its length (0 records) decides at run time.
-    if (HAS_TEXTURES && (hit.primRef >> PRIM_KIND_SHIFT) == PRIM_TRIANGLE && isGltfMaterial(m) &&
+    if (HAS_TEXTURES && (hit.primRef >> PRIM_KIND_SHIFT) == PRIM_TRIANGLE &&
         uint(materialTextures.length()) > s.material) {
       // The cone keeps the camera's per-pixel spread through every bounce (docs/textures.md).
       uint triangle = hit.primRef & PRIM_INDEX_MASK;

@@ -18,16 +18,16 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
   for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
   Scene& scene = s.value();
   // What the importer reads but the kernel does not use yet: said once rather than rendered
-  // without a word (docs/textures.md).
-  size_t alphaMaterials = 0;
+  // without a word (docs/textures.md, "Alpha": MASK is honoured, BLEND not yet).
+  size_t blendMaterials = 0;
   for (const MaterialTextures& mt : scene.materialTextures) {
-    alphaMaterials += mt.alphaMode != gpu::ALPHA_MODE_OPAQUE;
+    blendMaterials += mt.alphaMode == gpu::ALPHA_MODE_BLEND;
   }
-  if (alphaMaterials > 0) {
+  if (blendMaterials > 0) {
     std::fprintf(stderr,
-                 "curtain: warning: %s: ignoring the alpha mode (MASK or BLEND) of %zu "
-                 "material(s): rendered opaque\n",
-                 scene.source.c_str(), alphaMaterials);
+                 "curtain: warning: %s: alphaMode BLEND of %zu material(s) is not supported: "
+                 "rendered opaque\n",
+                 scene.source.c_str(), blendMaterials);
   }
   EnvironmentDesc& env = scene.environment;
   const bool unlit = hasNoLight(scene);

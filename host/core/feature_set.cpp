@@ -41,6 +41,7 @@ const char* featureName(uint32_t f) {
     case gpu::FEATURE_ENVIRONMENT: return "environment";
     case gpu::FEATURE_GLTF_BRDF: return "gltf-brdf";
     case gpu::FEATURE_TEXTURES: return "textures";
+    case gpu::FEATURE_ALPHA_MASK: return "alpha-mask";
     default: return "unknown";
   }
 }
@@ -109,6 +110,7 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   if (hasMotion(scene)) m |= gpu::FEATURE_MOTION_BLUR;
   if (scene.environment.kind != gpu::ENV_NONE) m |= gpu::FEATURE_ENVIRONMENT;
   if (usesSurfaceAttributes(scene)) m |= gpu::FEATURE_TEXTURES;
+  if (usesAlphaMask(scene)) m |= gpu::FEATURE_ALPHA_MASK;
   if (scene.camera.projection == gpu::CAMERA_FISHEYE) m |= gpu::FEATURE_CAMERA_FISHEYE;
   if (scene.camera.projection == gpu::CAMERA_EQUIRECTANGULAR) m |= gpu::FEATURE_CAMERA_PANORAMA;
   if (scene.camera.projection == gpu::CAMERA_DOME) m |= gpu::FEATURE_CAMERA_DOME;

@@ -13,9 +13,20 @@ GpuGeometry flattenGeometry(const Scene& scene) {
 }
 
 bool usesSurfaceAttributes(const Scene& scene) {
-  if (!scene.textures.empty()) return true;
+  if (!scene.textures.empty() || usesAlphaMask(scene)) return true;
   for (const MeshInstance& inst : scene.instances) {
     if (!scene.meshes[inst.mesh].colors.empty()) return true;
+  }
+  return false;
+}
+
+bool usesAlphaMask(const Scene& scene) {
+  for (const MeshInstance& inst : scene.instances) {
+    const uint32_t m = scene.meshes[inst.mesh].material;
+    if (m < scene.materialTextures.size() &&
+        scene.materialTextures[m].alphaMode == gpu::ALPHA_MODE_MASK) {
+      return true;
+    }
   }
   return false;
 }

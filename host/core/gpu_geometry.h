@@ -31,8 +31,13 @@ struct GpuGeometry {
 
 GpuGeometry flattenGeometry(const Scene& scene);
 
-// Whether the scene has textures or vertex colours, so that triangles carry TriangleAttributes.
+// Whether the scene has textures, vertex colours or alpha-masked materials, so that triangles carry
+// TriangleAttributes and the material texture records are uploaded.
 bool usesSurfaceAttributes(const Scene& scene);
+
+// Whether some mesh has a material with glTF alphaMode MASK (FEATURE_ALPHA_MASK): the traversal
+// then tests the coverage of its triangles' hits (docs/textures.md, "Alpha").
+bool usesAlphaMask(const Scene& scene);
 
 // Twice the area is zero (or not finite): such a triangle is kept for numbering but never hit
 // (core/primitives/triangle_primitive.cpp).

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "../core/gpu_geometry.h"
+#include "alpha_mask.h"
 #include "area_lights.h"
 #include "gltf_brdf.h"
 #include "intersect.h"
@@ -114,6 +115,11 @@ bool Oracle::occluded(const Ray& ray, double tMax, double time) const {
   return occludedExcluding(ray, Exclusion{gpu::INVALID_INDEX, 0.0}, tMax, time);
 }
 
+bool Oracle::cutAway(const OracleKind& kind, uint32_t index, glm::dvec2 bary) const {
+  return kind.kind == gpu::PRIM_TRIANGLE && !textures_.materials.empty() &&
+         alphaMasked(textures_, world_.triangles[index], bary);
+}
+
 Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax,
                                 double time) const {
   // Find the closest primitive first, then build the hit record once.
@@ -127,6 +133,7 @@ Hit Oracle::closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax
       if (kind.skipsExcluded && ref == ex.primRef) continue;
       glm::dvec2 bary(0.0);
       if (auto t = kind.intersect(world_, i, ray, ex.tMin, tBest, time, &bary)) {
+        if (cutAway(kind, i, bary)) continue;
         tBest = *t;
         best = ref;
         bestBary = bary;
@@ -143,7 +150,10 @@ bool Oracle::occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax,
     const size_t n = kind.count(world_);
     for (uint32_t i = 0; i < n; ++i) {
       if (kind.skipsExcluded && makePrimRef(kind.kind, i) == ex.primRef) continue;
-      if (kind.intersect(world_, i, ray, ex.tMin, tMax, time, nullptr)) return true;
+      glm::dvec2 bary(0.0);
+      if (kind.intersect(world_, i, ray, ex.tMin, tMax, time, &bary) && !cutAway(kind, i, bary)) {
+        return true;
+      }
     }
   }
   return false;

@@ -15,6 +15,7 @@
 #include "../core/texture/texture_gpu.h"
 #include "environment.h"
 #include "ray.h"
+#include "primitive_kinds.h"
 #include "world.h"
 
 namespace curtain::oracle {
@@ -81,6 +82,9 @@ class Oracle {
     uint32_t primRef = gpu::INVALID_INDEX;
     double tMin = 0.0;
   };
+  // Whether a hit at bary on primitive `index` of `kind` is no hit: a triangle whose glTF alpha
+  // mask cuts it away there (alpha_mask.h).
+  bool cutAway(const OracleKind& kind, uint32_t index, glm::dvec2 bary) const;
   Hit closestHitExcluding(const Ray& ray, const Exclusion& ex, double tMax, double time) const;
   bool occludedExcluding(const Ray& ray, const Exclusion& ex, double tMax, double time) const;
   // `path`: the distance from the camera to ray's origin along the ray tree (ray cones).

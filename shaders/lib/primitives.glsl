@@ -12,6 +12,9 @@
 #include "lib/scene_buffers.glsl"
 #include "lib/sphere.glsl"
 #include "lib/triangle.glsl"
+#ifdef CURTAIN_TRAVERSAL_ALPHA
+#include "lib/alpha_mask.glsl"
+#endif
 
 // Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
 bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, inout Hit hit) {
@@ -22,6 +25,9 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
     Triangle tri = triangleAtTime(index);
     found = intersectTriangle(org, shear, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
+#ifdef CURTAIN_TRAVERSAL_ALPHA
+    if (found && HAS_ALPHA_MASK) found = !alphaMasked(tri.material, index, b1, b2);
+#endif
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
     Sphere s = sphereAtTime(index);
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);

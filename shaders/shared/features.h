@@ -33,7 +33,9 @@ CURTAIN_CONST(uint, FEATURE_CAMERA_DOME, 1u << 24);
 CURTAIN_CONST(uint, FEATURE_ENVIRONMENT, 1u << 25);  // light from outside (shared/environment.h)
 CURTAIN_CONST(uint, FEATURE_GLTF_BRDF, 1u << 26);    // MATERIAL_GLTF materials
 CURTAIN_CONST(uint, FEATURE_TEXTURES, 1u << 27);     // textures and vertex colours (shared/textures.h)
-CURTAIN_CONST(uint, FEATURE_COUNT, 28u);
-CURTAIN_CONST(uint, FEATURE_ALL, (1u << 28) - 1u);
+// glTF alphaMode MASK: the traversal skips triangle hits whose coverage is below the cutoff.
+CURTAIN_CONST(uint, FEATURE_ALPHA_MASK, 1u << 28);
+CURTAIN_CONST(uint, FEATURE_COUNT, 29u);
+CURTAIN_CONST(uint, FEATURE_ALL, (1u << 29) - 1u);
 CURTAIN_END_SHARED
 #endif
