@@ -445,5 +445,46 @@ TEST_F(Analytic, TentFilterFootprintAcrossAnEdge) {
   }
 }
 
+// A white furnace for the glossy lobe (docs/distribution.md, "Glossy reflection"): a black plane
+// with a white mirror weight (reflection 1, roughness 0.3 and 0.6) under a background of radiance
+// 1, seen straight down within 8 degrees of its normal. Every reflected direction the lobe can
+// produce there lies above the surface (cos^g with g = 245 and 13.4: the probability of reaching
+// 80 degrees from R is below 1e-10), so an energy-conserving lobe returns exactly 1 at every
+// pixel, whatever the sample; a lobe weighted by a wrong pdf, or one that gains or loses energy,
+// does not.
+TEST_F(Analytic, GlossyLobeWhiteFurnace) {
+  for (float roughness : {0.3f, 0.6f}) {
+    Scene scene = emitterScene(glm::vec3(0.0f, 0.0f, -100.0f), 0.001f, glm::vec3(0.0f), 0.14);
+    scene.spheres.clear();
+    Material glossy = makeDiffuseMaterial(glm::vec3(0.0f), true);
+    glossy.reflection = glm::vec3(1.0f);
+    glossy.roughness = roughness;
+    oracle::addQuad(scene, {-5.0f, 0.0f, -5.0f}, {0.0f, 0.0f, 10.0f}, {10.0f, 0.0f, 0.0f},
+                    oracle::addMaterial(scene, glossy, "glossy"));
+    scene.background = glm::vec3(1.0f);
+    scene.camera.position = {0.0f, 3.0f, 0.0f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.camera.up = {0.0f, 0.0f, -1.0f};
+    RenderOptions ro;
+    ro.width = 32;
+    ro.height = 24;
+    ro.maxDepth = 2;
+    GpuRender g = renderGpu(ctx(), scene, ro, 16, 16);
+    ASSERT_FALSE(g.image.pixels.empty());
+    double worst = 0.0;
+    for (const glm::vec3& p : g.image.pixels) {
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(double(p[c]) - 1.0));
+    }
+    std::printf(
+        "[analytic] glossy white furnace, roughness %.1f: worst |pixel - 1| %.2e, %llu "
+        "reflected rays\n",
+        roughness, worst, (unsigned long long)g.rays.reflected);
+    // Measured 0 at both roughnesses (32x24, 16 spp, every pixel on the plane); bound 1e-5, the
+    // float rounding of a few products of 1.
+    EXPECT_LT(worst, 1e-5) << roughness;
+    EXPECT_EQ(g.rays.reflected, uint64_t(ro.width) * ro.height * 16) << roughness;
+  }
+}
+
 }  // namespace
 }  // namespace curtain::test
