@@ -81,9 +81,20 @@ void frameSceneBounds(Scene& scene) {
   cam.target = c;
   cam.up = glm::vec3(0.0f, 1.0f, 0.0f);
   cam.verticalFovRadians = 0.8f;
-  // Distance at which the bounding sphere fits the vertical field of view, looking down -Z.
+  // Distance at which the bounding sphere fits the vertical field of view, looking down -Z; a
+  // flat scene (extent on x or y under 1e-3 of its largest) is seen face on instead: from +X, or
+  // from above with -Z up, so that a ground plane or a card is not framed edge on.
   float distance = radius / std::sin(0.5f * cam.verticalFovRadians);
-  cam.position = c + glm::vec3(0.0f, 0.0f, distance);
+  const glm::vec3 e = b.extent();
+  const float largest = std::max(e.x, std::max(e.y, e.z));
+  glm::vec3 from(0.0f, 0.0f, 1.0f);
+  if (e.y < 1e-3f * largest && e.z >= 1e-3f * largest) {
+    from = glm::vec3(0.0f, 1.0f, 0.0f);
+    cam.up = glm::vec3(0.0f, 0.0f, -1.0f);
+  } else if (e.x < 1e-3f * largest && e.z >= 1e-3f * largest) {
+    from = glm::vec3(1.0f, 0.0f, 0.0f);
+  }
+  cam.position = c + distance * from;
   cam.focusDistance = distance;
   scene.hasCamera = true;
 }
