@@ -5,6 +5,7 @@
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh_wide.h"
 #include "core/texture/texture_gpu.h"
+#include "storage_limits.h"
 
 namespace curtain {
 
@@ -182,6 +183,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(triangleAttributes, g.triangleAttributes, "triangle attributes")
   // Vertex colours alone need the material slots too (every slot empty).
   if (usesSurfaceAttributes(scene)) {
+    CURTAIN_TRY(checkTexturesFit(scene, maxTexels));
     Result<TextureGpuData> t = makeTextureGpuData(scene);
     if (!t.ok()) return t.error();
     if (t->texelCount() > maxTexels) {

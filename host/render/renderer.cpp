@@ -9,6 +9,7 @@
 #include "core/camera_basis.h"
 #include "core/sample_tables.h"
 #include "embedded_shaders.h"
+#include "storage_limits.h"
 #include "vk/check.h"
 
 namespace curtain {
@@ -120,6 +121,7 @@ Status Renderer::createBuffers(uint32_t maxDepth) {
   CURTAIN_TRY(make(output_, pixels * sizeof(uint32_t), storage, vk::MemoryKind::HostVisible,
                    "display image"));
   sampleTableBuffer_.uploadVector(tables_.values);
+  CURTAIN_TRY(checkEnvironmentFits(scene_, ctx_.properties().limits.maxStorageBufferRange));
   const EnvironmentGpuData environment = environmentGpuData(scene_.environment);
   CURTAIN_TRY(make(environmentTexels_, environment.texels.size() * sizeof(glm::vec3), storage,
                    vk::MemoryKind::DeviceLocal, "environment map"));
