@@ -117,6 +117,28 @@ def area_light():
     }
 
 
+@scene
+def environment_constant():
+    """Light from outside only (docs/environment.md): a constant sky lights diffuse spheres and a
+    ground through their shadow rays, and a mirror sphere reflects it. Curtain's diffuse term
+    under the sky is Mitsuba's emitter-sampled direct light from a `constant` emitter (its Phong
+    highlight would see only scene lights; there is none here)."""
+    return {
+        "camera": {"position": [0.0, 1.6, 5.0], "lookAt": [0.0, 0.6, 0.0], "fov": 40.0},
+        "background": [0.0, 0.0, 0.0],
+        "environment": {"kind": "constant", "radiance": [0.6, 0.8, 1.0]},
+        "maxDepth": 3,
+        "materials": {"ground": {"type": "diffuse", "albedo": [0.7, 0.7, 0.7]},
+                      "clay": {"type": "diffuse", "albedo": [0.8, 0.45, 0.3]},
+                      "mirror": {"type": "mirror"}},
+        "lights": [],
+        "spheres": [{"center": [-1.1, 0.6, 0.0], "radius": 0.6, "material": "clay"},
+                    {"center": [0.3, 0.6, -0.4], "radius": 0.6, "material": "mirror"},
+                    {"center": [1.4, 0.35, 0.6], "radius": 0.35, "material": "clay"}],
+        "quads": [_ground()],
+    }
+
+
 def _cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
@@ -165,6 +187,7 @@ def to_curtain(s, width, height, spp):
         "spheres": [{"center": sp["center"], "radius": sp["radius"], "material": sp["material"]}
                     for sp in s.get("spheres", [])],
         "meshes": meshes,
+        **({"environment": s["environment"]} if "environment" in s else {}),
     }
 
 
@@ -222,6 +245,11 @@ def to_mitsuba(s, width, height):
             d[f"light_{i}"] = {"type": "rectangle", "to_world": quad_transform(l["center"], l["u"], l["v"]),
                                "bsdf": {"type": "diffuse", "reflectance": rgb([0.0, 0.0, 0.0])},
                                "emitter": {"type": "area", "radiance": rgb(l["radiance"])}}
+    env = s.get("environment")
+    if env and env["kind"] == "constant":
+        d["environment"] = {"type": "constant", "radiance": rgb(env["radiance"])}
+    elif env:
+        raise ValueError(f"environment kind {env['kind']}")
     return d
 
 

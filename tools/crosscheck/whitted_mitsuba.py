@@ -10,7 +10,9 @@ ray tree branches into reflection and refraction with weights F and 1 - F exactl
 does, instead of choosing one at random. Nothing here comes from Curtain's code.
 
 The rules that make it the same function as Curtain's (docs/whitted.md):
-- a miss returns the background (a constant, not a Mitsuba emitter, so it lights nothing);
+- a miss returns the background (a constant, not a Mitsuba emitter, so it lights nothing), or
+  the scene's environment emitter's radiance in the ray's direction when it has one (that
+  emitter is then also sampled, like every light, at smooth surfaces: docs/environment.md);
 - a hit adds its emission, then, at a smooth (non-delta) surface, every light once, shadowed by
   any surface (Mitsuba's ray_test treats glass as opaque, as Curtain's shadow rays do);
 - at a delta surface, depth < maxDepth: the reflected and the transmitted rays, each with its
@@ -52,7 +54,9 @@ def _trace(scene, emitters, ray, n, max_depth, background, seed):
         active = dr.full(mi.Bool, True, m)
         si = scene.ray_intersect(ray, active)
         hit = si.is_valid()
-        L = dr.select(hit, mi.Color3f(0.0), background)
+        env = scene.environment()
+        sky = env.eval(si, ~hit) if env is not None else background
+        L = dr.select(hit, mi.Color3f(0.0), sky)
         L += dr.select(hit, si.emitter(scene, hit).eval(si, hit), mi.Color3f(0.0))
         bsdf = si.bsdf(ray)
         flags = bsdf.flags()
