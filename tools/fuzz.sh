@@ -71,8 +71,8 @@ for t in "${TARGETS[@]}"; do
     -print_final_stats=1 "$corpus" "$BUILD_DIR/seeds/$t" >"$log" 2>&1
   rc=$?
   set -e
-  execs=$(grep -E "stat::number_of_executed_units" "$log" | tail -1 | awk '{print $2}')
-  cov=$(grep -oE "cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9a-zA-Z]+" "$log" | tail -1)
+  execs=$(grep -E "stat::number_of_executed_units" "$log" | tail -1 | awk '{print $2}' || true)
+  cov=$(grep -oE "cov: [0-9]+ ft: [0-9]+ corp: [0-9]+/[0-9a-zA-Z]+" "$log" | tail -1 || true)
   found=$(find "$findings" -type f | wc -l)
   echo "fuzz: $t: rc $rc, ${execs:-?} executions in ${SECONDS_PER_TARGET} s, $cov, $seeds seeds, $found findings in $findings ($log)"
   if [ "$rc" != 0 ] || [ "$found" != 0 ]; then

@@ -99,6 +99,8 @@ struct ExrFile {
     InitEXRHeader(&header);
     InitEXRImage(&image);
   }
+  // On failure LoadEXRImageFromMemory frees the image itself (tinyexr 1.0.1's DecodeEXRImage),
+  // leaving the pointers dangling: only a loaded image is freed here.
   ~ExrFile() {
     if (imageLoaded) FreeEXRImage(&image);
     FreeEXRHeader(&header);  // tinyexr fills (allocates) the header even when parsing fails
@@ -142,6 +144,9 @@ Result<EnvironmentMap> decodeExr(const std::vector<unsigned char>& bytes, const 
   for (int c = 0; c < header.num_channels; ++c) {
     header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
   }
+  // The channel count is set before decoding: the FreeEXRImage that tinyexr calls when a chunk
+  // fails to decode frees the per-channel planes by it, and would leak them at 0.
+  exr.image.num_channels = header.num_channels;
   int rc = TINYEXR_ERROR_INVALID_DATA;
   try {  // tinyexr allocates with std::vector inside
     rc = LoadEXRImageFromMemory(&exr.image, &exr.header, bytes.data(), bytes.size(), &err);

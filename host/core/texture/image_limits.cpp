@@ -52,9 +52,10 @@ Status checkJpegHuffmanTables(const unsigned char* b, size_t size, const std::st
     const size_t length = (size_t(b[p + 2]) << 8) | b[p + 3];
     const size_t end = std::min(size, p + 2 + length);
     if (m == 0xC4) {
-      for (size_t t = p + 4; t + 17 <= end;) {
+      // stb reads a table that starts inside the segment even when it runs past its end.
+      for (size_t t = p + 4; t < end;) {
         size_t codes = 0;
-        for (size_t i = 1; i <= 16; ++i) codes += b[t + i];
+        for (size_t i = 1; i <= 16 && t + i < size; ++i) codes += b[t + i];
         if (codes > 256) {
           return makeError(where, "a JPEG Huffman table at byte " + std::to_string(t) + " has " +
                                       std::to_string(codes) + " codes (at most 256)");
@@ -63,6 +64,25 @@ Status checkJpegHuffmanTables(const unsigned char* b, size_t size, const std::st
       }
     }
     p += 2 + std::max<size_t>(length, 2);
+  }
+  return {};
+}
+
+// stb_image sizes its IDAT buffer by a chunk's length before reading the chunk (realloc of up to
+// 2 GiB for a few bytes), so every chunk's length is checked against the file first (PNG spec
+// 5.3: length, type, data, CRC).
+Status checkPngChunks(const unsigned char* b, size_t size, const std::string& where) {
+  for (size_t p = 8; p + 8 <= size;) {
+    const uint64_t length = (uint64_t(b[p]) << 24) | (uint64_t(b[p + 1]) << 16) |
+                            (uint64_t(b[p + 2]) << 8) | b[p + 3];
+    const std::string type(reinterpret_cast<const char*>(b + p + 4), 4);
+    if (length + 12 > size - p) {
+      return makeError(where, "PNG chunk at byte " + std::to_string(p) + " claims " +
+                                  std::to_string(length) + " bytes, the file has " +
+                                  std::to_string(size - p) + " left");
+    }
+    if (type == "IEND") break;
+    p += size_t(length) + 12;
   }
   return {};
 }
@@ -78,6 +98,7 @@ Status checkStbImageHeader(const unsigned char* bytes, size_t size, uint32_t max
   const bool jpeg = size >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
   if (!png && !jpeg) return makeError(where, "not a PNG or JPEG file");
   if (jpeg) CURTAIN_TRY(checkJpegHuffmanTables(bytes, size, where));
+  if (png) CURTAIN_TRY(checkPngChunks(bytes, size, where));
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(bytes, int(size), &w, &h, &n)) {
     const char* why = stbi_failure_reason();

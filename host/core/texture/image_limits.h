@@ -30,7 +30,8 @@ Status checkImageDimensions(int64_t width, int64_t height, size_t encodedBytes, 
 // A PNG or JPEG file (by its signature; anything else is "<where>: not a PNG or JPEG file") whose
 // dimensions, from its header alone (stbi_info_from_memory), pass checkImageDimensions.
 // "<where>: <stb_image's reason>" when it cannot read the header. A JPEG's Huffman tables are
-// checked first (at most 256 codes each), which stb_image 2.27 does not do.
+// checked first (at most 256 codes each), and a PNG's chunk lengths against the file: stb_image
+// 2.27 does neither.
 Status checkStbImageHeader(const unsigned char* bytes, size_t size, uint32_t maxWidth,
                            uint32_t maxHeight, const std::string& where);
 
