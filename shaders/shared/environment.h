@@ -15,7 +15,10 @@
 // from above, looking down -Y): what the unrotated map shows in direction d0 appears in world
 // direction R_y(a) d0, so a world direction d is looked up at R_y(-a) d (u increases by
 // a / (2 pi)). By Mitsuba 3's right-handed rotate this is its to_world = rotate([0, 1, 0], a in
-// degrees) (from its definition; not yet cross-checked by a render).
+// degrees), cross-checked by a render (tools/crosscheck, environment_map: the opposite sign fails).
+// One difference from Mitsuba's envmap: it puts row y at v = y / (H - 1) (the first and last rows
+// on the poles), this convention at the row centre (y + 0.5) / H; a map of H rows looks up to half
+// a row apart in v (the same in u), negligible for maps of hundreds of rows.
 //
 // Sampling distribution (piecewise constant over the texels in (u, v); pbrt-v4's image infinite
 // light is the model: a marginal over rows, then a conditional per row). Y(x, y) is the average

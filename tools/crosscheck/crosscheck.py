@@ -137,6 +137,12 @@ def main():
             sys.exit(f"crosscheck: unknown scene '{name}' (have: {', '.join(scenes.SCENES)})")
         s = scenes.SCENES[name]
         base = os.path.join(a.out, name)
+        env = s.get("environment")
+        if env and env["kind"] == "map":
+            # Both renderers read the same file: Curtain relative to the scene, Mitsuba by path.
+            path = os.path.abspath(base + "_sky.exr")
+            write_exr(path, env["map"]())
+            s = dict(s, environment=dict(env, path=path))
         with open(base + ".json", "w") as f:
             json.dump(scenes.to_curtain(s, width, height, a.spp), f, indent=1)
         t0 = time.time()

@@ -139,6 +139,52 @@ def environment_constant():
     }
 
 
+def sky_map(width=1024, height=512):
+    """A latitude-longitude map (rows top to bottom, shared/environment.h) that is not symmetric
+    about any axis: a blue sky brightening towards the horizon, a brown ground, and a warm sun of
+    radius 0.06 in uv at u = 0.25 (+X before rotation), v = 0.3. float64 (height, width, 3)."""
+    import numpy as np
+    v, u = np.meshgrid((np.arange(height) + 0.5) / height, (np.arange(width) + 0.5) / width,
+                       indexing="ij")
+    sky = np.stack([0.25 + 0.4 * v, 0.35 + 0.4 * v, 0.7 + 0.2 * v], axis=-1)
+    ground = np.broadcast_to(np.array([0.25, 0.2, 0.15]), sky.shape)
+    m = np.where((v < 0.5)[..., None], sky, ground).copy()
+    sun = (u - 0.25) ** 2 + (v - 0.3) ** 2 < 0.06 ** 2
+    m[sun] = [12.0, 10.0, 7.0]
+    return m
+
+
+@scene
+def environment_map():
+    """A map environment turned by 60 degrees about +Y (docs/environment.md): camera misses and the
+    mirror sphere show the map, the diffuse spheres and ground are lit by its importance-sampled
+    shadow rays. The sun sits off the axes, so a rotation of the wrong sign (or a mirrored u) moves
+    it and its shadows to another side; this pins Curtain's rotation against Mitsuba's
+    to_world = rotate(+Y, angle)."""
+    return {
+        "camera": {"position": [0.0, 1.6, 5.0], "lookAt": [0.0, 0.6, 0.0], "fov": 50.0},
+        "background": [0.0, 0.0, 0.0],
+        "environment": {"kind": "map", "map": sky_map, "rotation": 60.0},
+        "maxDepth": 3,
+        "materials": {"ground": {"type": "diffuse", "albedo": [0.7, 0.7, 0.7]},
+                      "clay": {"type": "diffuse", "albedo": [0.8, 0.45, 0.3]},
+                      "mirror": {"type": "mirror"}},
+        "lights": [],
+        "spheres": [{"center": [-1.1, 0.6, 0.0], "radius": 0.6, "material": "clay"},
+                    {"center": [0.3, 0.6, -0.4], "radius": 0.6, "material": "mirror"},
+                    {"center": [1.4, 0.35, 0.6], "radius": 0.35, "material": "clay"}],
+        "quads": [_ground()],
+    }
+
+
+def _curtain_environment(env):
+    if env["kind"] == "constant":
+        return {"kind": "constant", "radiance": env["radiance"]}
+    # The map is written beside the scene file by crosscheck.py (env["path"]).
+    import os
+    return {"kind": "map", "file": os.path.basename(env["path"]), "rotation": env["rotation"]}
+
+
 def _cross(a, b):
     return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
@@ -187,7 +233,7 @@ def to_curtain(s, width, height, spp):
         "spheres": [{"center": sp["center"], "radius": sp["radius"], "material": sp["material"]}
                     for sp in s.get("spheres", [])],
         "meshes": meshes,
-        **({"environment": s["environment"]} if "environment" in s else {}),
+        **({"environment": _curtain_environment(s["environment"])} if "environment" in s else {}),
     }
 
 
@@ -249,7 +295,8 @@ def to_mitsuba(s, width, height):
     if env and env["kind"] == "constant":
         d["environment"] = {"type": "constant", "radiance": rgb(env["radiance"])}
     elif env:
-        raise ValueError(f"environment kind {env['kind']}")
+        d["environment"] = {"type": "envmap", "filename": env["path"],
+                            "to_world": mi.ScalarTransform4f().rotate([0, 1, 0], env["rotation"])}
     return d
 
 
