@@ -86,7 +86,7 @@ if(TARGET curtain)
   add_test(NAME crosscheck_setup COMMAND ${CROSSCHECK_DIR}/ctest_crosscheck.sh setup ${CROSSCHECK_VENV})
   set_tests_properties(crosscheck_setup PROPERTIES LABELS crosscheck FIXTURES_SETUP crosscheck_venv
                        SKIP_RETURN_CODE 77 TIMEOUT 900)
-  foreach(scene diffuse_point mirror dielectric area_light)
+  foreach(scene diffuse_point mirror dielectric area_light environment_constant environment_map)
     add_test(NAME crosscheck_${scene}
              COMMAND ${CROSSCHECK_DIR}/ctest_crosscheck.sh scene ${CROSSCHECK_VENV} $<TARGET_FILE:curtain>
                      ${CMAKE_BINARY_DIR}/Testing/crosscheck ${scene})
