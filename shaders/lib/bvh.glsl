@@ -37,10 +37,10 @@ void wideChildren(SlabRay slab, uint n, float tMax, out vec4 d, out uvec4 word) 
   vec4 maxY = uintBitsToFloat(texelFetch(nodeTexels, base + 4));
   vec4 maxZ = uintBitsToFloat(texelFetch(nodeTexels, base + 5));
   word = texelFetch(nodeTexels, base + 6);
-  // slabInterval (lib/ray_box.glsl) on four boxes at once, term for term.
-  vec4 t0x = (minX - slab.orgMin.x) * slab.invDir.x, t1x = (maxX - slab.orgMax.x) * slab.invDir.x;
-  vec4 t0y = (minY - slab.orgMin.y) * slab.invDir.y, t1y = (maxY - slab.orgMax.y) * slab.invDir.y;
-  vec4 t0z = (minZ - slab.orgMin.z) * slab.invDir.z, t1z = (maxZ - slab.orgMax.z) * slab.invDir.z;
+  // slabInterval (lib/ray_box.glsl) on four boxes at once, term for term (precise as there).
+  precise vec4 t0x = (minX - slab.orgMin.x) * slab.invDir.x, t1x = (maxX - slab.orgMax.x) * slab.invDir.x;
+  precise vec4 t0y = (minY - slab.orgMin.y) * slab.invDir.y, t1y = (maxY - slab.orgMax.y) * slab.invDir.y;
+  precise vec4 t0z = (minZ - slab.orgMin.z) * slab.invDir.z, t1z = (maxZ - slab.orgMax.z) * slab.invDir.z;
   vec4 tNear = maxOrdered(maxOrdered(minOrdered(t0x, t1x), minOrdered(t0y, t1y)),
                           maxOrdered(minOrdered(t0z, t1z), vec4(1.17549435e-38)));
   vec4 tFar = minOrdered(minOrdered(maxOrdered(t0x, t1x), maxOrdered(t0y, t1y)),

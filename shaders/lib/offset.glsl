@@ -26,10 +26,12 @@ float nextFloatUp(float v) {
 
 float nextFloatDown(float v) { return -nextFloatUp(-v); }
 
+// `precise`: the bound assumes each product and sum rounds once; a fused multiply-add (which real
+// GPU compilers form freely, lavapipe does not) would change what is bounded.
 vec3 offsetRayOrigin(vec3 p, vec3 pError, vec3 n) {
-  float d = dot(abs(n), pError);
-  vec3 offset = d * n;
-  vec3 po = p + offset;
+  precise float d = dot(abs(n), pError);
+  precise vec3 offset = d * n;
+  precise vec3 po = p + offset;
   return vec3(offset.x > 0.0 ? nextFloatUp(po.x) : (offset.x < 0.0 ? nextFloatDown(po.x) : po.x),
               offset.y > 0.0 ? nextFloatUp(po.y) : (offset.y < 0.0 ? nextFloatDown(po.y) : po.y),
               offset.z > 0.0 ? nextFloatUp(po.z) : (offset.z < 0.0 ? nextFloatDown(po.z) : po.z));

@@ -68,9 +68,10 @@ vec3 maxOrdered(vec3 a, vec3 b) { return mix(b, a, greaterThan(a, b)); }
 vec4 minOrdered(vec4 a, vec4 b) { return mix(b, a, lessThan(a, b)); }
 vec4 maxOrdered(vec4 a, vec4 b) { return mix(b, a, greaterThan(a, b)); }
 
+// `precise`: the 2-ulp padding of tFar bounds one rounding of each difference and product.
 bool slabInterval(SlabRay r, vec3 bmin, vec3 bmax, float tMax, out float tNear, out float tFar) {
-  vec3 t0 = (bmin - r.orgMin) * r.invDir;
-  vec3 t1 = (bmax - r.orgMax) * r.invDir;
+  precise vec3 t0 = (bmin - r.orgMin) * r.invDir;
+  precise vec3 t1 = (bmax - r.orgMax) * r.invDir;
   vec3 tn = minOrdered(t0, t1), tf = maxOrdered(t0, t1);
   tNear = maxOrdered(maxOrdered(tn.x, tn.y), maxOrdered(tn.z, 1.17549435e-38));
   tFar = minOrdered(minOrdered(tf.x, tf.y), minOrdered(tf.z, tMax)) * 1.00000024;

@@ -25,20 +25,23 @@ TriangleShear triangleShear(vec3 dir) {
 
 bool intersectTriangle(vec3 org, TriangleShear s, vec3 v0, vec3 v1, vec3 v2, float tMax,
                        out float t, out float b1, out float b2) {
+  // `precise` throughout: watertightness rests on both triangles of an edge evaluating the same
+  // edge function with the same roundings; a fused multiply-add in one of them (real GPU compilers
+  // fuse freely, lavapipe does not) breaks that.
   int kx = s.kx, ky = s.ky, kz = s.kz;
   float sx = s.sx, sy = s.sy, sz = s.sz;
-  vec3 a = v0 - org, b = v1 - org, c = v2 - org;
-  float ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
-  float bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
-  float cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
-  float u = cx * by - cy * bx;
-  float v = ax * cy - ay * cx;
-  float w = bx * ay - by * ax;
+  precise vec3 a = v0 - org, b = v1 - org, c = v2 - org;
+  precise float ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
+  precise float bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
+  precise float cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
+  precise float u = cx * by - cy * bx;
+  precise float v = ax * cy - ay * cx;
+  precise float w = bx * ay - by * ax;
   t = 0.0; b1 = 0.0; b2 = 0.0;
   if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return false;
-  float det = u + v + w;
+  precise float det = u + v + w;
   if (det == 0.0) return false;  // degenerate, or the ray lies in the triangle's plane
-  float tScaled = u * sz * a[kz] + v * sz * b[kz] + w * sz * c[kz];
+  precise float tScaled = u * sz * a[kz] + v * sz * b[kz] + w * sz * c[kz];
   if (det < 0.0 ? (tScaled >= 0.0 || tScaled <= tMax * det)
                 : (tScaled <= 0.0 || tScaled >= tMax * det)) return false;
   float inv = 1.0 / det;

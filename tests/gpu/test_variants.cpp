@@ -19,6 +19,20 @@
 namespace curtain::test {
 namespace {
 
+// The shared scenes every test here renders; a test skips (or, where the scenes are required,
+// fails) when one is missing, rather than passing over fewer scenes.
+constexpr const char* kSharedVariantScenes[] = {
+    "spd/balls-s1.nff",
+    "spd/rings-s1.nff",
+    "spd/mount-s1.nff",
+    "cornell-box/CornellBox-Sphere.obj",
+    "gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb",
+    "gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb",
+    "gltf/SpecularTest/glTF-Binary/SpecularTest.glb"};
+
+#define CURTAIN_REQUIRE_VARIANT_SCENES() \
+  for (const char* rel : kSharedVariantScenes) CURTAIN_REQUIRE_SHARED_SCENE(sharedScene(rel))
+
 std::vector<std::pair<std::string, Scene>> variantScenes() {
   std::vector<std::pair<std::string, Scene>> scenes;
   scenes.emplace_back("built-in whitted", makeWhittedScene());
@@ -28,14 +42,8 @@ std::vector<std::pair<std::string, Scene>> variantScenes() {
     EXPECT_TRUE(s.ok()) << s.error().message;
     if (s.ok()) scenes.emplace_back(entry.path().filename().string(), std::move(s.value()));
   }
-  for (const char* rel :
-       {"spd/balls-s1.nff", "spd/rings-s1.nff", "spd/mount-s1.nff",
-        "cornell-box/CornellBox-Sphere.obj", "gltf/AttenuationTest/glTF-Binary/AttenuationTest.glb",
-        "gltf/EmissiveStrengthTest/glTF-Binary/EmissiveStrengthTest.glb",
-        "gltf/SpecularTest/glTF-Binary/SpecularTest.glb"}) {
-    std::filesystem::path p = sharedScene(rel);
-    if (!haveSharedScene(p)) continue;
-    Result<Scene> s = loadScene(p);
+  for (const char* rel : kSharedVariantScenes) {
+    Result<Scene> s = loadScene(sharedScene(rel));
     EXPECT_TRUE(s.ok()) << s.error().message;
     if (!s.ok()) continue;
     if (s->lights.empty()) {  // glTF files without lights: light them so shading paths run
@@ -69,6 +77,7 @@ size_t differingPixels(const LinearImage& a, const LinearImage& b) {
 }
 
 TEST_F(Variants, SpecialisedEqualsFullOnEveryScene) {
+  CURTAIN_REQUIRE_VARIANT_SCENES();
   for (const auto& [name, scene] : variantScenes()) {
     FeatureSet f = analyzeScene(scene, scene.settings.maxDepth);
     size_t diff = differingPixels(render(scene, false), render(scene, true));
@@ -124,6 +133,7 @@ std::vector<uint32_t> absentFeatures(const FeatureSet& f) {
 // variant, alone or with the others (the test above takes them all out at once, on every scene;
 // this one names the culprit). Four scenes that together use most features.
 TEST_F(Variants, NoSceneLacksAFeatureItUses) {
+  CURTAIN_REQUIRE_VARIANT_SCENES();
   for (const auto& [name, scene] : variantScenes()) {
     if (name != "built-in whitted" && name != "spd/rings-s1.nff" &&
         name != "cornell-box/CornellBox-Sphere.obj" &&
@@ -142,12 +152,13 @@ TEST_F(Variants, NoSceneLacksAFeatureItUses) {
   }
 }
 
-// The search above finds a feature that is wrongly left out: the Cornell box with spheres
+// The search above finds a feature that is wrongly left out: the built-in Whitted scene
 // uses FEATURE_SPHERES, so among the absent features plus that one, the search must name exactly
 // FEATURE_SPHERES (a search that cannot find anything would pass the test above).
 TEST_F(Variants, FeatureSearchFindsAWronglyAbsentFeature) {
+  CURTAIN_REQUIRE_VARIANT_SCENES();
   for (const auto& [name, scene] : variantScenes()) {
-    if (name != "cornell-box/CornellBox-Sphere.obj") continue;
+    if (name != "built-in whitted") continue;
     const FeatureSet f = analyzeScene(scene, scene.settings.maxDepth);
     ASSERT_TRUE(f.has(gpu::FEATURE_SPHERES));
     std::vector<uint32_t> candidates = absentFeatures(f);
@@ -160,9 +171,7 @@ TEST_F(Variants, FeatureSearchFindsAWronglyAbsentFeature) {
     std::printf("[variant] search among %zu candidates found:%s\n", candidates.size(),
                 featureNames(found).c_str());
     EXPECT_EQ(found, std::vector<uint32_t>{gpu::FEATURE_SPHERES});
-    return;
   }
-  GTEST_SKIP() << "the Cornell box with spheres is not in the shared scenes";
 }
 
 TEST(FeatureSetAnalysis, DepthOneWithoutSecondaryRays) {
