@@ -75,8 +75,9 @@ TEST(PngLoader, MalformedMessages) {
   writeFile(dir / "bad.png", "\x89PNG\r\n\x1a\nnot really");
   Result<HeightSamples> r = loadHeightMap(dir / "bad.png");
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error().message.rfind((dir / "bad.png").string() + ": cannot read PNG: ", 0), 0u)
-      << r.error().message;
+  // The chunk check before decoding (core/texture/image_limits.h) names the file and the chunk.
+  EXPECT_EQ(r.error().message,
+            (dir / "bad.png").string() + ": PNG chunk at byte 8 claims 1852797984 bytes, the file has 10 left");
   std::vector<uint16_t> one = {7, 8};
   writeGrey16Png(dir / "thin.png", 2, 1, one);
   EXPECT_EQ(errorOf(loadHeightMap(dir / "thin.png")),
