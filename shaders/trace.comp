@@ -39,8 +39,8 @@ uint countRays[COUNTER_COUNT];
 
 // Direct light at a hit from every light, with one shadow ray each (whitted.md step 4; area
 // lights: one sample each, distribution.md).
-vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce, uvec2 pixel,
-                 uint sampleIndex) {
+vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce, RayTime rt,
+                 uvec2 pixel, uint sampleIndex) {
   vec3 p = s.position;
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.lightCount; ++i) {
@@ -61,7 +61,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     // Below the facet's own plane (shading normals): the facet itself blocks the light.
     if (dot(nf, l) <= 0.0) continue;
     // Its own origin: the triangle re-test term depends on the ray's dominant axis.
-    vec3 shadowOrigin = spawnOrigin(s, l, nf);
+    vec3 shadowOrigin = spawnOrigin(s, l, nf, rt);
     // The shadow ray runs from the offset origin to the light's point, not parallel to p -> y:
     // near an emitter the offset can be comparable to 1e-4 |y - p| and a parallel ray would end
     // beyond the emitter's plane, inside the light's own geometry (pbrt's SpawnRayTo). Shading
@@ -76,7 +76,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
         sd = len;
       }
     }
-    if (anyHit(shadowOrigin, sl, sd * reach)) continue;
+    if (anyHit(shadowOrigin, sl, sd * reach, rt)) continue;
     sum += e * reflectedLight(m, n, v, l);
   }
   if (HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE) {
@@ -94,7 +94,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     }
     if (pdf > 0.0 && dot(n, l) > 0.0) {
       countRays[COUNTER_SHADOW]++;
-      if (dot(nf, l) > 0.0 && !anyHit(spawnOrigin(s, l, nf), l, INFINITY)) {
+      if (dot(nf, l) > 0.0 && !anyHit(spawnOrigin(s, l, nf, rt), l, INFINITY, rt)) {
         sum += environmentRadiance(frame.environment, l) * (diffuseTerm(m, n, v, l) / pdf);
       }
     }
@@ -102,14 +102,14 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
   return sum;
 }
 
-vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
+vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleIndex) {
   PendingRay stack[RAY_STACK_CAPACITY];
   uint sp = 0u;
   stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u, 0.0);
   vec3 radiance = vec3(0.0);
   while (sp > 0u) {
     PendingRay ray = stack[--sp];
-    Hit hit = closestHit(ray.origin, ray.dir, INFINITY);
+    Hit hit = closestHit(ray.origin, ray.dir, INFINITY, rt);
     if (ray.depth == 1u && hit.primRef != INVALID_INDEX) countRays[COUNTER_CAMERA_HITS]++;
     if (hit.primRef == INVALID_INDEX) {
       // The full variant also runs scenes without an environment: the kind decides at run time.
@@ -119,7 +119,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
       continue;
     }
     vec3 scale = HAS_ABSORPTION ? ray.scale * exp(-ray.sigma * hit.t) : ray.scale;
-    SurfaceHit s = surfaceAt(ray.origin, ray.dir, hit);
+    SurfaceHit s = surfaceAt(ray.origin, ray.dir, hit, rt);
     Material m = materials[s.material];
     // The full variant also runs scenes without textures, whose slot buffer is the 16-byte
     // placeholder: its length (0 records) decides at run time.
@@ -142,7 +142,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 local = vec3(0.0);
     if (HAS_EMISSION) local += m.emission;
     if (HAS_AMBIENT) local += frame.ambient * m.diffuse;
-    local += directLight(m, s, n, nf, v, bounce, pixel, sampleIndex);
+    local += directLight(m, s, n, nf, v, bounce, rt, pixel, sampleIndex);
     radiance += scale * local;
 
     if (!(HAS_REFLECTION || HAS_REFRACTION) || ray.depth >= frame.maxDepth) continue;
@@ -194,7 +194,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     if (maxComponent(weightT) >= frame.minContribution && maxComponent(weightT) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
         vec3 sigmaT = (!HAS_ABSORPTION || thin) ? ray.sigma : (entering ? m.absorption : vec3(0.0));
-        stack[sp++] = PendingRay(spawnOrigin(s, refracted, -nf), refracted, weightT, scale * wT,
+        stack[sp++] = PendingRay(spawnOrigin(s, refracted, -nf, rt), refracted, weightT, scale * wT,
                                  sigmaT, ray.depth + 1u, ray.path + hit.t);
         countRays[COUNTER_REFRACTED]++;
       } else {
@@ -204,7 +204,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, uvec2 pixel, uint sampleIndex) {
     vec3 weightR = ray.weight * wR;
     if (maxComponent(weightR) >= frame.minContribution && maxComponent(weightR) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
-        stack[sp++] = PendingRay(spawnOrigin(s, reflected, nf), reflected, weightR, scale * wR,
+        stack[sp++] = PendingRay(spawnOrigin(s, reflected, nf, rt), reflected, weightR, scale * wR,
                                  ray.sigma, ray.depth + 1u, ray.path + hit.t);
         countRays[COUNTER_REFLECTED]++;
       } else {
@@ -225,8 +225,8 @@ void main() {
   uvec2 pixel = gl_WorkGroupID.xy * uvec2(TRACE_GROUP_X, TRACE_GROUP_Y) + inTile;
   if (pixel.x >= frame.imageSize.x || pixel.y >= frame.imageSize.y) return;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
-  g_hasMotion = frame.hasMotion != 0u;
-  g_shutter = vec2(frame.camera.shutterOpen, frame.camera.shutterClose);
+  RayTime rt = RayTime(frame.camera.shutterOpen, frame.hasMotion != 0u,
+                       vec2(frame.camera.shutterOpen, frame.camera.shutterClose));
   // The accumulation contract: each sample is added to the pixel's running float sum in sample
   // index order, so the sums do not depend on how the samples were split into dispatches (a
   // render of N samples in one dispatch or in many gives the same bits).
@@ -237,10 +237,10 @@ void main() {
     vec2 sub = samplePoint(SAMPLE_DIM_PIXEL, 0u, 0u, pixel, sampleIndex);
     if (frame.pixelFilter == FILTER_TENT) sub = vec2(tentWarp(sub.x), tentWarp(sub.y));
     vec2 lens = HAS_DEPTH_OF_FIELD ? samplePoint(SAMPLE_DIM_LENS, 0u, 0u, pixel, sampleIndex) : vec2(0.5);
-    g_rayTime = frame.camera.shutterOpen;
-    if (HAS_MOTION_BLUR && g_hasMotion) {
-      g_rayTime = mix(frame.camera.shutterOpen, frame.camera.shutterClose,
-                      samplePoint(SAMPLE_DIM_TIME, 0u, 0u, pixel, sampleIndex).x);
+    rt.time = frame.camera.shutterOpen;
+    if (HAS_MOTION_BLUR && rt.moving) {
+      rt.time = mix(frame.camera.shutterOpen, frame.camera.shutterClose,
+                    samplePoint(SAMPLE_DIM_TIME, 0u, 0u, pixel, sampleIndex).x);
     }
     uvec2 film = frame.imageSize;
     if (frame.cornerRays != 0u) {
@@ -252,7 +252,7 @@ void main() {
     vec3 l = vec3(0.0);
     if (cameraRay(frame.camera, pixel, film, sub, lens, origin, dir)) {
       countRays[COUNTER_CAMERA]++;
-      l = traceRayTree(origin, dir, pixel, sampleIndex);
+      l = traceRayTree(origin, dir, rt, pixel, sampleIndex);
     }
     sumAll += vec4(l, 1.0);
     // The "odd" half-buffer takes one sample of each pair (2k, 2k+1), which one chosen by a hash

@@ -25,10 +25,10 @@ void main() {
   vec4 b = uintBitsToFloat(texelFetch(rayTexels, int(2u * i + 1u)));
   TestRay r = TestRay(a.xyz, a.w, b.xyz, b.w);
   if (TRACE_MODE == 0u) {
-    Hit h = closestHit(r.origin, r.direction, r.tMax);
+    Hit h = closestHit(r.origin, r.direction, r.tMax, stillTime());
     hits[i] = TestHit(h.t, h.primRef, h.b1, h.b2);
   } else {
-    bool occluded = anyHit(r.origin, r.direction, r.tMax);
+    bool occluded = anyHit(r.origin, r.direction, r.tMax, stillTime());
     hits[i] = TestHit(0.0, occluded ? 1u : 0u, 0.0, 0.0);
   }
 }

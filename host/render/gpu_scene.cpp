@@ -150,9 +150,9 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
     uint64_t texels;
   } views[] = {{"4-wide BVH nodes", wide->nodes.size() * gpu::WIDE_NODE_TEXELS},
                {"primitive references", bvh.primRefs.size()},
-               {"triangles", 3ull * g.triangles.size()},
-               {"spheres", 3ull * g.spheres.size()},
-               {"cones", 5ull * g.cones.size()}};
+               {"triangles", uint64_t(gpu::TRIANGLE_TEXELS) * g.triangles.size()},
+               {"spheres", uint64_t(gpu::SPHERE_TEXELS) * g.spheres.size()},
+               {"cones", uint64_t(gpu::CONE_TEXELS) * g.cones.size()}};
   for (const auto& v : views) {
     if (v.texels > maxTexels) {
       return makeError(scene.source, std::string("the scene's ") + v.what + " need " +

@@ -71,7 +71,7 @@ void wideChildren(SlabRay slab, uint n, float tMax, out vec4 d, out uvec4 word) 
     } \
   }
 
-Hit closestHit(vec3 org, vec3 dir, float tMax) {
+Hit closestHit(vec3 org, vec3 dir, float tMax, RayTime rt) {
   Hit hit = Hit(tMax, INVALID_INDEX, 0.0, 0.0);
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);
@@ -95,7 +95,7 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
       packed = word.x;
     }
     uint first = packedFirst(packed), count = packedCount(packed);
-    for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, shear, primRefAt(first + i), hit.t, hit);
+    for (uint i = 0u; i < count; ++i) intersectPrimitive(org, dir, shear, primRefAt(first + i), hit.t, rt, hit);
     bool found;
     BVH_POP_CLOSER(hit.t, packed, found)
     if (!found) break;
@@ -107,7 +107,7 @@ Hit closestHit(vec3 org, vec3 dir, float tMax) {
 // visited in slot order, which the host sets by each subtree's chance of stopping a ray per unit of
 // its cost (Ize & Hansen 2011's RTSAH order, core/bvh.h occlusionPriority); bench/results.md
 // compares it with left-to-right and nearer-first orders.
-bool anyHit(vec3 org, vec3 dir, float tMax) {
+bool anyHit(vec3 org, vec3 dir, float tMax, RayTime rt) {
   SlabRay slab = slabRay(org, dir);
   TriangleShear shear = triangleShear(dir);
   uint stackNode[BVH_STACK_SIZE];  // child words
@@ -136,7 +136,7 @@ bool anyHit(vec3 org, vec3 dir, float tMax) {
     }
     uint first = packedFirst(packed), count = packedCount(packed);
     for (uint i = 0u; i < count; ++i) {
-      if (intersectPrimitive(org, dir, shear, primRefAt(first + i), tMax, scratch)) return true;
+      if (intersectPrimitive(org, dir, shear, primRefAt(first + i), tMax, rt, scratch)) return true;
     }
     if (sp == 0u) break;
     packed = stackNode[--sp];

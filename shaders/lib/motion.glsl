@@ -5,32 +5,35 @@
 #include "lib/features.glsl"
 #include "lib/scene_buffers.glsl"
 
-// The scene time of the ray being traced (motion blur): set per camera sample by the kernel, read
-// here so that the traversal's interface (lib/bvh.glsl) does not change.
-float g_rayTime = 0.0;
-// Whether the motion buffers exist: the full variant compiles the motion code in for every scene.
-bool g_hasMotion = false;
-// The shutter interval [open, close] that the motion keys span (set by the kernel with g_hasMotion).
-vec2 g_shutter = vec2(0.0, 1.0);
+// The scene time a ray is traced at, passed with it through the traversal and the surface: the
+// kernel draws one per camera sample, and every ray of that sample's tree keeps it.
+struct RayTime {
+  float time;
+  bool moving;   // the motion buffers exist (the full variant compiles motion code for every scene)
+  vec2 shutter;  // [open, close], the interval the motion keys span
+};
 
-// Segment and fraction of a primitive with `segments` keyframe segments at g_rayTime
+// A time for scenes where nothing moves (the motion code is skipped).
+RayTime stillTime() { return RayTime(0.0, false, vec2(0.0, 1.0)); }
+
+// Segment and fraction of a primitive with `segments` keyframe segments at rt.time
 // (shared/gpu_types.h, "Keyframed motion blur"): the ray lies between keys s and s + 1.
-void motionSegment(uint segments, out uint s, out float f) {
-  float span = g_shutter.y - g_shutter.x;
-  float u = span > 0.0 ? clamp((g_rayTime - g_shutter.x) / span, 0.0, 1.0) * float(segments) : 0.0;
+void motionSegment(RayTime rt, uint segments, out uint s, out float f) {
+  float span = rt.shutter.y - rt.shutter.x;
+  float u = span > 0.0 ? clamp((rt.time - rt.shutter.x) / span, 0.0, 1.0) * float(segments) : 0.0;
   s = min(uint(u), segments - 1u);
   f = u - float(s);
 }
 
-// A primitive's geometry at g_rayTime (docs/distribution.md, "Motion"): key 0 plus the lerp of
+// A primitive's geometry at rt.time (docs/distribution.md, "Motion"): key 0 plus the lerp of
 // the displacements of keys s and s + 1 (key 0's displacement is zero).
-Triangle triangleAtTime(uint index) {
+Triangle triangleAtTime(uint index, RayTime rt) {
   Triangle tri = triangleAt(index);
   uint segments = tri.flags >> TRIANGLE_MOTION_SHIFT;
-  if (HAS_MOTION_BLUR && g_hasMotion && segments > 0u) {
+  if (HAS_MOTION_BLUR && rt.moving && segments > 0u) {
     uint s;
     float f;
-    motionSegment(segments, s, f);
+    motionSegment(rt, segments, s, f);
     TriangleMotion b = triangleMotion[tri.motionFirstKey + s];
     TriangleMotion a = TriangleMotion(vec3(0.0), vec3(0.0), vec3(0.0));
     if (s > 0u) a = triangleMotion[tri.motionFirstKey + s - 1u];
@@ -41,13 +44,13 @@ Triangle triangleAtTime(uint index) {
   return tri;
 }
 
-Sphere sphereAtTime(uint index) {
+Sphere sphereAtTime(uint index, RayTime rt) {
   Sphere sp = sphereAt(index);
   uint segments = sp.motion >> SPHERE_MOTION_SHIFT;
-  if (HAS_MOTION_BLUR && g_hasMotion && segments > 0u) {
+  if (HAS_MOTION_BLUR && rt.moving && segments > 0u) {
     uint s;
     float f;
-    motionSegment(segments, s, f);
+    motionSegment(rt, segments, s, f);
     uint first = sp.motion & SPHERE_MOTION_FIRST_MASK;
     SphereMotion b = sphereMotion[first + s];
     SphereMotion a = SphereMotion(vec3(0.0), sp.radius);

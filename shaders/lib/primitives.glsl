@@ -17,19 +17,20 @@
 #endif
 
 // Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
-bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, inout Hit hit) {
+bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, RayTime rt,
+                        inout Hit hit) {
   uint kind = ref >> PRIM_KIND_SHIFT;
   uint index = ref & PRIM_INDEX_MASK;
   float t, b1 = 0.0, b2 = 0.0;
   bool found = false;
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
-    Triangle tri = triangleAtTime(index);
+    Triangle tri = triangleAtTime(index, rt);
     found = intersectTriangle(org, shear, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
 #ifdef CURTAIN_TRAVERSAL_ALPHA
     if (found && HAS_ALPHA_MASK) found = !alphaMasked(tri.material, index, b1, b2);
 #endif
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
-    Sphere s = sphereAtTime(index);
+    Sphere s = sphereAtTime(index, rt);
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
   } else if (HAS_CONES && kind == PRIM_CONE) {
     found = intersectCone(org, dir, coneAt(index), tMax, t);
@@ -46,22 +47,22 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
 // The surface at a hit of the ray org + t dir. The point is recomputed from the primitive rather
 // than taken as org + t dir (pbrt-v4, sec. 6.8) where the kind can: its error is then that of a
 // few operations on the primitive's own data, whatever t's error.
-SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit) {
+SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit, RayTime rt) {
   SurfaceHit s = noSurface();
   uint kind = hit.primRef >> PRIM_KIND_SHIFT;
   uint index = hit.primRef & PRIM_INDEX_MASK;
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
-    Triangle tri = triangleAtTime(index);
+    Triangle tri = triangleAtTime(index, rt);
     s = triangleSurface(tri, hit.b1, hit.b2);
     if (HAS_SHADING_NORMALS && (tri.flags & TRIANGLE_HAS_NORMALS) != 0u) {
       s.shadingNormal =
           triangleShadingNormal(triangleNormals[index], hit.b1, hit.b2, s.shadingNormal);
-      if (HAS_MOTION_BLUR && g_hasMotion && (tri.flags >> TRIANGLE_MOTION_SHIFT) != 0u) {
+      if (HAS_MOTION_BLUR && rt.moving && (tri.flags >> TRIANGLE_MOTION_SHIFT) != 0u) {
         s.shadingNormal = carriedNormal(triangleAt(index), tri, s.shadingNormal);
       }
     }
   } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
-    s = sphereSurface(sphereAtTime(index), index, org, dir, hit.t);
+    s = sphereSurface(sphereAtTime(index, rt), index, org, dir, hit.t);
   } else if (HAS_HEIGHTFIELDS && kind == PRIM_HEIGHTFIELD) {
     s = heightfieldSurfaceHit(index, org, dir, hit.t, ivec2(hit.b1, hit.b2));
   } else if (HAS_CONES) {

@@ -17,18 +17,18 @@ vec3 spawnError(SurfaceHit s, vec3 dir) {
   return s.positionError + vec3(r);
 }
 
-// The origin of a ray leaving s along dir to the side of the faced geometric normal nf. A sphere's
-// offset then grows (x4 a step) until the sphere test itself (lib/sphere.glsl: c = |f|^2 - r^2,
+// The origin of a ray leaving s along dir (at time rt) to the side of the faced geometric normal
+// nf. A sphere's offset then grows (x4 a step) until the sphere test itself (lib/sphere.glsl: c = |f|^2 - r^2,
 // evaluated as there) puts the origin on that side, or on the surface (c = 0: both roots <= 0 for
 // a ray leaving outward; for one leaving inward the far root is its exit): the a-priori bound,
 // ~6 eps r of point error plus ~2.5 eps r of the test's own (c good to ~5 eps r^2), is 0.7 on a
 // ground sphere of radius 1e6, whose float points mostly lie exactly on it; an origin that high
 // visibly moves the shadow of a ball resting on it. At radius 1e4 the test does need ~3 eps r.
-vec3 spawnOrigin(SurfaceHit s, vec3 dir, vec3 nf) {
+vec3 spawnOrigin(SurfaceHit s, vec3 dir, vec3 nf, RayTime rt) {
   vec3 err = spawnError(s, dir);
   vec3 o = offsetRayOrigin(s.position, err, nf);
   if (HAS_SPHERES && s.sphere != INVALID_INDEX) {
-    Sphere sp = sphereAtTime(s.sphere);
+    Sphere sp = sphereAtTime(s.sphere, rt);
     bool outward = dot(nf, s.geometricNormal) > 0.0;
     for (int i = 0; i < 24; ++i) {
       vec3 f = o - sp.center;
