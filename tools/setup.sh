@@ -14,6 +14,7 @@ PACKAGES=(
   googletest libgtest-dev libglfw3-dev libembree-dev
   xvfb xauth python3-venv
   clang libfuzzer-14-dev
+  munge slurmctld slurmd slurm-client  # the slurm test's local cluster (tools/slurm/local_cluster.sh)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

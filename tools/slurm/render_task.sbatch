@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+#SBATCH --job-name=curtain-render
+#SBATCH --cpus-per-task=1
+# One task of a split render (a Slurm job array; tools/slurm/submit.sh submits it):
+#   sbatch --array=0-(TASKS-1) render_task.sbatch MODE SCENE SPP OUTDIR [RENDER_OPTION...]
+# MODE samples: task i renders its share of the SPP samples (tools/slurm/task_range.sh) into
+#   OUTDIR/parts/part_IIIII.exr.
+# MODE frames:FIRST: task i renders frame FIRST+i, all SPP samples, into OUTDIR/parts/frame_FFFFF.exr
+#   (RENDER_OPTION must carry --fps F).
+# SCENE "builtin" is curtain's built-in scene. The environment names the tools folder
+# (CURTAIN_SLURM_TOOLS) and the binary (CURTAIN_BIN); submit.sh exports both. The task index is
+# SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN, so an array that starts above 0 maps the same way.
+set -euo pipefail
+mode=$1 scene=$2 spp=$3 outdir=$4
+shift 4
+tools=${CURTAIN_SLURM_TOOLS:?CURTAIN_SLURM_TOOLS must name tools/slurm}
+curtain=${CURTAIN_BIN:-curtain}
+index=$((SLURM_ARRAY_TASK_ID - ${SLURM_ARRAY_TASK_MIN:-0}))
+count=${SLURM_ARRAY_TASK_COUNT:?not a job array task}
+# A CPU Vulkan (lavapipe) takes as many threads as the task was given CPUs, not the whole node.
+export LP_NUM_THREADS=${LP_NUM_THREADS:-${SLURM_CPUS_PER_TASK:-1}}
+scene_arg=()
+if [ "$scene" != builtin ]; then scene_arg=("$scene"); fi
+mkdir -p "$outdir/parts"
+
+case "$mode" in
+  samples)
+    range=$("$tools/task_range.sh" "$spp" "$count" "$index")
+    part=$(printf '%s/parts/part_%05d.exr' "$outdir" "$index")
+    echo "task $index of $count: samples $range of $spp -> $part"
+    exec "$curtain" render "${scene_arg[@]}" --spp "$spp" --sample-range "$range" --partial "$part" "$@"
+    ;;
+  frames:*)
+    frame=$((${mode#frames:} + index))
+    part=$(printf '%s/parts/frame_%05d.exr' "$outdir" "$frame")
+    echo "task $index of $count: frame $frame, $spp samples -> $part"
+    exec "$curtain" render "${scene_arg[@]}" --spp "$spp" --frame "$frame" --partial "$part" "$@"
+    ;;
+  *)
+    echo "render_task: unknown mode '$mode' (samples or frames:FIRST)" >&2
+    exit 2
+    ;;
+esac
