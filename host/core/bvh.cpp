@@ -60,9 +60,10 @@ BinSweep sweepBins(const std::vector<Bounds3>& bounds, const std::vector<uint32_
   return best;
 }
 
+// `geometry` null: the references are plain indices of boxes, never cut (no spatial splits).
 class Builder {
  public:
-  Builder(const GpuGeometry& geometry, const BvhBuildOptions& options, Bvh& out)
+  Builder(const GpuGeometry* geometry, const BvhBuildOptions& options, Bvh& out)
       : geometry_(geometry), options_(options), out_(out) {}
 
   Status build(std::vector<BuildPrim> prims) {
@@ -76,15 +77,17 @@ class Builder {
     Bounds3 root;
     for (const BuildPrim& p : prims) root.extend(p.bounds);
     rootArea_ = std::max(halfArea(root), 1e-30f);
-    splitsLeft_ = size_t(double(options_.spatialSplitBudget) * double(prims.size()));
+    splitsLeft_ =
+        geometry_ ? size_t(double(options_.spatialSplitBudget) * double(prims.size())) : 0;
     out_.primRefs.reserve(prims.size() + splitsLeft_);
     return buildNode(0, std::move(prims), 0);
   }
 
  private:
   bool splittable(const BuildPrim& p) const {
+    if (!geometry_) return false;
     const PrimitiveKindOps& kind = primitiveKindOf(p.ref);
-    return kind.splittable(geometry_, p.ref & gpu::PRIM_INDEX_MASK);
+    return kind.splittable(*geometry_, p.ref & gpu::PRIM_INDEX_MASK);
   }
 
   // The part of reference p between the planes lo and hi on `axis`, bounded conservatively by its
@@ -97,7 +100,7 @@ class Builder {
     slab.max[axis] = std::min(slab.max[axis], hi);
     if (slab.empty() || !splittable(p)) return slab;
     const PrimitiveKindOps& kind = primitiveKindOf(p.ref);
-    return intersectBounds(kind.clip(geometry_, p.ref & gpu::PRIM_INDEX_MASK, axis, lo, hi, exact),
+    return intersectBounds(kind.clip(*geometry_, p.ref & gpu::PRIM_INDEX_MASK, axis, lo, hi, exact),
                            slab);
   }
 
@@ -250,7 +253,7 @@ class Builder {
     return {};
   }
 
-  const GpuGeometry& geometry_;
+  const GpuGeometry* geometry_;
   const BvhBuildOptions& options_;
   Bvh& out_;
   float rootArea_ = 1.0f;
@@ -281,17 +284,15 @@ void computeStats(Bvh& bvh, const BvhBuildOptions& options) {
   s.meanLeafSize = s.leafCount ? double(s.referenceCount) / double(s.leafCount) : 0.0;
 }
 
-double primitiveArea(const GpuGeometry& g, uint32_t primRef) {
-  return primitiveKindOf(primRef).area(g, primRef & gpu::PRIM_INDEX_MASK);
-}
-
 // Fills bvh.occlusionPriority bottom-up: for node N, the chance p(N) that a ray entering its box
 // hits something (in a leaf, 1 - the product of each reference's chance to be missed, area /
 // box area each; in an interior node, 1 - the chance to miss both children, each entered with
 // the ratio of box areas), and its expected cost C(N) for such a ray (the SAH recursion: a leaf
 // costs its tests, an interior node one step plus its children's costs weighted by the chance
 // of entering them); priority p / C. Treating the parts as independent is the approximation.
-void computeOcclusionPriority(const GpuGeometry& g, Bvh& bvh, float traversalCost) {
+// `surfaceArea(ref)`: the reference's area, in the units of a box's full surface area.
+template <typename SurfaceArea>
+void computeOcclusionPriority(const SurfaceArea& surfaceArea, Bvh& bvh, float traversalCost) {
   const size_t n = bvh.nodes.size();
   std::vector<double> hit(n, 0.0), cost(n, 0.0);
   bvh.occlusionPriority.assign(n, 0.0f);
@@ -306,7 +307,7 @@ void computeOcclusionPriority(const GpuGeometry& g, Bvh& bvh, float traversalCos
     if (node.primCount > 0) {
       double miss = 1.0;
       for (uint32_t k = 0; k < node.primCount; ++k) {
-        miss *= 1.0 - std::min(1.0, primitiveArea(g, bvh.primRefs[node.leftOrFirst + k]) / box);
+        miss *= 1.0 - std::min(1.0, surfaceArea(bvh.primRefs[node.leftOrFirst + k]) / box);
       }
       hit[i] = 1.0 - miss;
       cost[i] = double(node.primCount);
@@ -320,6 +321,44 @@ void computeOcclusionPriority(const GpuGeometry& g, Bvh& bvh, float traversalCos
   }
 }
 
+Status checkOptions(const BvhBuildOptions& options) {
+  // The traversal packs (leftOrFirst, primCount) into one word (shared/config.h).
+  if (options.maxLeafSize == 0 ||
+      options.maxLeafSize > (0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT)) {
+    return Error{"BVH: the largest leaf size must be 1 to " +
+                 std::to_string(0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT) + ", not " +
+                 std::to_string(options.maxLeafSize)};
+  }
+  if (!(options.spatialSplitBudget >= 0.0f && options.spatialSplitBudget <= 16.0f)) {
+    return Error{"BVH: the spatial split budget must be 0 to 16 extra references per primitive"};
+  }
+  return {};
+}
+
+// The tree over `prims` (geometry null: plain box indices), its statistics and occlusion
+// priorities; `start` is when the build began, for stats.buildSeconds.
+template <typename SurfaceArea>
+Result<Bvh> buildTree(const GpuGeometry* geometry, std::vector<BuildPrim> prims,
+                      const BvhBuildOptions& options, const SurfaceArea& surfaceArea,
+                      std::chrono::steady_clock::time_point start) {
+  Bvh bvh;
+  bvh.stats.primitiveCount = prims.size();
+  Builder builder(geometry, options, bvh);
+  CURTAIN_TRY(builder.build(std::move(prims)));
+  if (bvh.nodes.size() > gpu::BVH_PACKED_FIRST_MASK ||
+      bvh.primRefs.size() > gpu::BVH_PACKED_FIRST_MASK) {
+    return Error{"BVH: " + std::to_string(bvh.nodes.size()) + " nodes or " +
+                 std::to_string(bvh.primRefs.size()) +
+                 " primitive references exceed the traversal's limit of " +
+                 std::to_string(gpu::BVH_PACKED_FIRST_MASK)};
+  }
+  computeStats(bvh, options);
+  computeOcclusionPriority(surfaceArea, bvh, options.traversalCost);
+  bvh.stats.buildSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return bvh;
+}
+
 }  // namespace
 
 Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
@@ -327,7 +366,7 @@ Bounds3 primitiveBounds(const GpuGeometry& g, uint32_t primRef) {
 }
 
 Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& options) {
-  auto start = std::chrono::steady_clock::now();
+  const auto start = std::chrono::steady_clock::now();
   std::vector<BuildPrim> prims;
   size_t total = 0;
   for (const PrimitiveKindOps& kind : primitiveKinds()) total += kind.count(g);
@@ -345,32 +384,29 @@ Result<Bvh> buildBinnedSahBvh(const GpuGeometry& g, const BvhBuildOptions& optio
     return Error{"BVH: " + std::to_string(prims.size()) + " primitives exceed the limit of " +
                  std::to_string(gpu::PRIM_INDEX_MASK)};
   }
-  // The traversal packs (leftOrFirst, primCount) into one word (shared/config.h).
-  if (options.maxLeafSize == 0 ||
-      options.maxLeafSize > (0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT)) {
-    return Error{"BVH: the largest leaf size must be 1 to " +
-                 std::to_string(0xFFFFFFFFu >> gpu::BVH_PACKED_COUNT_SHIFT) + ", not " +
-                 std::to_string(options.maxLeafSize)};
-  }
-  if (!(options.spatialSplitBudget >= 0.0f && options.spatialSplitBudget <= 16.0f)) {
-    return Error{"BVH: the spatial split budget must be 0 to 16 extra references per primitive"};
-  }
-  Bvh bvh;
-  bvh.stats.primitiveCount = prims.size();
-  Builder builder(g, options, bvh);
-  CURTAIN_TRY(builder.build(std::move(prims)));
-  if (bvh.nodes.size() > gpu::BVH_PACKED_FIRST_MASK ||
-      bvh.primRefs.size() > gpu::BVH_PACKED_FIRST_MASK) {
-    return Error{"BVH: " + std::to_string(bvh.nodes.size()) + " nodes or " +
-                 std::to_string(bvh.primRefs.size()) +
-                 " primitive references exceed the traversal's limit of " +
+  CURTAIN_TRY(checkOptions(options));
+  const auto area = [&g](uint32_t ref) {
+    return primitiveKindOf(ref).area(g, ref & gpu::PRIM_INDEX_MASK);
+  };
+  return buildTree(&g, std::move(prims), options, area, start);
+}
+
+Result<Bvh> buildBinnedSahBvh(const std::vector<Bounds3>& boxes, const BvhBuildOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (boxes.size() > gpu::BVH_PACKED_FIRST_MASK) {
+    return Error{"BVH: " + std::to_string(boxes.size()) + " boxes exceed the traversal's limit of " +
                  std::to_string(gpu::BVH_PACKED_FIRST_MASK)};
   }
-  computeStats(bvh, options);
-  computeOcclusionPriority(g, bvh, options.traversalCost);
-  bvh.stats.buildSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return bvh;
+  CURTAIN_TRY(checkOptions(options));
+  std::vector<BuildPrim> prims;
+  prims.reserve(boxes.size());
+  for (uint32_t i = 0; i < uint32_t(boxes.size()); ++i) {
+    if (!boxes[i].empty()) prims.push_back(BuildPrim{boxes[i], boxes[i].center(), i});
+  }
+  // A box is a convex primitive: a ray through its parent meets it with the ratio of surface
+  // areas (Cauchy), the parent's box counted as 2 halfArea.
+  const auto area = [&boxes](uint32_t ref) { return 2.0 * double(halfArea(boxes[ref])); };
+  return buildTree(nullptr, std::move(prims), options, area, start);
 }
 
 }  // namespace curtain

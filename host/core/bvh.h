@@ -55,10 +55,20 @@ struct BvhBuildOptions {
   // the best object split's children overlap by more than this part of the root's area.
   float spatialSplitBudget = 1.0f;
   float spatialSplitOverlap = 1e-4f;
+  // Threads the build may use (0: std::thread::hardware_concurrency()); the tree is the same,
+  // node for node, for every count.
+  unsigned threads = 0;
 };
 
 // Fails (never silently truncates) when the tree would be deeper than the traversal stack allows.
 Result<Bvh> buildBinnedSahBvh(const GpuGeometry& geometry, const BvhBuildOptions& options = {});
+
+// The same builder over arbitrary boxes (a top-level tree over instance bounds): object splits
+// only (options.spatialSplitBudget is ignored), primRefs are plain indices into `boxes` (no kind
+// bits), empty boxes are left out (stats.primitiveCount counts the others), and
+// occlusionPriority treats each box as one convex primitive of its own surface area.
+Result<Bvh> buildBinnedSahBvh(const std::vector<Bounds3>& boxes,
+                              const BvhBuildOptions& options = {});
 
 // World-space bounds of one primitive reference.
 Bounds3 primitiveBounds(const GpuGeometry& geometry, uint32_t primRef);
