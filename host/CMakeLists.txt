@@ -58,3 +58,9 @@ add_executable(curtain ${APP_SOURCES})
 target_link_libraries(curtain PRIVATE curtain_window curtain_report curtain_oracle)
 target_compile_options(curtain PRIVATE ${CURTAIN_WARNINGS})
 set_target_properties(curtain PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The version and commit `curtain version` prints and partial renders record (docs/scale_out.md):
+# the commit checked out when CMake last configured the build.
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE CURTAIN_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+target_compile_definitions(curtain PRIVATE CURTAIN_VERSION="${PROJECT_VERSION}"
+                                           CURTAIN_GIT_COMMIT="${CURTAIN_GIT_COMMIT}")

@@ -18,6 +18,10 @@ std::string usageText() {
          "                 [--target-error E] [--validation] [--quiet]\n"
          "                 [--env FILE.hdr|FILE.exr|none] [--env-intensity K] [--env-rotation DEG]\n"
          "                 [--exposure EV] [--tonemap clamp|pbr-neutral|aces|agx]\n"
+         "                 [--sample-range FIRST:END --partial part.exr] [--time T]\n"
+         "                 [--frame N --fps F] [--bvh-cache DIR]\n"
+         "  curtain merge PART.exr... [-o out.png] [--exr out.exr] [--report] [--allow-gaps]\n"
+         "                 [--device NAME|INDEX] [--quiet]   (docs/scale_out.md)\n"
          "  curtain converge [SCENE] --out DIR [--samplers random,stratified,bluenoise]\n"
          "                 [--max-spp N] [--reference ref.exr] [--size WxH] [--max-depth D]\n"
          "                 [--seed S] [--device NAME|INDEX] [--validation]\n"
@@ -37,7 +41,7 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   if (o.command == "-h" || o.command == "--help") o.command = "help";
   if (o.command == "--version") o.command = "version";
   if (o.command != "render" && o.command != "view" && o.command != "converge" && o.command != "info" &&
-      o.command != "help" && o.command != "version") {
+      o.command != "merge" && o.command != "help" && o.command != "version") {
     return Error{"unknown command '" + o.command + "'\n" + usageText()};
   }
   for (size_t i = 1; i < args.size(); ++i) {
@@ -51,6 +55,45 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   if (!var.ok()) return var.error();
     if (a == "-o" || a == "--output") {
       CURTAIN_VALUE(v) o.output = v.value();
+      o.outputGiven = true;
+    } else if (a == "--sample-range") {
+      CURTAIN_VALUE(v)
+      const std::string& t = v.value();
+      const size_t colon = t.find(':');
+      if (colon == std::string::npos) {
+        return Error{"--sample-range: expected FIRST:END (samples FIRST to END-1), got '" + t + "'"};
+      }
+      auto first = parseUnsigned("--sample-range", t.substr(0, colon), 0, (1u << 20) - 1);
+      if (!first.ok()) return first.error();
+      auto end = parseUnsigned("--sample-range", t.substr(colon + 1), 1, 1u << 20);
+      if (!end.ok()) return end.error();
+      if (end.value() <= first.value()) {
+        return Error{"--sample-range: " + t + " is empty (END must be greater than FIRST)"};
+      }
+      o.sampleRange = std::make_pair(first.value(), end.value());
+    } else if (a == "--partial") {
+      CURTAIN_VALUE(v) o.partial = v.value();
+    } else if (a == "--bvh-cache") {
+      CURTAIN_VALUE(v) o.bvhCache = v.value();
+    } else if (a == "--time") {
+      CURTAIN_VALUE(v)
+      auto t = parseFiniteNumber("--time", v.value(), -1e9, 1e9);
+      if (!t.ok()) return t.error();
+      o.time = t.value();
+    } else if (a == "--fps") {
+      CURTAIN_VALUE(v)
+      auto f = parsePositiveNumber("--fps", v.value());
+      if (!f.ok()) return f.error();
+      o.fps = f.value();
+    } else if (a == "--frame") {
+      CURTAIN_VALUE(v)
+      auto n = parseUnsigned("--frame", v.value(), 0, 100000000);
+      if (!n.ok()) return n.error();
+      o.frame = n.value();
+    } else if (a == "--allow-gaps") {
+      o.allowGaps = true;
+    } else if (a == "--report") {
+      o.report = true;
     } else if (a == "--exr") {
       CURTAIN_VALUE(v) o.exr = v.value();
     } else if (a == "--stats") {
@@ -154,6 +197,8 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
       return Error{"unknown option '" + a + "'\n" + usageText()};
+    } else if (o.command == "merge") {
+      o.inputs.push_back(a);
     } else if (!o.scene) {
       o.scene = a;
     } else {
@@ -176,7 +221,29 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
   if (o.command != "render" && (o.sampler || o.pixelFilter)) {
     return Error{"--sampler and --filter are options of `curtain render`"};
   }
+  if (o.command != "render" && (o.sampleRange || o.partial || o.time || o.frame || o.fps)) {
+    return Error{"--sample-range, --partial, --time, --frame and --fps are options of `curtain render`"};
+  }
+  if (o.command != "render" && o.command != "info" && o.bvhCache) {
+    return Error{"--bvh-cache is an option of `curtain render` and `curtain info`"};
+  }
+  if (o.command != "merge" && (o.allowGaps || o.report)) {
+    return Error{"--allow-gaps and --report are options of `curtain merge`"};
+  }
+  if (o.command == "merge" && o.inputs.empty()) return Error{"merge: no partial EXR files given"};
+  if (o.time && (o.frame || o.fps)) return Error{"--time and --frame/--fps: give one or the other"};
+  if (o.frame.has_value() != o.fps.has_value()) return Error{"--frame N needs --fps F (and --fps a --frame)"};
+  if ((o.sampleRange || o.partial) && o.targetError) {
+    return Error{"--target-error cannot be used with --sample-range or --partial (a partial holds "
+                 "exactly its range)"};
+  }
   return o;
+}
+
+std::optional<double> requestedTime(const CliOptions& o) {
+  if (o.time) return o.time;
+  if (o.frame && o.fps) return double(*o.frame) / *o.fps;
+  return std::nullopt;
 }
 
 }  // namespace curtain

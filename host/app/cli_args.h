@@ -12,9 +12,10 @@
 namespace curtain {
 
 struct CliOptions {
-  std::string command;               // render | view | converge | info | help | version
+  std::string command;               // render | merge | view | converge | info | help | version
   std::optional<std::string> scene;  // none: the built-in default scene
   std::string output = "curtain.png";
+  bool outputGiven = false;  // -o was on the command line (a partial render writes no PNG without)
   std::optional<std::string> exr;
   std::optional<std::string> stats;
   std::optional<uint32_t> width, height, spp, maxDepth, seed;
@@ -42,7 +43,24 @@ struct CliOptions {
   // render, view: the display transform of PNG and window images (EXR stays linear).
   std::optional<double> exposureEv;
   std::optional<uint32_t> tonemap;  // gpu::TONEMAP_*
+  // render only (docs/scale_out.md): samples [first, end) of the --spp sequence, written as a
+  // partial accumulation EXR.
+  std::optional<std::pair<uint32_t, uint32_t>> sampleRange;
+  std::optional<std::string> partial;
+  // render only: one instant of the scene's animation and motion timeline, in scene seconds
+  // (the shutter collapsed there); --frame N --fps F means --time N / F.
+  std::optional<double> time, fps;
+  std::optional<uint32_t> frame;
+  // render, info: a folder of cached BVHs keyed by the scene's content and the build options.
+  std::optional<std::string> bvhCache;
+  // merge only: the partial EXRs, whether missing ranges are allowed, a per-partial listing.
+  std::vector<std::string> inputs;
+  bool allowGaps = false;
+  bool report = false;
 };
+
+// The instant --time, or --frame / --fps, asks for (none: the scene's own shutter).
+std::optional<double> requestedTime(const CliOptions& o);
 
 Result<CliOptions> parseCommandLine(const std::vector<std::string>& args);
 std::string usageText();

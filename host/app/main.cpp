@@ -1,5 +1,7 @@
-// The `curtain` command line: render (headless, to PNG/EXR), info, view (app/view_command.h) and
-// converge (app/converge_command.h).
+// The `curtain` command line: render (headless, to PNG/EXR, or a partial of a split render), info,
+// merge (app/merge_command.h), view (app/view_command.h) and converge (app/converge_command.h).
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -8,11 +10,14 @@
 #include "app/cli_args.h"
 #include "app/command_common.h"
 #include "app/converge_command.h"
+#include "app/merge_command.h"
+#include "app/partial_render.h"
 #include "app/sampling_report.h"
 #include "app/view_command.h"
 #include "core/bvh_wide.h"
 #include "core/feature_set.h"
 #include "core/gpu_geometry.h"
+#include "core/scene_hash.h"
 #include "render/headless.h"
 #include "vk/context.h"
 
@@ -100,33 +105,80 @@ int runInfo(const CliOptions& o) {
   return 0;
 }
 
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 int runRender(const CliOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  StartupCost startup;
+  auto t0 = Clock::now();
   Result<Scene> loaded = loadCommandScene(o);
   if (!loaded.ok()) return fail(loaded.error());
+  startup.sceneLoadSeconds = secondsSince(t0);
   Scene& scene = loaded.value();
   Result<RenderOptions> options = renderOptionsFor(o, scene);
   if (!options.ok()) return fail(options.error());
   const RenderOptions& ro = options.value();
+  // The sample sequence of the whole run: --spp (or the scene's); a partial renders [first, end).
+  const uint32_t totalSamples = o.spp.value_or(scene.settings.samplesPerPixel);
+  uint32_t first = 0, end = totalSamples;
+  if (o.sampleRange) {
+    first = o.sampleRange->first;
+    end = o.sampleRange->second;
+    if (end > totalSamples) {
+      return fail(Error{"--sample-range " + std::to_string(first) + ":" + std::to_string(end) +
+                        ": END is past the run's " + std::to_string(totalSamples) +
+                        " samples per pixel (give the whole run's --spp)"});
+    }
+  }
 
+  t0 = Clock::now();
   auto ctx = vk::Context::create(deviceOptions(o));
   if (!ctx.ok()) return fail(ctx.error());
+  startup.deviceSeconds = secondsSince(t0);
   if (!o.quiet) std::fprintf(stderr, "curtain: device %s\n", ctx.value()->deviceName().c_str());
+  t0 = Clock::now();
   auto renderer = Renderer::create(*ctx.value(), scene, ro);
   if (!renderer.ok()) return fail(renderer.error());
+  const double createSeconds = secondsSince(t0);
+  startup.bvhSeconds = renderer.value()->bvh().stats.buildSeconds;
+  startup.tableSeconds = renderer.value()->sampleTables().buildSeconds;
+  startup.gpuSetupSeconds = std::max(0.0, createSeconds - startup.bvhSeconds - startup.tableSeconds);
+  renderer.value()->setFirstSample(first);
 
   HeadlessOptions ho;
-  ho.samplesPerPixel = o.spp.value_or(scene.settings.samplesPerPixel);
+  ho.samplesPerPixel = end - first;
   ho.progress = !o.quiet;
   // With a target error, --spp is only the cap; without one the scene's spp would stop the
   // render long before most targets, so the cap is large.
   ho.targetError = o.targetError.value_or(0.0);
   if (o.targetError && !o.spp) ho.samplesPerPixel = 1u << 16;
   RenderSummary summary = renderProgressive(*renderer.value(), ho);
+  summary.startup = startup;
 
-  std::vector<uint8_t> srgb = renderer.value()->srgbImage();
-  if (Status st = writePng(o.output, ro.width, ro.height, srgb); !st.ok()) return fail(st.error());
+  // A partial writes a PNG only when -o asks for one (a job array's tasks would race for the
+  // default curtain.png).
+  if (!o.partial || o.outputGiven) {
+    std::vector<uint8_t> srgb = renderer.value()->srgbImage();
+    if (Status st = writePng(o.output, ro.width, ro.height, srgb); !st.ok()) return fail(st.error());
+  }
   if (o.exr) {
     if (Status st = writeImage(*o.exr, renderer.value()->linearImage()); !st.ok()) return fail(st.error());
+  }
+  const std::optional<double> time = requestedTime(o);
+  if (o.partial) {
+    PartialRun run;
+    run.sceneHash = hashHex(sceneContentHash(scene));
+    run.options = imageOptionsText(ro, renderer.value()->effectiveMaxDepth(), totalSamples, time);
+    run.scene = scene.source;
+    run.device = ctx.value()->deviceName();
+    run.first = first;
+    run.end = end;
+    run.total = totalSamples;
+    if (Status st = writeRenderPartial(*o.partial, *renderer.value(), run); !st.ok()) {
+      return fail(st.error());
+    }
   }
   const SampleTables& tables = renderer.value()->sampleTables();
   if (!o.quiet) {
@@ -140,6 +192,8 @@ int runRender(const CliOptions& o) {
     j["width"] = ro.width;
     j["height"] = ro.height;
     j["max_depth"] = ro.maxDepth;
+    j["sample_range"] = {first, end};
+    j["time"] = time ? nlohmann::json(*time) : nlohmann::json(nullptr);
     const FeatureSet& fs = renderer.value()->features();
     j["variant"] = {{"name", fs.variantName()}, {"mask", fs.mask}, {"features", fs.used()},
                     {"left_out", fs.absent()}, {"max_depth_used", renderer.value()->effectiveMaxDepth()}};
@@ -168,11 +222,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (o->command == "version") {
-    std::printf("curtain 0.1.0\n");
+    std::printf("curtain %s%s%s\n", curtainVersion(), *curtainCommit() ? " " : "", curtainCommit());
     return 0;
   }
   if (o->command == "info") return runInfo(o.value());
   if (o->command == "view") return runView(o.value());
   if (o->command == "converge") return runConverge(o.value());
+  if (o->command == "merge") return runMerge(o.value());
   return runRender(o.value());
 }

@@ -62,6 +62,13 @@ std::string summaryText(const RenderSummary& s) {
                 (unsigned long long)s.rays.reflected, (unsigned long long)s.rays.refracted,
                 (unsigned long long)s.rays.shadow, s.mraysPerSecond(), s.error.rmse, s.error.relMse);
   std::string out = buf;
+  const StartupCost& c = s.startup;
+  std::snprintf(buf, sizeof(buf),
+                "start-up: %.3f s (device %.3f, scene load %.3f, BVH %.3f, sample tables %.3f, "
+                "upload and kernels %.3f)\n",
+                c.total(), c.deviceSeconds, c.sceneLoadSeconds, c.bvhSeconds, c.tableSeconds,
+                c.gpuSetupSeconds);
+  out += buf;
   if (s.rays.stackOverflow > 0) {
     out += "WARNING: " + std::to_string(s.rays.stackOverflow) +
            " secondary rays were dropped because the ray stack was full\n";
@@ -84,7 +91,14 @@ nlohmann::json summaryJson(const RenderSummary& s) {
             {"total", s.rays.total()},
             {"dropped_stack_full", s.rays.stackOverflow}}},
           {"mrays_per_second", s.mraysPerSecond()},
-          {"estimated_error", {{"rmse", s.error.rmse}, {"relmse", s.error.relMse}}}};
+          {"estimated_error", {{"rmse", s.error.rmse}, {"relmse", s.error.relMse}}},
+          {"startup_seconds",
+           {{"device", s.startup.deviceSeconds},
+            {"scene_load", s.startup.sceneLoadSeconds},
+            {"bvh", s.startup.bvhSeconds},
+            {"sample_tables", s.startup.tableSeconds},
+            {"upload_and_kernels", s.startup.gpuSetupSeconds},
+            {"total", s.startup.total()}}}};
 }
 
 }  // namespace curtain

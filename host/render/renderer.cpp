@@ -197,6 +197,17 @@ void Renderer::reset() {
   samplesDone_ = 0;
 }
 
+void Renderer::setFirstSample(uint32_t first) {
+  firstSample_ = first;
+  reset();
+}
+
+AccumulationSums Renderer::accumulationSums() {
+  const size_t pixels = size_t(options_.width) * options_.height;
+  return AccumulationSums{options_.width, options_.height, accum_.downloadVector<glm::vec4>(pixels),
+                          accumOdd_.downloadVector<glm::vec4>(pixels)};
+}
+
 void Renderer::setCamera(const Camera& camera) {
   scene_.camera = camera;
   frame_.camera = options_.cornerRays
@@ -208,7 +219,7 @@ void Renderer::setCamera(const Camera& camera) {
 
 void Renderer::addSamples(uint32_t samples) {
   CURTAIN_CHECK(samples > 0);
-  frame_.sampleBase = samplesDone_;
+  frame_.sampleBase = firstSample_ + samplesDone_;
   frame_.samplesPerDispatch = samples;
   frameBuffer_.upload(&frame_, sizeof(frame_));
   static_assert(gpu::TRACE_GROUP_X == 8 && gpu::TRACE_GROUP_Y == 8,
@@ -301,13 +312,14 @@ std::vector<uint8_t> Renderer::srgbImage() {
   return out;
 }
 
-ErrorEstimate Renderer::estimateError() {
-  const size_t pixels = size_t(options_.width) * options_.height;
-  std::vector<glm::vec4> all = accum_.downloadVector<glm::vec4>(pixels);
-  std::vector<glm::vec4> odd = accumOdd_.downloadVector<glm::vec4>(pixels);
+ErrorEstimate Renderer::estimateError() { return estimateErrorFromSums(accumulationSums()); }
+
+ErrorEstimate estimateErrorFromSums(const AccumulationSums& sums) {
+  const std::vector<glm::vec4>& all = sums.all;
+  const std::vector<glm::vec4>& odd = sums.odd;
   double se = 0.0, rel = 0.0;
   size_t n = 0;
-  for (size_t i = 0; i < pixels; ++i) {
+  for (size_t i = 0; i < all.size(); ++i) {
     double nOdd = odd[i].w, nEven = all[i].w - odd[i].w;
     if (nOdd <= 0.0 || nEven <= 0.0) continue;
     for (int c = 0; c < 3; ++c) {

@@ -11,6 +11,7 @@
 #include "core/feature_set.h"
 #include "core/sample_points.h"
 #include "core/image_io.h"
+#include "core/partial_image.h"
 #include "core/scene.h"
 #include "gpu_scene.h"
 #include "vk/kernel.h"
@@ -59,6 +60,9 @@ struct ErrorEstimate {
   double relMse = 0.0;  // mean of (nE nO / N^2) (even - odd)^2 / (mean^2 + 0.01)
 };
 
+// The estimate above from the two accumulators' raw sums (the renderer's, or merged partials').
+ErrorEstimate estimateErrorFromSums(const AccumulationSums& sums);
+
 class Renderer {
  public:
   static Result<std::unique_ptr<Renderer>> create(vk::Context& ctx, const Scene& scene,
@@ -68,8 +72,15 @@ class Renderer {
   // Clears the accumulation (camera change, resize).
   void reset();
   void setCamera(const Camera& camera);
-  // Traces `samples` more samples per pixel in one dispatch and waits for it.
+  // Traces `samples` more samples per pixel in one dispatch and waits for it: sample indices
+  // firstSample() + samplesDone() onwards.
   void addSamples(uint32_t samples);
+  // A partial render (core/partial_image.h): the accumulation restarts from zero at sample index
+  // `first` of the sequence (0: a whole render). Kept across reset().
+  void setFirstSample(uint32_t first);
+  uint32_t firstSample() const { return firstSample_; }
+  // The raw float sums of both accumulators, read back (for partials).
+  AccumulationSums accumulationSums();
 
   uint32_t samplesDone() const { return samplesDone_; }
   const RayCounts& rayCounts() const { return rays_; }
@@ -126,6 +137,7 @@ class Renderer {
   std::unique_ptr<vk::Kernel> trace_, resolve_;
   VkQueryPool queries_ = VK_NULL_HANDLE;
   uint32_t samplesDone_ = 0;
+  uint32_t firstSample_ = 0;
   RayCounts rays_;
   double gpuSeconds_ = 0.0;
   double lastDispatchSeconds_ = 0.0;

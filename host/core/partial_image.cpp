@@ -1,0 +1,339 @@
+#include "partial_image.h"
+
+#include <tinyexr.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+
+#include "parse_number.h"
+
+namespace curtain {
+
+namespace {
+
+// Channel c of the file: component `component` of `odd` or `all`. Alphabetical order.
+struct ChannelSpec {
+  const char* name;
+  bool odd;
+  int component;
+};
+constexpr std::array<ChannelSpec, 8> kChannels = {{{"odd.B", true, 2},
+                                                   {"odd.G", true, 1},
+                                                   {"odd.R", true, 0},
+                                                   {"odd.count", true, 3},
+                                                   {"sum.B", false, 2},
+                                                   {"sum.G", false, 1},
+                                                   {"sum.R", false, 0},
+                                                   {"sum.count", false, 3}}};
+
+// The largest partial read: the renderer's own image limits (render/renderer.cpp).
+constexpr int kMaxSide = 16384;
+constexpr uint64_t kMaxPixels = 1ull << 28;
+
+std::string takeError(const char* err) {
+  std::string why = err ? err : "unknown tinyexr error";
+  if (err) FreeEXRErrorMessage(err);
+  return why;
+}
+
+std::vector<std::pair<std::string, std::string>> attributesOf(const PartialInfo& i) {
+  return {{kPartialFormatAttribute, kPartialFormatVersion},
+          {"curtain.sceneHash", i.sceneHash},
+          {"curtain.options", i.options},
+          {"curtain.sampleFirst", std::to_string(i.first)},
+          {"curtain.sampleEnd", std::to_string(i.end)},
+          {"curtain.sampleTotal", std::to_string(i.total)},
+          {"curtain.version", i.version},
+          {"curtain.commit", i.commit},
+          {"curtain.scene", i.scene},
+          {"curtain.device", i.device}};
+}
+
+// Frees what tinyexr allocated for a parsed header and a loaded image, on every path.
+struct ExrHandles {
+  EXRHeader header;
+  EXRImage image;
+  bool headerParsed = false, imageLoaded = false;
+  ExrHandles() {
+    InitEXRHeader(&header);
+    InitEXRImage(&image);
+  }
+  ~ExrHandles() {
+    if (imageLoaded) FreeEXRImage(&image);
+    if (headerParsed) FreeEXRHeader(&header);
+  }
+};
+
+Result<uint32_t> sampleNumber(const std::string& file, const std::map<std::string, std::string>& a,
+                              const std::string& key) {
+  auto it = a.find(key);
+  if (it == a.end()) return makeError(file, "not a Curtain partial: no " + key + " attribute");
+  Result<uint32_t> n = parseUnsigned(key, it->second, 0, 0xFFFFFFFFu);
+  if (!n.ok()) return makeError(file, n.error().message);
+  return n.value();
+}
+
+std::string rangeText(const NamedPartial& p) {
+  return p.file + " [" + std::to_string(p.partial.info.first) + ", " +
+         std::to_string(p.partial.info.end) + ")";
+}
+
+// The first key=value pair in which two option lists differ, as "key=a vs key=b".
+std::string firstDifference(const std::string& a, const std::string& b) {
+  auto split = [](const std::string& s) {
+    std::vector<std::string> out;
+    for (size_t start = 0; start < s.size();) {
+      size_t space = std::min(s.find(' ', start), s.size());
+      out.push_back(s.substr(start, space - start));
+      start = space + 1;
+    }
+    return out;
+  };
+  std::vector<std::string> x = split(a), y = split(b);
+  for (size_t i = 0; i < std::max(x.size(), y.size()); ++i) {
+    std::string u = i < x.size() ? x[i] : "(none)", v = i < y.size() ? y[i] : "(none)";
+    if (u != v) return u + " vs " + v;
+  }
+  return "(identical)";
+}
+
+}  // namespace
+
+Status writePartialExr(const std::filesystem::path& path, const PartialImage& p) {
+  const AccumulationSums& s = p.sums;
+  const size_t pixels = size_t(s.width) * s.height;
+  CURTAIN_CHECK(s.all.size() == pixels && s.odd.size() == pixels);
+  std::vector<std::vector<float>> planes(kChannels.size(), std::vector<float>(pixels));
+  std::vector<unsigned char*> planePointers;
+  for (size_t c = 0; c < kChannels.size(); ++c) {
+    const std::vector<glm::vec4>& src = kChannels[c].odd ? s.odd : s.all;
+    for (size_t i = 0; i < pixels; ++i) planes[c][i] = src[i][kChannels[c].component];
+    planePointers.push_back(reinterpret_cast<unsigned char*>(planes[c].data()));
+  }
+  EXRImage image;
+  InitEXRImage(&image);
+  image.num_channels = int(kChannels.size());
+  image.images = planePointers.data();
+  image.width = int(s.width);
+  image.height = int(s.height);
+
+  EXRHeader header;
+  InitEXRHeader(&header);
+  std::vector<EXRChannelInfo> channels(kChannels.size());
+  std::vector<int> pixelTypes(kChannels.size(), TINYEXR_PIXELTYPE_FLOAT);
+  for (size_t c = 0; c < kChannels.size(); ++c) {
+    std::memset(&channels[c], 0, sizeof(EXRChannelInfo));
+    std::strncpy(channels[c].name, kChannels[c].name, sizeof(channels[c].name) - 1);
+  }
+  header.num_channels = int(kChannels.size());
+  header.channels = channels.data();
+  header.pixel_types = pixelTypes.data();
+  header.requested_pixel_types = pixelTypes.data();
+  header.compression_type = TINYEXR_COMPRESSIONTYPE_ZIP;  // lossless: the sums' bits survive
+  std::vector<std::pair<std::string, std::string>> text = attributesOf(p.info);
+  std::vector<EXRAttribute> attributes(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    std::memset(&attributes[i], 0, sizeof(EXRAttribute));
+    std::strncpy(attributes[i].name, text[i].first.c_str(), sizeof(attributes[i].name) - 1);
+    std::strncpy(attributes[i].type, "string", sizeof(attributes[i].type) - 1);
+    // OpenEXR's string attribute: the bytes without a terminator. tinyexr copies them.
+    attributes[i].value = reinterpret_cast<unsigned char*>(text[i].second.data());
+    attributes[i].size = int(text[i].second.size());
+  }
+  header.num_custom_attributes = int(attributes.size());
+  header.custom_attributes = attributes.data();
+  const char* err = nullptr;
+  if (SaveEXRImageToFile(&image, &header, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    return makeError(path.string(), "cannot write partial EXR: " + takeError(err));
+  }
+  return {};
+}
+
+Result<PartialImage> readPartialExr(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  EXRVersion version;
+  if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) {
+    return makeError(file, "cannot read partial: not an OpenEXR file (or missing)");
+  }
+  if (version.multipart || version.non_image || version.tiled) {
+    return makeError(file, "not a Curtain partial: a tiled, deep or multi-part EXR");
+  }
+  ExrHandles h;
+  const char* err = nullptr;
+  if (ParseEXRHeaderFromFile(&h.header, &version, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    return makeError(file, "cannot read partial EXR header: " + takeError(err));
+  }
+  h.headerParsed = true;
+  std::map<std::string, std::string> attrs;
+  for (int i = 0; i < h.header.num_custom_attributes; ++i) {
+    const EXRAttribute& a = h.header.custom_attributes[i];
+    if (std::strcmp(a.type, "string") != 0 || a.size < 0) continue;
+    attrs[a.name] = std::string(reinterpret_cast<const char*>(a.value), size_t(a.size));
+  }
+  auto format = attrs.find(kPartialFormatAttribute);
+  if (format == attrs.end()) {
+    return makeError(file, "not a Curtain partial (no curtain.partial attribute; an image from "
+                           "`curtain render --exr` is not a partial, use --partial)");
+  }
+  if (format->second != kPartialFormatVersion) {
+    return makeError(file, "Curtain partial format '" + format->second + "' is not supported (this "
+                           "curtain reads format " + kPartialFormatVersion + ")");
+  }
+  const int w = h.header.data_window.max_x - h.header.data_window.min_x + 1;
+  const int ht = h.header.data_window.max_y - h.header.data_window.min_y + 1;
+  if (w < 1 || ht < 1 || w > kMaxSide || ht > kMaxSide || uint64_t(w) * uint64_t(ht) > kMaxPixels) {
+    return makeError(file, "partial size " + std::to_string(w) + "x" + std::to_string(ht) +
+                               " is out of range");
+  }
+  std::array<int, kChannels.size()> index;
+  index.fill(-1);
+  for (int c = 0; c < h.header.num_channels; ++c) {
+    for (size_t k = 0; k < kChannels.size(); ++k) {
+      if (std::strcmp(h.header.channels[c].name, kChannels[k].name) == 0) index[k] = c;
+    }
+    if (h.header.pixel_types[c] != TINYEXR_PIXELTYPE_FLOAT) {
+      return makeError(file, std::string("channel ") + h.header.channels[c].name +
+                                 " is not 32-bit float (a partial's sums must be)");
+    }
+    h.header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
+  }
+  for (size_t k = 0; k < kChannels.size(); ++k) {
+    if (index[k] < 0) return makeError(file, std::string("partial has no channel ") + kChannels[k].name);
+  }
+  if (LoadEXRImageFromFile(&h.image, &h.header, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    return makeError(file, "cannot read partial EXR: " + takeError(err));
+  }
+  h.imageLoaded = true;
+  if (h.image.width != w || h.image.height != ht || !h.image.images) {
+    return makeError(file, "partial image data does not match its header");
+  }
+  PartialImage p;
+  p.sums.width = uint32_t(w);
+  p.sums.height = uint32_t(ht);
+  const size_t pixels = size_t(w) * size_t(ht);
+  p.sums.all.assign(pixels, glm::vec4(0.0f));
+  p.sums.odd.assign(pixels, glm::vec4(0.0f));
+  for (size_t k = 0; k < kChannels.size(); ++k) {
+    const float* src = reinterpret_cast<const float*>(h.image.images[index[k]]);
+    std::vector<glm::vec4>& dst = kChannels[k].odd ? p.sums.odd : p.sums.all;
+    for (size_t i = 0; i < pixels; ++i) dst[i][kChannels[k].component] = src[i];
+  }
+  auto text = [&](const char* key) {
+    auto it = attrs.find(key);
+    return it == attrs.end() ? std::string() : it->second;
+  };
+  PartialInfo& info = p.info;
+  info.sceneHash = text("curtain.sceneHash");
+  info.options = text("curtain.options");
+  info.version = text("curtain.version");
+  info.commit = text("curtain.commit");
+  info.scene = text("curtain.scene");
+  info.device = text("curtain.device");
+  if (info.sceneHash.empty() || info.options.empty()) {
+    return makeError(file, "not a Curtain partial: no curtain.sceneHash or curtain.options");
+  }
+  Result<uint32_t> first = sampleNumber(file, attrs, "curtain.sampleFirst");
+  if (!first.ok()) return first.error();
+  Result<uint32_t> end = sampleNumber(file, attrs, "curtain.sampleEnd");
+  if (!end.ok()) return end.error();
+  Result<uint32_t> total = sampleNumber(file, attrs, "curtain.sampleTotal");
+  if (!total.ok()) return total.error();
+  info.first = first.value();
+  info.end = end.value();
+  info.total = total.value();
+  if (info.first >= info.end || info.end > info.total) {
+    return makeError(file, "partial's sample range [" + std::to_string(info.first) + ", " +
+                               std::to_string(info.end) + ") of " + std::to_string(info.total) +
+                               " samples is not a range inside the sequence");
+  }
+  return p;
+}
+
+Result<MergeResult> mergePartials(std::vector<NamedPartial> parts, bool allowGaps) {
+  if (parts.empty()) return Error{"merge: no partials given"};
+  const NamedPartial& ref = parts.front();
+  for (const NamedPartial& p : parts) {
+    const PartialInfo& a = ref.partial.info;
+    const PartialInfo& b = p.partial.info;
+    if (b.sceneHash != a.sceneHash) {
+      return Error{"merge: " + ref.file + " and " + p.file + " are partials of different scenes (" +
+                   a.scene + " hash " + a.sceneHash + ", " + b.scene + " hash " + b.sceneHash + ")"};
+    }
+    if (b.options != a.options) {
+      return Error{"merge: " + ref.file + " and " + p.file +
+                   " were rendered with different options (" + firstDifference(a.options, b.options) +
+                   ")"};
+    }
+    if (p.partial.sums.width != ref.partial.sums.width ||
+        p.partial.sums.height != ref.partial.sums.height) {
+      return Error{"merge: " + ref.file + " and " + p.file + " differ in image size"};
+    }
+  }
+  std::stable_sort(parts.begin(), parts.end(), [](const NamedPartial& x, const NamedPartial& y) {
+    return x.partial.info.first < y.partial.info.first;
+  });
+  const uint32_t total = parts.front().partial.info.total;
+  MergeResult m;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const PartialInfo& cur = parts[k].partial.info;
+    const uint32_t expected = k == 0 ? 0u : parts[k - 1].partial.info.end;
+    if (k > 0 && cur.first < expected) {
+      return Error{"merge: " + rangeText(parts[k - 1]) + " and " + rangeText(parts[k]) +
+                   " overlap (samples " + std::to_string(cur.first) + " to " +
+                   std::to_string(std::min(expected, cur.end) - 1) + " are in both)"};
+    }
+    if (cur.first > expected && !allowGaps) {
+      return Error{"merge: samples " + std::to_string(expected) + " to " + std::to_string(cur.first - 1) +
+                   " of " + std::to_string(total) + " are in no partial (" +
+                   (k == 0 ? "before " + rangeText(parts[k])
+                           : "between " + rangeText(parts[k - 1]) + " and " + rangeText(parts[k])) +
+                   "); --allow-gaps merges what there is"};
+    }
+    m.samples += cur.end - cur.first;
+  }
+  const NamedPartial& last = parts.back();
+  if (last.partial.info.end < total && !allowGaps) {
+    return Error{"merge: samples " + std::to_string(last.partial.info.end) + " to " +
+                 std::to_string(total - 1) + " of " + std::to_string(total) +
+                 " are in no partial (after " + rangeText(last) + "); --allow-gaps merges what there is"};
+  }
+  for (const NamedPartial& p : parts) {
+    const PartialInfo& a = parts.front().partial.info;
+    const PartialInfo& b = p.partial.info;
+    if (b.version != a.version || b.commit != a.commit) {
+      m.notes.push_back(p.file + " was made by curtain " + b.version + " " + b.commit + ", " +
+                        parts.front().file + " by " + a.version + " " + a.commit);
+    }
+    if (b.device != a.device) {
+      m.notes.push_back(p.file + " was rendered on " + b.device + ", " + parts.front().file + " on " +
+                        a.device + ": the merge equals no single run bit for bit");
+    }
+  }
+  // The left fold in range order (partial_image.h): the first partial's sums, then each next
+  // partial's added in float, component by component.
+  m.sums = std::move(parts.front().partial.sums);
+  for (size_t k = 1; k < parts.size(); ++k) {
+    const AccumulationSums& s = parts[k].partial.sums;
+    for (size_t i = 0; i < m.sums.all.size(); ++i) {
+      m.sums.all[i] += s.all[i];
+      m.sums.odd[i] += s.odd[i];
+    }
+  }
+  m.info = parts.front().partial.info;
+  m.info.end = last.partial.info.end;
+  return m;
+}
+
+std::vector<glm::vec3> meanRadiance(const AccumulationSums& s) {
+  std::vector<glm::vec3> out(s.all.size());
+  for (size_t i = 0; i < s.all.size(); ++i) {
+    out[i] = s.all[i].w > 0.0f ? glm::vec3(s.all[i]) / s.all[i].w : glm::vec3(0.0f);
+  }
+  return out;
+}
+
+}  // namespace curtain

@@ -1,0 +1,87 @@
+// Partial renders and their merge (docs/scale_out.md, "The accumulation contract").
+//
+// A partial holds the raw per-pixel float sums of samples [first, end) of one render's sample
+// sequence, accumulated from zero in sample-index order exactly as shaders/trace.comp adds them:
+// `all` (rgb radiance sum, w = sample count) and `odd` (the odd half-buffer of the error estimate,
+// render/renderer.h ErrorEstimate). A merge adds the partials' sums in float, component by
+// component, in increasing range order (a left fold: ((P0 + P1) + P2) + ...), starting from the
+// partial that holds sample 0. Hence:
+//  - bit-identical to the single run when every range after the first holds one sample (each
+//    addition is then the GPU's own addition of that sample to the running sum);
+//  - otherwise each sum is the same n non-negative terms added in another order, so for n samples
+//    per pixel both are within (n - 1) u of the exact sum (u = 2^-24, Higham, "Accuracy and
+//    Stability of Numerical Algorithms", 2nd ed., §4.2) and a merged pixel differs from the
+//    single run's by at most 2 (n - 1) u + 2 u relative: 9.5e-7 at 8 spp, 1.2e-4 at 1024 spp as a
+//    bound (measured figures are far below it; tests/cli/test_scale_out.cpp);
+//  - counts are integers below 2^24, so they add exactly.
+//
+// File: a scanline OpenEXR (ZIP, lossless) of 8 FLOAT channels, "odd.B", "odd.G", "odd.R",
+// "odd.count", "sum.B", "sum.G", "sum.R", "sum.count" (alphabetical, as OpenEXR lists them), and
+// string attributes (kPartialAttribute*) for what must match before sums may be added.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "error.h"
+
+namespace curtain {
+
+struct AccumulationSums {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  std::vector<glm::vec4> all;  // row-major, y = 0 at the top: rgb sum, w = sample count
+  std::vector<glm::vec4> odd;  // the odd half-buffer, same layout
+};
+
+// What a partial's header says (all strings in the file; numbers in decimal).
+struct PartialInfo {
+  std::string sceneHash;   // "curtain.sceneHash": sceneContentHash as 16 hex digits
+  std::string options;     // "curtain.options": "key=value" pairs, one space between, fixed order
+  uint32_t first = 0;      // "curtain.sampleFirst": first sample index
+  uint32_t end = 0;        // "curtain.sampleEnd": one past the last
+  uint32_t total = 0;      // "curtain.sampleTotal": samples in the whole run's sequence (--spp)
+  std::string version;     // "curtain.version": e.g. "0.1.0"
+  std::string commit;      // "curtain.commit": git commit the binary was configured at, or ""
+  std::string scene;       // "curtain.scene": the scene's source, for messages only
+  std::string device;      // "curtain.device": the Vulkan device, for messages only
+};
+
+inline constexpr const char* kPartialFormatAttribute = "curtain.partial";  // value "1"
+inline constexpr const char* kPartialFormatVersion = "1";
+
+struct PartialImage {
+  PartialInfo info;
+  AccumulationSums sums;
+};
+
+Status writePartialExr(const std::filesystem::path& path, const PartialImage& partial);
+// Refuses (naming the file) anything but a Curtain partial of format 1 with all 8 float channels.
+Result<PartialImage> readPartialExr(const std::filesystem::path& path);
+
+struct NamedPartial {
+  std::string file;  // for messages
+  PartialImage partial;
+};
+
+struct MergeResult {
+  AccumulationSums sums;
+  PartialInfo info;  // the first partial's, with first/end the union's extent
+  uint32_t samples = 0;  // samples per pixel merged
+  std::vector<std::string> notes;  // differences that do not refuse (version, device)
+};
+
+// Checks, then merges by the contract above. Refusals name the files: different scene hashes,
+// different options, different sizes, overlapping ranges, and (unless allowGaps) samples of
+// [0, total) that no partial holds.
+Result<MergeResult> mergePartials(std::vector<NamedPartial> partials, bool allowGaps);
+
+// The mean radiance of each pixel: sum / count (0 where the count is 0), as the renderer's
+// linear image.
+std::vector<glm::vec3> meanRadiance(const AccumulationSums& sums);
+
+}  // namespace curtain
