@@ -35,11 +35,13 @@ Result<std::unique_ptr<Scene>> Scene::create(const GpuGeometry& g, const SceneOp
   // Robust mode: traversal that never culls a box the ray grazes, the counterpart of Curtain's
   // padded slab test (Ize 2013). Off by default, as in Embree, whose speed the benchmark reports.
   if (options.robust) rtcSetSceneFlags(s->scene_, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(s->scene_, options.quality);
 
   if (!g.triangles.empty()) {
     // gpu::Triangle holds v0, v1, v2 at 16-byte strides (each followed by a 4-byte field), so the
     // triangle buffer itself is Embree's vertex buffer: vertex 3i + k is vertex k of triangle i.
     RTCGeometry geom = rtcNewGeometry(s->device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(geom, options.quality);
     const size_t n = g.triangles.size();
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, g.triangles.data(),
                                0, 16, 3 * n);

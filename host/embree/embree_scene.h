@@ -23,8 +23,11 @@ struct SceneOptions {
   // true: RTC_GEOMETRY_TYPE_SPHERE_POINT (Embree's float sphere test, fastest); false: user
   // geometry running oracle::intersectSphere in double (exact reference, slower).
   bool nativeSpheres = true;
-  // RTC_SCENE_FLAG_ROBUST (the tests); the default build quality (medium) is kept either way.
+  // RTC_SCENE_FLAG_ROBUST (the tests).
   bool robust = false;
+  // The scene's and the triangles' build quality (rtcSetSceneBuildQuality); HIGH adds spatial
+  // splits (Embree's SBVH builder).
+  RTCBuildQuality quality = RTC_BUILD_QUALITY_MEDIUM;
 };
 
 struct SceneStats {
