@@ -13,8 +13,11 @@ int fail(const Error& e) {
 }
 
 Result<Scene> loadCommandScene(const CliOptions& o) {
-  Result<Scene> s = o.scene ? loadScene(*o.scene) : Result<Scene>(makeWhittedScene());
+  SceneLoadOptions load;
+  load.time = requestedTime(o);
+  Result<Scene> s = o.scene ? loadScene(*o.scene, load) : Result<Scene>(makeWhittedScene());
   if (!s.ok()) return s;
+  if (load.time) s->camera.shutterOpen = s->camera.shutterClose = float(*load.time);
   for (const std::string& w : s->warnings) std::fprintf(stderr, "curtain: warning: %s\n", w.c_str());
   Scene& scene = s.value();
   // What the importer reads but the kernel does not use yet: said once rather than rendered

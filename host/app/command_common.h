@@ -20,6 +20,7 @@ int fail(const Error& e);
 // The scene named on the command line (its warnings printed), or the built-in default scene, with
 // the environment the command line asks for (--env FILE|none, --env-intensity, --env-rotation);
 // a scene with no light of any kind gets the default sky (applyDefaultEnvironment), with a note.
+// --time T (or --frame N --fps F) loads it at that instant (SceneLoadOptions::time).
 [[nodiscard]] Result<Scene> loadCommandScene(const CliOptions& o);
 
 // The scene's settings overridden by the command line; the image size is checked (an Error

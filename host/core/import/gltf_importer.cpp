@@ -421,8 +421,9 @@ size_t orthographicCameras(const tinygltf::Model& model) {
 
 }  // namespace
 
-Result<Scene> loadGltf(const std::filesystem::path& path) {
+Result<Scene> loadGltf(const std::filesystem::path& path, std::optional<double> time) {
   Scene scene;
+  if (time) scene.camera.shutterOpen = scene.camera.shutterClose = float(*time);
   scene.settings.tonemap = gpu::TONEMAP_PBR_NEUTRAL;  // the glTF Sample Viewer's default
   scene.settings.skyByDefault = true;                  // scene.h says why
   scene.source = path.string();

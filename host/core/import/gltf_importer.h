@@ -22,6 +22,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -35,7 +36,9 @@ namespace curtain {
 // (frameSceneBounds) and hasCamera stays false. Background and ambient are black: glTF has none.
 // Unsupported extensions: required -> error "X.gltf: extension E is required but not supported";
 // only used -> one warning each in Scene::warnings, "X.gltf: ignoring extension E".
-Result<Scene> loadGltf(const std::filesystem::path& path);
+// `time`: sample the animations at this one instant (scene_loader.h SceneLoadOptions) rather
+// than over the shutter.
+Result<Scene> loadGltf(const std::filesystem::path& path, std::optional<double> time = std::nullopt);
 
 // Adds the file's meshes, instances (under `transform` * node transform), materials and lights to
 // `scene`; its cameras are ignored (the including scene has its own, whose shutter the animations

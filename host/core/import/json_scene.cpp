@@ -20,8 +20,9 @@ namespace {
 // The document level: top-level keys, material references, geometry and glTF includes.
 class JsonSceneParser {
  public:
-  JsonSceneParser(Scene& scene, const std::string& file, const std::filesystem::path& baseDir)
-      : scene_(scene), file_(file), baseDir_(baseDir) {}
+  JsonSceneParser(Scene& scene, const std::string& file, const std::filesystem::path& baseDir,
+                  std::optional<double> time)
+      : scene_(scene), file_(file), baseDir_(baseDir), time_(time) {}
 
   Status parse(const Json& document) {
     JsonNode root{document, "", file_};
@@ -47,6 +48,7 @@ class JsonSceneParser {
       scene_.camera = camera.value();
       scene_.hasCamera = true;
     }
+    if (time_) scene_.camera.shutterOpen = scene_.camera.shutterClose = float(*time_);
     // Materials first: geometry refers to them by name.
     if (root.has("materials")) CURTAIN_TRY(parseMaterials(root.child("materials")));
     CURTAIN_TRY(forEach(root, "lights", [&](const JsonNode& n) -> Status {
@@ -65,7 +67,7 @@ class JsonSceneParser {
       frameSceneBounds(scene_);
       scene_.hasCamera = false;  // the framing is ours, not the file's
     }
-    if (moves_ && !hasMotion(scene_)) {
+    if (moves_ && !time_ && !hasMotion(scene_)) {
       scene_.warnings.push_back(file_ + ": objects have a \"velocity\" or \"motion\" but the "
                                 "camera's shutter interval is empty, so nothing is blurred (give "
                                 "\"shutter\": [open, close])");
@@ -291,25 +293,26 @@ class JsonSceneParser {
   std::filesystem::path baseDir_;
   std::map<std::string, uint32_t> materialIndex_;
   bool moves_ = false;  // some "velocity" is not zero, or something has a "motion"
+  std::optional<double> time_;  // the instant to sample motion at, instead of the shutter
 };
 
 }  // namespace
 
 Result<Scene> parseJsonScene(const std::string& text, const std::string& nameForErrors,
-                             const std::filesystem::path& baseDir) {
+                             const std::filesystem::path& baseDir, std::optional<double> time) {
   // Comments are allowed: scenes are written and annotated by hand.
   Result<Json> parsed = parseJsonDocument(text, nameForErrors, true);
   if (!parsed) return parsed.error();
   const Json& document = parsed.value();
   Scene scene;
   scene.source = nameForErrors;
-  JsonSceneParser parser(scene, nameForErrors, baseDir);
+  JsonSceneParser parser(scene, nameForErrors, baseDir, time);
   CURTAIN_TRY(parser.parse(document));
   CURTAIN_TRY(validateScene(scene));
   return scene;
 }
 
-Result<Scene> loadJsonScene(const std::filesystem::path& path) {
+Result<Scene> loadJsonScene(const std::filesystem::path& path, std::optional<double> time) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     return makeError(path.string(), std::filesystem::exists(path, ec) ? "not a regular file"
@@ -319,7 +322,8 @@ Result<Scene> loadJsonScene(const std::filesystem::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) return makeError(path.string(), "cannot read file");
-  Result<Scene> scene = parseJsonScene(text.str(), path.filename().string(), path.parent_path());
+  Result<Scene> scene =
+      parseJsonScene(text.str(), path.filename().string(), path.parent_path(), time);
   if (!scene) return scene.error();
   scene.value().source = path.string();
   return scene;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "../error.h"
@@ -19,11 +20,15 @@ namespace curtain {
 
 // Reads and parses a file; relative glTF paths resolve against the file's folder. Scene::source
 // is the path; messages use its file name. A missing file is "<path>: file not found".
-Result<Scene> loadJsonScene(const std::filesystem::path& path);
+// `time`: the camera's shutter collapsed at this instant before motion is sampled
+// (scene_loader.h SceneLoadOptions).
+Result<Scene> loadJsonScene(const std::filesystem::path& path,
+                            std::optional<double> time = std::nullopt);
 
 // Parses scene text. `nameForErrors` prefixes every message and becomes Scene::source; relative
 // glTF paths resolve against `baseDir`.
 Result<Scene> parseJsonScene(const std::string& text, const std::string& nameForErrors,
-                             const std::filesystem::path& baseDir);
+                             const std::filesystem::path& baseDir,
+                             std::optional<double> time = std::nullopt);
 
 }  // namespace curtain
