@@ -4,14 +4,17 @@
 //                           [--reps N] [--out DIR] [--threads N] [--no-packets] [--device NAME]
 //                           [--traversal-cost C] [--max-leaf N] [--bins N]
 //                           [--spatial-splits F] [--camera-order tiled|rows] [--shadow-order
-//                           light|pixel]
+//                           light|pixel] [--oracle-cones]
 //
 // SCENE is a scene file or "builtin" (core/default_scene.h); without one, the seven standard SPD
 // databases at their default sizes (../shared/scenes/spd/README.md) and the built-in scene. Ray
 // batches are made once per scene (host/embree/ray_batches.h) and traced, closest hit and any hit,
 // by Curtain's kernel (shaders/trace_rays.comp through the renderer's lib/bvh.glsl) and by Embree
-// one ray at a time (rtcIntersect1 / rtcOccluded1) and in 8- and 16-wide packets, each on
-// --threads threads. Times are medians of --reps runs after one warm-up; Curtain's are kernel times
+// one ray at a time (rtcIntersect1 / rtcOccluded1) and in 8- and 16-wide packets (rtcIntersect8/16,
+// rtcOccluded8/16), each on --threads threads. Embree's spheres are its own sphere points, its
+// cones a float user geometry (host/embree/float_cone.h; --oracle-cones: the oracle's double test
+// instead). The geometric means of Curtain/Embree are given over the triangle-only SPD scenes and
+// over all SPD scenes, apart. Times are medians of --reps runs after one warm-up; Curtain's are kernel times
 // from Vulkan timestamp queries where the device has them, wall time of the submission otherwise
 // (the report says which).
 // --traversal-cost, --max-leaf, --bins and --spatial-splits (extra references per primitive that
@@ -59,6 +62,7 @@ struct Args {
   uint32_t reps = 5;
   unsigned threads = 2;
   bool packets = true;
+  bool oracleCones = false;  // --oracle-cones: Embree runs the oracle's double cone test
   curtain::BvhBuildOptions bvh;  // --traversal-cost, --max-leaf
   eb::CameraOrder cameraOrder = eb::CameraOrder::Tiled;    // --camera-order tiled|rows
   eb::ShadowOrder shadowOrder = eb::ShadowOrder::ByLight;  // --shadow-order light|pixel
@@ -76,7 +80,7 @@ const char* kDefaultScenes[] = {"spd/balls-s4.nff",  "spd/gears-s4.nff", "spd/mo
                "primary,shadow,secondary,random] [--size WxH] [--reps N] [--out DIR] [--threads N] "
                "[--no-packets] [--device NAME] [--traversal-cost C] [--max-leaf N] "
                "[--bins N] [--spatial-splits F]\n"
-               "       [--camera-order tiled|rows] [--shadow-order light|pixel]\n",
+               "       [--camera-order tiled|rows] [--shadow-order light|pixel] [--oracle-cones]\n",
                why.c_str());
   std::exit(2);
 }
@@ -133,6 +137,8 @@ Args parseArgs(int argc, char** argv) {
       a.shadowOrder = v == "light" ? eb::ShadowOrder::ByLight : eb::ShadowOrder::ByPixel;
     } else if (s == "--no-packets") {
       a.packets = false;
+    } else if (s == "--oracle-cones") {
+      a.oracleCones = true;
     } else if (s.starts_with("--")) {
       usage("unknown option " + s);
     } else {
@@ -152,6 +158,7 @@ double median(std::vector<double> v) {
 struct SceneStats {
   std::string name;
   size_t primitives = 0;
+  bool trianglesOnly = false;  // no spheres, cones or height fields
   size_t references = 0;  // leaf references: more than primitives where spatial splits cut some
   double curtainBuild = 0, embreeBuild = 0, sah = 0;
   size_t nodes = 0;      // binary
@@ -182,14 +189,20 @@ int main(int argc, char** argv) {
     const char* env = std::getenv("CURTAIN_SCENES_DIR");
     return std::filesystem::path(env ? env : CURTAIN_SCENES_DIR);
   }();
+  const char* coneTest = args.oracleCones
+                             ? "user geometry, the oracle's double-precision test"
+                             : "float user geometry (host/embree/float_cone.h)";
   std::printf(
       "bench_trace: device %s; Curtain times: %s; Embree %s on %u threads; %ux%u (%s, "
-      "shadow rays by %s); median of %u runs after a warm-up\n",
+      "shadow rays by %s); median of %u runs after a warm-up\n"
+      "Embree1: rtcIntersect1 / rtcOccluded1; Embree8: rtcIntersect8 / rtcOccluded8; Embree16: "
+      "rtcIntersect16 / rtcOccluded16; Embree spheres: RTC_GEOMETRY_TYPE_SPHERE_POINT; Embree "
+      "cones: %s\n",
       ctx.value()->deviceName().c_str(),
       timestamps ? "Vulkan timestamp queries (kernel only)" : "wall time (no timestamps)", "3",
       args.threads, args.width, args.height,
       args.cameraOrder == eb::CameraOrder::Tiled ? "8x8 Morton tiles" : "row order",
-      args.shadowOrder == eb::ShadowOrder::ByLight ? "light" : "pixel", args.reps);
+      args.shadowOrder == eb::ShadowOrder::ByLight ? "light" : "pixel", args.reps, coneTest);
 
   std::vector<SceneStats> sceneStats;
   std::vector<Row> rows;
@@ -208,7 +221,9 @@ int main(int argc, char** argv) {
     }
     RayBatchTracer& curtain = *tracer.value();
     const GpuGeometry& g = curtain.geometry();
-    auto escene = eb::Scene::create(g);
+    eb::SceneOptions eo;
+    eo.floatCones = !args.oracleCones;
+    auto escene = eb::Scene::create(g, eo);
     if (!escene.ok()) {
       std::fprintf(stderr, "bench_trace: %s: %s (skipped)\n", name.c_str(), escene.error().message.c_str());
       continue;
@@ -221,6 +236,7 @@ int main(int argc, char** argv) {
     st.name = name;
     const BvhStats& bs = curtain.bvh().stats;
     st.primitives = bs.primitiveCount;
+    st.trianglesOnly = g.spheres.empty() && g.cones.empty() && g.heightfields.empty();
     st.references = bs.referenceCount;
     st.curtainBuild = bs.buildSeconds;
     st.embreeBuild = embree.stats().buildSeconds;
@@ -324,9 +340,14 @@ int main(int argc, char** argv) {
   js["size"] = {args.width, args.height};
   js["camera_order"] = args.cameraOrder == eb::CameraOrder::Tiled ? "tiled" : "rows";
   js["shadow_order"] = args.shadowOrder == eb::ShadowOrder::ByLight ? "light" : "pixel";
+  js["embree_apis"] = {{"embree1", "rtcIntersect1/rtcOccluded1"},
+                       {"embree8", "rtcIntersect8/rtcOccluded8"},
+                       {"embree16", "rtcIntersect16/rtcOccluded16"}};
+  js["embree_cones"] = coneTest;
   for (const SceneStats& s : sceneStats) {
     js["scenes"].push_back({{"scene", s.name},
                             {"primitives", s.primitives},
+                            {"triangles_only", s.trianglesOnly},
                             {"references", s.references},
                             {"curtain_build_s", s.curtainBuild},
                             {"embree_build_s", s.embreeBuild},
@@ -351,17 +372,40 @@ int main(int argc, char** argv) {
                              {"mismatches", r.agreement.mismatches}});
   }
   std::ofstream(std::filesystem::path(args.out) / "bench_trace.json") << js.dump(2) << '\n';
-  // Geometric means of the ratio over the SPD scenes, per query: the issue's goal is >= 0.5.
-  for (const char* q : {"closest", "any"}) {
-    double logSum = 0.0;
-    size_t n = 0;
-    for (const Row& r : rows) {
-      if (r.query == q && r.scene.starts_with("spd/")) {
-        logSum += std::log(r.curtain / r.embree1);
-        ++n;
+  // Geometric means of Curtain/Embree over the SPD scenes, per query and Embree API: over the
+  // triangle-only scenes (no Embree user geometry involved) and over all of them, apart; with the
+  // lowest row of each set.
+  auto trianglesOnly = [&](const std::string& scene) {
+    for (const SceneStats& s : sceneStats) {
+      if (s.name == scene) return s.trianglesOnly;
+    }
+    return false;
+  };
+  struct Api {
+    const char* name;
+    double Row::*mrays;
+  };
+  for (bool onlyTriangles : {true, false}) {
+    std::printf("\n%s SPD scenes:", onlyTriangles ? "triangle-only" : "all");
+    for (const char* q : {"closest", "any"}) {
+      for (Api api : {Api{"Embree1", &Row::embree1}, Api{"Embree8", &Row::embree8},
+                      Api{"Embree16", &Row::embree16}}) {
+        double logSum = 0.0, lowest = INFINITY;
+        size_t n = 0;
+        for (const Row& r : rows) {
+          if (r.query != q || !r.scene.starts_with("spd/") || r.*api.mrays <= 0.0) continue;
+          if (onlyTriangles && !trianglesOnly(r.scene)) continue;
+          const double ratio = r.curtain / (r.*api.mrays);
+          logSum += std::log(ratio);
+          lowest = std::min(lowest, ratio);
+          ++n;
+        }
+        if (n) {
+          std::printf("\n  geometric mean Curtain/%s (%s hit, %zu rows): %.3f (lowest row %.3f)",
+                      api.name, q, n, std::exp(logSum / double(n)), lowest);
+        }
       }
     }
-    if (n) std::printf("\ngeometric mean Curtain/Embree1 (%s hit, SPD scenes, %zu rows): %.3f", q, n, std::exp(logSum / double(n)));
   }
   std::printf("\nresults: %s, %s\n", csvPath.c_str(), (std::filesystem::path(args.out) / "bench_trace.json").c_str());
   return 0;

@@ -77,10 +77,18 @@ Result<std::unique_ptr<Scene>> Scene::create(const GpuGeometry& g, const SceneOp
     s->geomKind_[id] = gpu::PRIM_SPHERE;
   }
   if (!g.cones.empty()) {
-    const unsigned id = attachCones(s->device_, s->scene_, g);
+    unsigned id;
+    if (options.floatCones) {
+      s->floatCones_ = prepareFloatCones(g);
+      id = attachFloatCones(s->device_, s->scene_, s->floatCones_);
+    } else {
+      id = attachCones(s->device_, s->scene_, g);
+    }
     s->geomKind_.resize(std::max<size_t>(s->geomKind_.size(), id + 1));
     s->geomKind_[id] = gpu::PRIM_CONE;
-    s->stats_.sharedBytes += g.cones.size() * sizeof(gpu::Cone);
+    // The callbacks' data: GpuGeometry's cones, or the prepared float cones.
+    s->stats_.sharedBytes += options.floatCones ? s->floatCones_.size() * sizeof(FloatCone)
+                                                : g.cones.size() * sizeof(gpu::Cone);
   }
   const auto start = std::chrono::steady_clock::now();
   rtcCommitScene(s->scene_);

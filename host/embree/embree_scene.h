@@ -2,8 +2,9 @@
 // same GpuGeometry the GPU traverses: a second intersection oracle, independent of Curtain's BVH
 // and of the GLSL intersection code, and the reference that tools/bench_trace measures against.
 // Triangles are Embree's own (RTC_GEOMETRY_TYPE_TRIANGLE); spheres are either Embree's sphere
-// points or user geometry with the oracle's double-precision test; cones are always user geometry
-// with the oracle's double-precision test (Embree has no open truncated cone).
+// points or user geometry with the oracle's double-precision test; cones are user geometry, with the
+// oracle's double-precision test or a float test of Embree's precision (float_cone.h; Embree's
+// cone curves are capped, not open truncated cones).
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -14,6 +15,7 @@
 
 #include "core/error.h"
 #include "core/gpu_geometry.h"
+#include "float_cone.h"
 
 namespace curtain::embree {
 
@@ -23,6 +25,9 @@ struct SceneOptions {
   // true: RTC_GEOMETRY_TYPE_SPHERE_POINT (Embree's float sphere test, fastest); false: user
   // geometry running oracle::intersectSphere in double (exact reference, slower).
   bool nativeSpheres = true;
+  // true: cones through intersectFloatCone (float, the benchmark's fair counterpart of Curtain's
+  // float test); false: the oracle's double-precision cone test (the agreement tests' reference).
+  bool floatCones = false;
   // RTC_SCENE_FLAG_ROBUST (the tests).
   bool robust = false;
   // The scene's and the triangles' build quality (rtcSetSceneBuildQuality); HIGH adds spatial
@@ -68,6 +73,7 @@ class Scene {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   std::vector<uint32_t> geomKind_;  // by geomID
+  std::vector<FloatCone> floatCones_;  // the float cones' user data
   SceneStats stats_;
   int64_t liveBytes_ = 0;
 };
