@@ -93,5 +93,16 @@ if(TARGET curtain)
     set_tests_properties(crosscheck_${scene} PROPERTIES LABELS crosscheck FIXTURES_REQUIRED crosscheck_venv
                          SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()
+
+  # Scale-out (issue 22, label slurm; tools/slurm, tools/k8s, tests/slurm): the index-to-range
+  # mapping Slurm and Kubernetes share, and a 4-task job array + dependent merge on a real
+  # single-node Slurm that the test starts and stops, compared with one machine's render. Needs root
+  # for the daemons: skipped without it, except in CI (CI=true), where that fails.
+  add_test(NAME slurm_task_range COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_task_range.sh ${CMAKE_SOURCE_DIR})
+  set_tests_properties(slurm_task_range PROPERTIES LABELS slurm TIMEOUT 300)
+  add_test(NAME slurm_split_render
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm_render.sh $<TARGET_FILE:curtain>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/Testing/slurm)
+  set_tests_properties(slurm_split_render PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 

@@ -2,9 +2,10 @@
 # CTest slurm_task_range (label slurm): the index-to-range mapping shared by Slurm and Kubernetes
 # (tools/slurm/task_range.sh).
 #   test_task_range.sh SOURCE_DIR
-# 1. For each SPP below and every task count 1..SPP: the ranges tile 0..SPP in index order (the
-#    first starts at 0, each starts where the one before ended, the last ends at SPP: no gap, no
-#    overlap) and each holds floor(SPP/TASKS) or ceil(SPP/TASKS) samples (as even as possible).
+# 1. For each SPP below and every task count 1..SPP (and 4096 samples over 1 to 1,000 tasks): the
+#    ranges tile 0..SPP in index order (the first starts at 0, each starts where the one before
+#    ended, the last ends at SPP: no gap, no overlap) and each holds floor(SPP/TASKS) or
+#    ceil(SPP/TASKS) samples (as even as possible).
 # 2. Refusals: more tasks than samples, an index not below TASKS, a non-number, zero.
 # 3. tools/k8s/entry.sh render maps JOB_COMPLETION_INDEX 0..TASKS-1 of render-job.yaml's SPP and
 #    TASKS to ranges that tile 0..SPP, and the manifest's completions equal its TASKS.
@@ -33,7 +34,7 @@ ceil_range() {
 check_split() {
   local map=$1 spp=$2 tasks=$3 i r first end next=0 lo=$(($2 / $3)) hi=$((($2 + $3 - 1) / $3))
   for ((i = 0; i < tasks; ++i)); do
-    # Through a file, not $(...): no fork per call (the loops below make ~15,600 calls).
+    # Through a file, not $(...): no fork per call (the loops below make ~9,400 calls).
     "$map" "$spp" "$tasks" "$i" >"$scratch" || { echo "spp $spp tasks $tasks index $i: refused"; return 1; }
     read -r r <"$scratch"
     first=${r%%:*}
@@ -60,13 +61,19 @@ scratch=$work/range
 
 # 1. Every split of each SPP.
 splits=0
-for spp in 1 2 3 7 16 64 100 128; do
+for spp in 1 2 3 7 16 64 100; do
   for ((tasks = 1; tasks <= spp; ++tasks)); do
     check_split task_range "$spp" "$tasks" >"$work/why" || fail "$(cat "$work/why")"
     splits=$((splits + 1))
   done
 done
-echo "task_range: $splits splits checked (SPP 1, 2, 3, 7, 16, 64, 100, 128; TASKS 1..SPP)"
+# A long render over up to 1,000 tasks (bench/scaling_cluster.md's range).
+for tasks in 1 3 7 64 999 1000; do
+  check_split task_range 4096 "$tasks" >"$work/why" || fail "$(cat "$work/why")"
+  splits=$((splits + 1))
+done
+echo "task_range: $splits splits checked (SPP 1, 2, 3, 7, 16, 64, 100 with TASKS 1..SPP;" \
+  "SPP 4096 with TASKS 1, 3, 7, 64, 999, 1000)"
 
 # 2. Refusals, each exit status 2 with a message.
 for args in "3 4 0" "16 4 4" "16 x 0" "0 1 0" "16 0 0" "16 4"; do

@@ -20,8 +20,10 @@ case "$mode" in
       [ -f "$part" ] || { echo "merge: $part is missing" >&2; exit 1; }
       parts+=("$part")
     done
+    t0=$EPOCHREALTIME
     "$curtain" merge "${parts[@]}" -o "$outdir/image.png" --exr "$outdir/image.exr" --report "$@"
-    echo "merged $tasks partials into $outdir/image.png and $outdir/image.exr"
+    echo "merged $tasks partials into $outdir/image.png and $outdir/image.exr," \
+      "wall $(awk "BEGIN { printf \"%.3f\", $EPOCHREALTIME - $t0 }") s"
     ;;
   frames:*)
     first=${mode#frames:}

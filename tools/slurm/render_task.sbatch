@@ -22,19 +22,27 @@ export LP_NUM_THREADS=${LP_NUM_THREADS:-${SLURM_CPUS_PER_TASK:-1}}
 scene_arg=()
 if [ "$scene" != builtin ]; then scene_arg=("$scene"); fi
 mkdir -p "$outdir/parts"
+# Runs the render and ends the task with its status, after a line with the task's wall time
+# (process start to exit, seconds; bench/scaling_cluster.md reads it).
+run() {
+  local t0=$EPOCHREALTIME status=0
+  "$@" || status=$?
+  echo "task $index: exit $status, wall $(awk "BEGIN { printf \"%.3f\", $EPOCHREALTIME - $t0 }") s"
+  exit $status
+}
 
 case "$mode" in
   samples)
     range=$("$tools/task_range.sh" "$spp" "$count" "$index")
     part=$(printf '%s/parts/part_%05d.exr' "$outdir" "$index")
     echo "task $index of $count: samples $range of $spp -> $part"
-    exec "$curtain" render "${scene_arg[@]}" --spp "$spp" --sample-range "$range" --partial "$part" "$@"
+    run "$curtain" render "${scene_arg[@]}" --spp "$spp" --sample-range "$range" --partial "$part" "$@"
     ;;
   frames:*)
     frame=$((${mode#frames:} + index))
     part=$(printf '%s/parts/frame_%05d.exr' "$outdir" "$frame")
     echo "task $index of $count: frame $frame, $spp samples -> $part"
-    exec "$curtain" render "${scene_arg[@]}" --spp "$spp" --frame "$frame" --partial "$part" "$@"
+    run "$curtain" render "${scene_arg[@]}" --spp "$spp" --frame "$frame" --partial "$part" "$@"
     ;;
   *)
     echo "render_task: unknown mode '$mode' (samples or frames:FIRST)" >&2

@@ -4,7 +4,8 @@
 #   tools/slurm/wait_jobs.sh TIMEOUT JOBID...
 # Exit 0 when every job and task COMPLETED, 1 when any ended otherwise (FAILED, CANCELLED, TIMEOUT,
 # ...), 124 when the time ran out first. Reads squeue (which keeps finished jobs for MinJobAge) and,
-# for jobs it no longer lists, sacct where the cluster has accounting.
+# for jobs it no longer lists, sacct where the cluster has accounting; every CURTAIN_WAIT_POLL
+# seconds (default 1).
 set -euo pipefail
 (($# >= 2)) || { echo "usage: wait_jobs.sh TIMEOUT JOBID..." >&2; exit 2; }
 timeout=$1
@@ -36,7 +37,7 @@ while :; do
     sed 's/^/  /' <<<"$now" >&2
     exit 124
   fi
-  sleep 1
+  sleep "${CURTAIN_WAIT_POLL:-1}"
 done
 sort -V <<<"$now" | sed 's/^/wait_jobs: /'
 echo "wait_jobs: finished after $((SECONDS - start)) s"
