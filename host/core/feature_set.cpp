@@ -1,6 +1,7 @@
 #include "feature_set.h"
 
 #include "gpu_geometry.h"
+#include "instancing.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -42,6 +43,7 @@ const char* featureName(uint32_t f) {
     case gpu::FEATURE_GLTF_BRDF: return "gltf-brdf";
     case gpu::FEATURE_TEXTURES: return "textures";
     case gpu::FEATURE_ALPHA_MASK: return "alpha-mask";
+    case gpu::FEATURE_INSTANCES: return "instances";
     default: return "unknown";
   }
 }
@@ -111,6 +113,7 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   if (scene.environment.kind != gpu::ENV_NONE) m |= gpu::FEATURE_ENVIRONMENT;
   if (usesSurfaceAttributes(scene)) m |= gpu::FEATURE_TEXTURES;
   if (usesAlphaMask(scene)) m |= gpu::FEATURE_ALPHA_MASK;
+  if (usesInstancing(scene)) m |= gpu::FEATURE_INSTANCES;
   if (scene.camera.projection == gpu::CAMERA_FISHEYE) m |= gpu::FEATURE_CAMERA_FISHEYE;
   if (scene.camera.projection == gpu::CAMERA_EQUIRECTANGULAR) m |= gpu::FEATURE_CAMERA_PANORAMA;
   if (scene.camera.projection == gpu::CAMERA_DOME) m |= gpu::FEATURE_CAMERA_DOME;

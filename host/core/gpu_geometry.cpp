@@ -4,8 +4,9 @@
 
 namespace curtain {
 
-GpuGeometry flattenGeometry(const Scene& scene) {
+GpuGeometry flattenGeometry(const Scene& scene, bool instancing) {
   GpuGeometry g;
+  g.instancing = instancing;
   g.shutterOpen = scene.camera.shutterOpen;
   g.shutterClose = hasMotion(scene) ? scene.camera.shutterClose : scene.camera.shutterOpen;
   for (const PrimitiveKindOps& kind : primitiveKinds()) kind.flatten(scene, g);

@@ -20,6 +20,10 @@ static_assert(WIDE_NODE_CHILDREN == sizeof(uvec4) / sizeof(uint));
 static_assert(sizeof(Triangle) == TRIANGLE_TEXELS * 16);
 static_assert(sizeof(Sphere) == SPHERE_TEXELS * 8);
 static_assert(sizeof(Cone) == CONE_TEXELS * 8);
+static_assert(sizeof(Instance) == INSTANCE_TEXELS * 16);
+static_assert(offsetof(Instance, objectToWorld) == 48 && offsetof(Instance, meshRoot) == 96);
+// Instances share the primitive-reference scheme: the kind must fit its bits.
+static_assert(PRIM_INSTANCE <= (0xFFFFFFFFu >> PRIM_KIND_SHIFT));
 
 static_assert(sizeof(Triangle) == 48);
 static_assert(offsetof(Triangle, material) == 12);

@@ -5,6 +5,7 @@
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh_wide.h"
 #include "core/texture/texture_gpu.h"
+#include "instance_levels.h"
 #include "storage_limits.h"
 
 namespace curtain {
@@ -91,6 +92,7 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   kernel.bindTexels(gpu::BINDING_TRIANGLES, g.bound(g.triangles), VK_FORMAT_R32G32B32A32_UINT);
   kernel.bindTexels(gpu::BINDING_SPHERES, g.bound(g.spheres), VK_FORMAT_R32G32_UINT);
   kernel.bindTexels(gpu::BINDING_CONES, g.bound(g.cones), VK_FORMAT_R32G32_UINT);
+  kernel.bindTexels(gpu::BINDING_INSTANCES, g.bound(g.instances), VK_FORMAT_R32G32B32A32_UINT);
 }
 
 void bindSceneTextures(vk::Kernel& kernel, const GpuScene& g) {
@@ -102,14 +104,20 @@ void bindSceneTextures(vk::Kernel& kernel, const GpuScene& g) {
 
 namespace {
 
-// Payload sizes, with the 4-wide tree's bytes given (uploadScene has the tree already).
-std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g, const Bvh& bvh,
-                                       size_t wideNodeBytes) {
+// The element counts of the buffers whose contents depend on the BVH's levels (the rest are the
+// geometry's own arrays).
+struct LevelCounts {
+  size_t wideNodes, primRefs, triangles, triangleNormals, triangleAttributes, instances;
+};
+
+// Payload sizes of every scene buffer.
+std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
+                                       const LevelCounts& n) {
   return {
-      {"bvh nodes", wideNodeBytes},
-      {"primitive refs", bvh.primRefs.size() * sizeof(uint32_t)},
-      {"triangles", g.triangles.size() * sizeof(gpu::Triangle)},
-      {"triangle normals", g.triangleNormals.size() * sizeof(gpu::TriangleNormals)},
+      {"bvh nodes", n.wideNodes * sizeof(gpu::WideBvhNode)},
+      {"primitive refs", n.primRefs * sizeof(uint32_t)},
+      {"triangles", n.triangles * sizeof(gpu::Triangle)},
+      {"triangle normals", n.triangleNormals * sizeof(gpu::TriangleNormals)},
       {"spheres", g.spheres.size() * sizeof(gpu::Sphere)},
       {"cones", g.cones.size() * sizeof(gpu::Cone)},
       {"materials", scene.materials.size() * sizeof(gpu::Material)},
@@ -119,7 +127,8 @@ std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
       {"height fields", g.heightfields.size() * sizeof(gpu::Heightfield)},
       {"height field heights", g.heightfieldHeights.size() * sizeof(float)},
       {"height field quadtrees", g.heightfieldMinMax.size() * sizeof(glm::vec2)},
-      {"triangle attributes", g.triangleAttributes.size() * sizeof(gpu::TriangleAttributes)},
+      {"triangle attributes", n.triangleAttributes * sizeof(gpu::TriangleAttributes)},
+      {"instances", n.instances * sizeof(gpu::Instance)},
   };
 }
 
@@ -127,12 +136,15 @@ std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
 
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g,
                                             const Bvh& bvh) {
-  Result<WideBvh> w = collapseToWide(bvh);  // 0 bytes if it cannot be made: uploadScene says why
-  return bufferSizes(scene, g, bvh, w.ok() ? w->nodes.size() * sizeof(gpu::WideBvhNode) : 0);
+  Result<WideBvh> w = collapseToWide(bvh);  // 0 nodes if it cannot be made: uploadScene says why
+  return bufferSizes(scene, g,
+                     {w.ok() ? w->nodes.size() : 0, bvh.primRefs.size(), g.triangles.size(),
+                      g.triangleNormals.size(), g.triangleAttributes.size(), 0});
 }
 
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
-                             const Bvh& worldBvh, const glm::dvec3& worldOrigin) {
+                             const Bvh& worldBvh, const glm::dvec3& worldOrigin,
+                             const std::vector<Bvh>& meshBvhs) {
   GpuScene s;
   s.worldOrigin = worldOrigin;
   RelativeScene moved;
@@ -143,16 +155,36 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   const std::vector<gpu::Light>& lights = translate ? moved.lights : scene.lights;
   Result<WideBvh> wide = collapseToWide(bvh);
   if (!wide.ok()) return makeError(scene.source, wide.error().message);
+  // Two levels: both trees, and the instanced meshes' triangles after the world ones.
+  InstanceLevels levels;
+  const bool twoLevel = !g.instances.empty();
+  if (twoLevel) {
+    if (meshBvhs.size() != g.instancedMeshes.size()) {
+      return makeError(scene.source, "internal: the instanced meshes' BVHs were not built");
+    }
+    Result<InstanceLevels> merged =
+        mergeInstanceLevels(g, wide.value(), bvh.primRefs, meshBvhs, worldOrigin);
+    if (!merged.ok()) return makeError(scene.source, merged.error().message);
+    levels = std::move(merged.value());
+  }
+  const std::vector<gpu::WideBvhNode>& nodes = twoLevel ? levels.nodes : wide->nodes;
+  const std::vector<uint32_t>& primRefs = twoLevel ? levels.primRefs : bvh.primRefs;
+  const std::vector<gpu::Triangle>& triangles = twoLevel ? levels.triangles : g.triangles;
+  const std::vector<gpu::TriangleNormals>& normals =
+      twoLevel ? levels.triangleNormals : g.triangleNormals;
+  const std::vector<gpu::TriangleAttributes>& attributes =
+      twoLevel ? levels.triangleAttributes : g.triangleAttributes;
   // The texel views must fit the device's limit (lavapipe: 2^27 texels; the Vulkan minimum 2^16).
   const uint64_t maxTexels = ctx.properties().limits.maxTexelBufferElements;
   const struct {
     const char* what;
     uint64_t texels;
-  } views[] = {{"4-wide BVH nodes", wide->nodes.size() * gpu::WIDE_NODE_TEXELS},
-               {"primitive references", bvh.primRefs.size()},
-               {"triangles", uint64_t(gpu::TRIANGLE_TEXELS) * g.triangles.size()},
+  } views[] = {{"4-wide BVH nodes", uint64_t(gpu::WIDE_NODE_TEXELS) * nodes.size()},
+               {"primitive references", primRefs.size()},
+               {"triangles", uint64_t(gpu::TRIANGLE_TEXELS) * triangles.size()},
                {"spheres", uint64_t(gpu::SPHERE_TEXELS) * g.spheres.size()},
-               {"cones", uint64_t(gpu::CONE_TEXELS) * g.cones.size()}};
+               {"cones", uint64_t(gpu::CONE_TEXELS) * g.cones.size()},
+               {"instances", uint64_t(gpu::INSTANCE_TEXELS) * levels.instances.size()}};
   for (const auto& v : views) {
     if (v.texels > maxTexels) {
       return makeError(scene.source, std::string("the scene's ") + v.what + " need " +
@@ -167,10 +199,11 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
     if (!b.ok()) return b.error();                       \
     s.field = std::move(b.value());                      \
   }
-  CURTAIN_UPLOAD(nodes, wide->nodes, "BVH nodes")
-  CURTAIN_UPLOAD(primRefs, bvh.primRefs, "primitive references")
-  CURTAIN_UPLOAD(triangles, g.triangles, "triangles")
-  CURTAIN_UPLOAD(triangleNormals, g.triangleNormals, "triangle normals")
+  CURTAIN_UPLOAD(nodes, nodes, "BVH nodes")
+  CURTAIN_UPLOAD(primRefs, primRefs, "primitive references")
+  CURTAIN_UPLOAD(triangles, triangles, "triangles")
+  CURTAIN_UPLOAD(triangleNormals, normals, "triangle normals")
+  CURTAIN_UPLOAD(instances, levels.instances, "instances")
   CURTAIN_UPLOAD(spheres, g.spheres, "spheres")
   CURTAIN_UPLOAD(cones, g.cones, "cones")
   CURTAIN_UPLOAD(materials, scene.materials, "materials")
@@ -180,7 +213,7 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(heightfields, g.heightfields, "height fields")
   CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
   CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
-  CURTAIN_UPLOAD(triangleAttributes, g.triangleAttributes, "triangle attributes")
+  CURTAIN_UPLOAD(triangleAttributes, attributes, "triangle attributes")
   // Vertex colours alone need the material slots too (every slot empty).
   if (usesSurfaceAttributes(scene)) {
     CURTAIN_TRY(checkTexturesFit(scene, maxTexels));
@@ -202,7 +235,9 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
       vk::MemoryKind::DeviceLocal, "placeholder");
   if (!placeholder.ok()) return placeholder.error();
   s.placeholder = std::move(placeholder.value());
-  s.bufferSizes = bufferSizes(scene, g, bvh, wide->nodes.size() * sizeof(gpu::WideBvhNode));
+  s.bufferSizes = bufferSizes(scene, g,
+                              {nodes.size(), primRefs.size(), triangles.size(), normals.size(),
+                               attributes.size(), levels.instances.size()});
   return s;
 }
 

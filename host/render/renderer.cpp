@@ -7,6 +7,7 @@
 #include "../../shaders/shared/push_constants.h"
 #include "camera_params.h"
 #include "core/camera_basis.h"
+#include "core/instancing.h"
 #include "core/sample_tables.h"
 #include "embedded_shaders.h"
 #include "storage_limits.h"
@@ -72,13 +73,16 @@ Status Renderer::init() {
 }
 
 Status Renderer::buildAndUploadScene() {
-  GpuGeometry geometry = flattenGeometry(scene_);
+  GpuGeometry geometry = flattenGeometry(scene_, !options_.flattenInstances);
   Result<Bvh> bvh = buildBinnedSahBvh(geometry);
   if (!bvh.ok()) return makeError(scene_.source, bvh.error().message);
   bvh_ = std::move(bvh.value());
+  Result<std::vector<Bvh>> meshBvhs = buildInstancedMeshBvhs(geometry);
+  if (!meshBvhs.ok()) return makeError(scene_.source, meshBvhs.error().message);
+  meshBvhs_ = std::move(meshBvhs.value());
   // Camera-relative coordinates around the first camera position (gpu_scene.h).
-  Result<GpuScene> uploaded =
-      uploadScene(ctx_, scene_, geometry, bvh_, glm::dvec3(scene_.camera.position));
+  Result<GpuScene> uploaded = uploadScene(ctx_, scene_, geometry, bvh_,
+                                          glm::dvec3(scene_.camera.position), meshBvhs_);
   if (!uploaded.ok()) return uploaded.error();
   gpu_ = std::move(uploaded.value());
   return {};
@@ -87,6 +91,7 @@ Status Renderer::buildAndUploadScene() {
 void Renderer::chooseVariant() {
   features_ = options_.fullVariant ? uberFeatureSet(options_.maxDepth)
                                    : analyzeScene(scene_, options_.maxDepth);
+  if (options_.flattenInstances && !options_.fullVariant) features_.mask &= ~gpu::FEATURE_INSTANCES;
   if (options_.forcedFeatureMask != 0) features_.mask = options_.forcedFeatureMask;
 }
 

@@ -34,6 +34,8 @@ struct RenderOptions {
   bool cornerRays = false;
   // The trace kernel variant: specialised to the scene's FeatureSet (default), or the full one.
   bool fullVariant = false;
+  // Every instance flattened to world triangles, no two-level BVH (docs/instancing.md).
+  bool flattenInstances = false;
   // Tests only: force this exact feature mask (0: none forced).
   uint32_t forcedFeatureMask = 0;
 };
@@ -100,6 +102,7 @@ class Renderer {
   ErrorEstimate estimateError();
 
   const Bvh& bvh() const { return bvh_; }
+  const std::vector<Bvh>& meshBvhs() const { return meshBvhs_; }
   const FeatureSet& features() const { return features_; }
   const SampleTables& sampleTables() const { return tables_; }
   const Scene& scene() const { return scene_; }
@@ -127,7 +130,8 @@ class Renderer {
   vk::Context& ctx_;
   Scene scene_;
   RenderOptions options_;
-  Bvh bvh_;
+  Bvh bvh_;                  // the top level when there are instances
+  std::vector<Bvh> meshBvhs_;  // the instanced meshes' trees (core/instancing.h)
   FeatureSet features_;
   SampleTables tables_;
   GpuScene gpu_;

@@ -13,6 +13,9 @@ struct Hit {
   // as floats below 2^24. Other kinds: 0.
   float b1;
   float b2;
+  // The instance whose mesh was hit (primRef then names the mesh's triangle, in object space;
+  // lib/instance.glsl), or INVALID_INDEX for a world primitive.
+  uint instance;
 };
 
 struct SurfaceHit {

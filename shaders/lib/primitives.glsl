@@ -8,28 +8,23 @@
 #include "lib/features.glsl"
 #include "lib/heightfield.glsl"
 #include "lib/hit.glsl"
+#include "lib/instance.glsl"
 #include "lib/motion.glsl"
 #include "lib/scene_buffers.glsl"
 #include "lib/sphere.glsl"
 #include "lib/triangle.glsl"
-#ifdef CURTAIN_TRAVERSAL_ALPHA
-#include "lib/alpha_mask.glsl"
-#endif
+#include "lib/triangle_hit.glsl"
 
 // Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
 bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, RayTime rt,
                         inout Hit hit) {
   uint kind = ref >> PRIM_KIND_SHIFT;
   uint index = ref & PRIM_INDEX_MASK;
+  if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) return intersectTriangleAt(org, shear, index, tMax, rt, hit);
+  if (HAS_INSTANCES && kind == PRIM_INSTANCE) return intersectInstance(org, dir, index, tMax, rt, hit);
   float t, b1 = 0.0, b2 = 0.0;
   bool found = false;
-  if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) {
-    Triangle tri = triangleAtTime(index, rt);
-    found = intersectTriangle(org, shear, tri.v0, tri.v1, tri.v2, tMax, t, b1, b2);
-#ifdef CURTAIN_TRAVERSAL_ALPHA
-    if (found && HAS_ALPHA_MASK) found = !alphaMasked(tri.material, index, b1, b2);
-#endif
-  } else if (HAS_SPHERES && kind == PRIM_SPHERE) {
+  if (HAS_SPHERES && kind == PRIM_SPHERE) {
     Sphere s = sphereAtTime(index, rt);
     found = intersectSphere(org, dir, s.center, s.radius, tMax, t);
   } else if (HAS_CONES && kind == PRIM_CONE) {
@@ -40,14 +35,24 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
     b1 = float(cell.x);
     b2 = float(cell.y);
   }
-  if (found) hit = Hit(t, ref, b1, b2);
+  if (found) hit = Hit(t, ref, b1, b2, INVALID_INDEX);
   return found;
+}
+
+// Whether primitive reference ref lies on the ray within (0, tMax) (shadow rays).
+bool occludesPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, RayTime rt) {
+  if (HAS_INSTANCES && (ref >> PRIM_KIND_SHIFT) == PRIM_INSTANCE) {
+    return occludedByInstance(org, dir, ref & PRIM_INDEX_MASK, tMax, rt);
+  }
+  Hit unused;
+  return intersectPrimitive(org, dir, shear, ref, tMax, rt, unused);
 }
 
 // The surface at a hit of the ray org + t dir. The point is recomputed from the primitive rather
 // than taken as org + t dir (pbrt-v4, sec. 6.8) where the kind can: its error is then that of a
 // few operations on the primitive's own data, whatever t's error.
 SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit, RayTime rt) {
+  if (HAS_INSTANCES && hit.instance != INVALID_INDEX) return instanceSurface(hit);
   SurfaceHit s = noSurface();
   uint kind = hit.primRef >> PRIM_KIND_SHIFT;
   uint index = hit.primRef & PRIM_INDEX_MASK;

@@ -16,6 +16,7 @@ layout(binding = BINDING_PRIM_REFS) uniform usamplerBuffer primRefTexels;  // R3
 layout(binding = BINDING_TRIANGLES) uniform usamplerBuffer triangleTexels;  // RGBA32UI, Triangle
 layout(binding = BINDING_SPHERES) uniform usamplerBuffer sphereTexels;      // RG32UI, Sphere
 layout(binding = BINDING_CONES) uniform usamplerBuffer coneTexels;          // RG32UI, Cone
+layout(binding = BINDING_INSTANCES) uniform usamplerBuffer instanceTexels;  // RGBA32UI, Instance
 layout(scalar, binding = BINDING_TRIANGLE_NORMALS) readonly buffer TriangleNormalBuffer { TriangleNormals triangleNormals[]; };
 layout(scalar, binding = BINDING_SPHERE_MOTION) readonly buffer SphereMotionBuffer { SphereMotion sphereMotion[]; };
 layout(scalar, binding = BINDING_TRIANGLE_MOTION) readonly buffer TriangleMotionBuffer { TriangleMotion triangleMotion[]; };
@@ -50,5 +51,14 @@ Cone coneAt(uint i) {
   uvec2 e = texelFetch(coneTexels, int(CONE_TEXELS * i + 4u)).xy;
   return Cone(uintBitsToFloat(uvec3(a, b.x)), uintBitsToFloat(b.y), uintBitsToFloat(uvec3(c, d.x)),
               uintBitsToFloat(d.y), e.x, e.y);
+}
+
+Instance instanceAt(uint i) {
+  int base = int(INSTANCE_TEXELS * i);  // the members of Instance in order: six rows, then words
+  vec4 rows[6];
+  for (int k = 0; k < 6; ++k) rows[k] = uintBitsToFloat(texelFetch(instanceTexels, base + k));
+  uvec4 words = texelFetch(instanceTexels, base + 6);
+  return Instance(vec4[3](rows[0], rows[1], rows[2]), vec4[3](rows[3], rows[4], rows[5]), words.x,
+                  words.y, words.z, words.w);
 }
 #endif

@@ -1,5 +1,5 @@
 // Descriptor binding slots of the trace and resolve kernels (set 0). BINDING_NODES, _PRIM_REFS,
-// _TRIANGLES, _SPHERES and _CONES are uniform texel buffers (lib/scene_buffers.glsl), the rest
+// _TRIANGLES, _SPHERES, _CONES and _INSTANCES are uniform texel buffers (lib/scene_buffers.glsl), the rest
 // storage or uniform buffers.
 #ifndef CURTAIN_SHARED_BINDINGS_H
 #define CURTAIN_SHARED_BINDINGS_H
@@ -33,5 +33,6 @@ CURTAIN_CONST(uint, BINDING_TEXTURE_INFOS, 24u);        // TextureInfo[] (shared
 CURTAIN_CONST(uint, BINDING_TEXELS, 25u);               // every texture level's texels (shared/textures.h)
 CURTAIN_CONST(uint, BINDING_MATERIAL_TEXTURES, 26u);    // MaterialTextures[], parallel to materials
 CURTAIN_CONST(uint, BINDING_VERTEX_ATTRIBUTES, 27u);    // per-triangle uvs, colours, tangents
+CURTAIN_CONST(uint, BINDING_INSTANCES, 28u);            // Instance[] (texel buffer)
 CURTAIN_END_SHARED
 #endif

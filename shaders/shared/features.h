@@ -35,7 +35,10 @@ CURTAIN_CONST(uint, FEATURE_GLTF_BRDF, 1u << 26);    // MATERIAL_GLTF materials
 CURTAIN_CONST(uint, FEATURE_TEXTURES, 1u << 27);     // textures and vertex colours (shared/textures.h)
 // glTF alphaMode MASK: the traversal skips triangle hits whose coverage is below the cutoff.
 CURTAIN_CONST(uint, FEATURE_ALPHA_MASK, 1u << 28);
-CURTAIN_CONST(uint, FEATURE_COUNT, 29u);
-CURTAIN_CONST(uint, FEATURE_ALL, (1u << 29) - 1u);
+// Two-level BVH: meshes placed more than once are traced in their own space (shared/gpu_types.h
+// Instance, docs/instancing.md).
+CURTAIN_CONST(uint, FEATURE_INSTANCES, 1u << 29);
+CURTAIN_CONST(uint, FEATURE_COUNT, 30u);
+CURTAIN_CONST(uint, FEATURE_ALL, (1u << 30) - 1u);
 CURTAIN_END_SHARED
 #endif

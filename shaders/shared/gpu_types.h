@@ -16,6 +16,7 @@ CURTAIN_CONST(uint, PRIM_TRIANGLE, 0u);
 CURTAIN_CONST(uint, PRIM_SPHERE, 1u);
 CURTAIN_CONST(uint, PRIM_CONE, 2u);
 CURTAIN_CONST(uint, PRIM_HEIGHTFIELD, 3u);
+CURTAIN_CONST(uint, PRIM_INSTANCE, 4u);  // an Instance: a mesh's own tree, placed by a transform
 CURTAIN_CONST(uint, INVALID_INDEX, 0xFFFFFFFFu);
 
 // A node of the 4-wide BVH the traversal reads (lib/bvh.glsl; built by core/bvh_wide.h from the
@@ -41,6 +42,23 @@ CURTAIN_CONST(uint, WIDE_NODE_CHILDREN, 4u);
 CURTAIN_CONST(uint, TRIANGLE_TEXELS, 3u);
 CURTAIN_CONST(uint, SPHERE_TEXELS, 3u);
 CURTAIN_CONST(uint, CONE_TEXELS, 5u);
+CURTAIN_CONST(uint, INSTANCE_TEXELS, 7u);
+
+// A placed copy of a mesh in the two-level BVH (docs/instancing.md), 112 bytes, read as
+// INSTANCE_TEXELS RGBA32UI texels. The top-level tree's leaves reference instances
+// (PRIM_INSTANCE); the traversal maps the ray into the mesh's space with worldToObject (without
+// normalising the direction, so t is the same in both spaces) and walks the mesh's own tree,
+// whose root child word is meshRoot. Rows are affine 3x4 maps, x' = dot(row.xyz, x) + row.w, in
+// the GPU's camera-relative world (render/gpu_scene.h). Normals go to world space by the
+// transpose of worldToObject's linear part.
+struct Instance {
+  vec4 worldToObject[3];
+  vec4 objectToWorld[3];
+  uint meshRoot;   // child word (a wide node index) of the root of the mesh's tree
+  uint mesh;       // which instanced mesh (GpuGeometry::instancedMeshes): for `info` and tests
+  uint reserved0;
+  uint reserved1;
+};
 
 // A world-space triangle, 48 bytes. Vertices (not edges) are stored because the watertight test
 // (Woop, Benthin & Wald 2013) needs them to decide shared edges identically from both sides.

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "core/motion.h"
 #include "oracle/analytic_scenes.h"
 
@@ -112,6 +114,42 @@ Scene spinningSphereScene(double spin, bool smooth) {
   scene.camera.verticalFovRadians = 0.6f;
   scene.camera.shutterOpen = 0.0f;
   scene.camera.shutterClose = 1.0f;
+  return scene;
+}
+
+Scene instancedScene() {
+  Scene scene = baseScene("instanced");
+  addFloor(scene, makeDiffuseMaterial(glm::vec3(0.7f), true));
+  Material glass = makeDiffuseMaterial(glm::vec3(0.05f), true);
+  glass.transmission = glm::vec3(0.85f);
+  glass.reflection = glm::vec3(0.1f);
+  glass.ior = 1.5f;
+  addSphereMesh(scene, 12, addMaterial(scene, glass, "glass"), true);
+  Material mirror = makeDiffuseMaterial(glm::vec3(0.2f, 0.1f, 0.05f), true);
+  mirror.reflection = glm::vec3(0.7f);
+  addBox(scene, glm::vec3(-0.5f), glm::vec3(0.5f), addMaterial(scene, mirror, "mirror"),
+         glm::vec3(0.0f));
+  const glm::dmat4 one(1.0);
+  const glm::dmat4 turn = glm::rotate(one, 0.7, glm::normalize(glm::dvec3(1, 2, 3)));
+  const glm::dmat4 stretch = glm::scale(one, glm::dvec3(1.6, 0.5, 0.9));
+  const glm::dmat4 mirrored = glm::scale(one, glm::dvec3(-0.8, 0.8, 0.8));
+  const glm::dmat4 placements[5] = {one, turn, stretch, mirrored, turn * stretch * mirrored};
+  const uint32_t sphereMesh = scene.instances[1].mesh, boxMesh = scene.instances[2].mesh;
+  scene.instances.resize(1);  // the floor; the two meshes are placed below
+  for (int i = 0; i < 5; ++i) {
+    for (uint32_t mesh : {sphereMesh, boxMesh}) {
+      const double z = mesh == sphereMesh ? -1.2 : 1.0;
+      const glm::dmat4 at = glm::translate(one, glm::dvec3(-4.0 + 2.0 * i, 0.9, z));
+      const glm::dmat4 size = glm::scale(one, glm::dvec3(0.7));
+      scene.instances.push_back(MeshInstance{mesh, glm::mat4(at * placements[i] * size)});
+    }
+  }
+  scene.lights.push_back(makePointLight({2.0f, 6.0f, 4.0f}, glm::vec3(60.0f), true));
+  scene.environment.kind = gpu::ENV_CONSTANT;
+  scene.environment.radiance = glm::vec3(0.3f);
+  scene.camera.position = {0.0f, 3.0f, 7.5f};
+  scene.camera.target = {0.0f, 0.6f, 0.0f};
+  scene.camera.verticalFovRadians = 0.75f;
   return scene;
 }
 

@@ -43,6 +43,12 @@ Scene spinningSphereScene(double spin, bool smooth);
 // (fisheye 220 degrees, dome, equirectangular).
 Scene allAroundScene(uint32_t projection);
 
+// Meshes placed many times (docs/instancing.md): a smooth glass sphere mesh and a mirror box mesh,
+// each under five transforms (identity, a rotation about a skew axis, a non-uniform scale, a
+// mirroring scale and all three with a translation), over a diffuse floor (one instance, so it is
+// flattened), lit by a point light and a white sky.
+Scene instancedScene();
+
 // Every effect at once: area light, glossy floor, thin lens and motion (all sample dimensions).
 Scene everyEffectScene();
 

@@ -29,6 +29,26 @@ GpuRender renderGpu(vk::Context& ctx, const Scene& scene, const RenderOptions& o
   return out;
 }
 
+OracleComparison renderAndCompareWithOracle(vk::Context& ctx, const Scene& scene,
+                                            const RenderOptions& options, uint32_t spp,
+                                            const std::string& test, const std::string& name) {
+  OracleComparison c;
+  c.gpu = renderGpu(ctx, scene, options, spp, 2);
+  if (c.gpu.image.pixels.empty()) return c;
+  oracle::TraceOptions to;
+  to.maxDepth = options.maxDepth;
+  to.minContribution = options.minContribution;
+  auto ref = oracle::renderImage(scene, options.width, options.height, spp, c.gpu.tables,
+                                 gpu::FILTER_BOX, to);
+  EXPECT_TRUE(ref.ok()) << ref.error().message;
+  if (!ref.ok()) return c;
+  c.oracle = toLinear(ref.value());
+  c.diff = compareImages(c.gpu.image, ref.value());
+  saveImage(test, name + "_gpu", c.gpu.image);
+  saveImage(test, name + "_oracle", c.oracle);
+  return c;
+}
+
 void saveImage(const std::string& test, const std::string& name, const LinearImage& image) {
   std::string stem = name;
   for (char& c : stem) {

@@ -46,5 +46,10 @@ const PrimitiveKindOps& trianglePrimitive();
 const PrimitiveKindOps& spherePrimitive();
 const PrimitiveKindOps& conePrimitive();
 const PrimitiveKindOps& heightfieldPrimitive();
+const PrimitiveKindOps& instancePrimitive();
+
+// Appends mesh `mesh`'s triangles in its own space (the identity transform) to g, with normals and
+// attributes exactly as the flattener makes them for the scene (instance_primitive.cpp).
+void appendObjectMesh(const Scene& scene, uint32_t mesh, GpuGeometry& g);
 
 }  // namespace curtain

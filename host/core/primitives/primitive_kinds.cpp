@@ -7,9 +7,9 @@
 namespace curtain {
 
 std::span<const PrimitiveKindOps> primitiveKinds() {
-  static const std::array<PrimitiveKindOps, 4> kinds = [] {
-    std::array<PrimitiveKindOps, 4> k{trianglePrimitive(), spherePrimitive(), conePrimitive(),
-                                      heightfieldPrimitive()};
+  static const std::array<PrimitiveKindOps, 5> kinds = [] {
+    std::array<PrimitiveKindOps, 5> k{trianglePrimitive(), spherePrimitive(), conePrimitive(),
+                                      heightfieldPrimitive(), instancePrimitive()};
     for (uint32_t i = 0; i < k.size(); ++i) CURTAIN_CHECK_EQ(k[i].kind, i);
     return k;
   }();

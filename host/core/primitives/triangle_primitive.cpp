@@ -5,6 +5,7 @@
 
 #include "bounds_rounding.h"
 #include "core/error.h"
+#include "core/instancing.h"
 #include "core/motion.h"
 #include "primitive_kind.h"
 
@@ -75,15 +76,30 @@ void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormal
   }
 }
 
-void flatten(const Scene& scene, GpuGeometry& g) {
-  bool anyNormals = false;
+// Whether the triangle buffer carries TriangleNormals: when any mesh has normals (one decision
+// for the whole scene, instanced meshes included, so the buffers they are uploaded into stay
+// parallel).
+bool anyNormals(const Scene& scene) {
   for (const MeshInstance& inst : scene.instances) {
-    anyNormals |= !scene.meshes[inst.mesh].normals.empty();
+    if (!scene.meshes[inst.mesh].normals.empty()) return true;
   }
-  g.triangles.reserve(triangleCount(scene));
+  return false;
+}
+
+// The instances of meshes that the two-level BVH leaves in object space are not flattened
+// (instance_primitive.cpp places them).
+void flatten(const Scene& scene, GpuGeometry& g) {
+  const bool normals = anyNormals(scene);
   const bool attributes = usesSurfaceAttributes(scene);
+  const std::vector<bool> instanced =
+      g.instancing ? instancedMeshes(scene) : std::vector<bool>(scene.meshes.size(), false);
+  size_t flattened = 0;
   for (const MeshInstance& inst : scene.instances) {
-    appendInstance(scene, inst, anyNormals, attributes, g);
+    if (!instanced[inst.mesh]) flattened += scene.meshes[inst.mesh].indices.size() / 3;
+  }
+  g.triangles.reserve(flattened);
+  for (const MeshInstance& inst : scene.instances) {
+    if (!instanced[inst.mesh]) appendInstance(scene, inst, normals, attributes, g);
   }
 }
 
@@ -174,6 +190,10 @@ const PrimitiveKindOps& trianglePrimitive() {
   static const PrimitiveKindOps ops{
       gpu::PRIM_TRIANGLE, "triangle", flatten, count, inTree, bounds, area, splittable, clip};
   return ops;
+}
+
+void appendObjectMesh(const Scene& scene, uint32_t mesh, GpuGeometry& g) {
+  appendInstance(scene, MeshInstance{mesh}, anyNormals(scene), usesSurfaceAttributes(scene), g);
 }
 
 bool isDegenerate(const gpu::Triangle& t) {
