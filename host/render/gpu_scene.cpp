@@ -4,6 +4,7 @@
 
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh_wide.h"
+#include "core/heightfield/heightfield_grid.h"
 #include "core/texture/texture_gpu.h"
 #include "instance_levels.h"
 #include "storage_limits.h"
@@ -12,7 +13,6 @@ namespace curtain {
 
 namespace {
 
-float relative(float x, double o) { return float(double(x) - o); }
 glm::vec3 relative(const glm::vec3& p, const glm::dvec3& o) { return glm::vec3(glm::dvec3(p) - o); }
 
 // [lo, hi] - o, widened by 2^-23 of its larger end and one float step: the primitives it bounds
@@ -38,7 +38,8 @@ struct RelativeScene {
 };
 
 RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
-                           const std::vector<gpu::Light>& lights, const glm::dvec3& o) {
+                           const std::vector<gpu::Light>& lights,
+                           const std::vector<HeightfieldDesc>& heightfields, const glm::dvec3& o) {
   RelativeScene r{g, bvh, lights};
   for (gpu::Triangle& t : r.geometry.triangles) {
     t.v0 = relative(t.v0, o);
@@ -50,12 +51,16 @@ RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
     c.base = relative(c.base, o);
     c.apex = relative(c.apex, o);
   }
-  for (gpu::Heightfield& f : r.geometry.heightfields) {
-    f.origin = relative(f.origin, o);
-    relativeBox(f.boundsMin, f.boundsMax, o);
+  // Height fields made anew around o from their samples: their float world heights are rounded
+  // to the ulp of the world coordinate, which far from the origin is coarser than the field.
+  CURTAIN_CHECK_EQ(heightfields.size(), g.heightfields.size());
+  r.geometry.heightfields.clear();
+  r.geometry.heightfieldHeights.clear();
+  r.geometry.heightfieldMinMax.clear();
+  for (const HeightfieldDesc& h : heightfields) {
+    appendGpuHeightfield(h, r.geometry.heightfields, r.geometry.heightfieldHeights,
+                         r.geometry.heightfieldMinMax, o);
   }
-  for (float& h : r.geometry.heightfieldHeights) h = relative(h, o.y);  // world heights
-  for (glm::vec2& m : r.geometry.heightfieldMinMax) relativeInterval(m.x, m.y, o.y);
   for (BvhNode& n : r.bvh.nodes) relativeBox(n.boundsMin, n.boundsMax, o);
   for (gpu::Light& l : r.lights) l.position = relative(l.position, o);
   return r;
@@ -149,7 +154,9 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   s.worldOrigin = worldOrigin;
   RelativeScene moved;
   const bool translate = worldOrigin != glm::dvec3(0.0);
-  if (translate) moved = makeRelative(geometry, worldBvh, scene.lights, worldOrigin);
+  if (translate) {
+    moved = makeRelative(geometry, worldBvh, scene.lights, scene.heightfields, worldOrigin);
+  }
   const GpuGeometry& g = translate ? moved.geometry : geometry;
   const Bvh& bvh = translate ? moved.bvh : worldBvh;
   const std::vector<gpu::Light>& lights = translate ? moved.lights : scene.lights;

@@ -101,11 +101,13 @@ MinMaxQuadtree buildMinMaxQuadtree(const std::vector<float>& heights, uint32_t c
 }
 
 void appendGpuHeightfield(const HeightfieldDesc& h, std::vector<gpu::Heightfield>& fields,
-                          std::vector<float>& heights, std::vector<glm::vec2>& minMax) {
+                          std::vector<float>& heights, std::vector<glm::vec2>& minMax,
+                          const glm::dvec3& worldOrigin) {
   CURTAIN_CHECK_EQ(h.heights.size(), size_t(h.width) * h.height);
   CURTAIN_CHECK(h.width >= 2 && h.height >= 2);
   gpu::Heightfield f{};
-  f.origin = h.origin;
+  const glm::dvec3& o = worldOrigin;
+  f.origin = glm::vec3(glm::dvec3(h.origin) - o);
   f.width = h.width;
   f.height = h.height;
   f.heightOffset = uint32_t(heights.size());
@@ -116,7 +118,7 @@ void appendGpuHeightfield(const HeightfieldDesc& h, std::vector<gpu::Heightfield
   std::vector<float> world(h.heights.size());
   for (uint32_t z = 0; z < h.height; ++z) {
     for (uint32_t x = 0; x < h.width; ++x) {
-      world[size_t(z) * h.width + x] = float(heightfieldSampleY(h, x, z));
+      world[size_t(z) * h.width + x] = float(heightfieldSampleY(h, x, z) - o.y);
     }
   }
   MinMaxQuadtree q = buildMinMaxQuadtree(world, h.width - 1, h.height - 1);
@@ -127,8 +129,9 @@ void appendGpuHeightfield(const HeightfieldDesc& h, std::vector<gpu::Heightfield
   // The top block's range is the field's exact height range; the box is padded by a relative
   // 1e-6 so that float rounding of the clip against it never cuts the surface.
   const glm::vec2 all = q.ranges.back();
-  const glm::vec3 lo(h.origin.x, all.x, h.origin.z);
-  const glm::vec3 hi(h.origin.x + h.extent.x, all.y, h.origin.z + h.extent.y);
+  const glm::vec3 lo(f.origin.x, all.x, f.origin.z);
+  const glm::vec3 hi(float(double(h.origin.x) + double(h.extent.x) - o.x), all.y,
+                     float(double(h.origin.z) + double(h.extent.y) - o.z));
   const glm::vec3 pad = 1e-6f * glm::max(glm::max(glm::abs(lo), glm::abs(hi)), glm::vec3(1e-30f));
   f.boundsMin = lo - pad;
   f.boundsMax = hi + pad;

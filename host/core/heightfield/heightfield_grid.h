@@ -49,8 +49,12 @@ struct MinMaxQuadtree {
 };
 MinMaxQuadtree buildMinMaxQuadtree(const std::vector<float>& heights, uint32_t cellsX, uint32_t cellsZ);
 
-// Appends field `h` to the GPU arrays: its world heights (float), its quadtree and its header.
+// Appends field `h` to the GPU arrays: its heights (float), its quadtree and its header, every
+// position and height relative to worldOrigin (render/gpu_scene.h). Each height is taken from
+// origin.y + heightScale * sample in double and rounded to float once, after the subtraction, so
+// that a field far from the origin keeps float precision near worldOrigin.
 void appendGpuHeightfield(const HeightfieldDesc& h, std::vector<gpu::Heightfield>& fields,
-                          std::vector<float>& heights, std::vector<glm::vec2>& minMax);
+                          std::vector<float>& heights, std::vector<glm::vec2>& minMax,
+                          const glm::dvec3& worldOrigin = glm::dvec3(0.0));
 
 }  // namespace curtain
