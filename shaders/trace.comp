@@ -76,7 +76,9 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
         sd = len;
       }
     }
-    if (anyHit(shadowOrigin, sl, sd * reach, rt)) continue;
+    const bool unshadowed =  // tests only (shared/config.h)
+        TEST_FAULT == TEST_FAULT_POINT_LIGHT_UNSHADOWED && light.type == LIGHT_POINT;
+    if (!unshadowed && anyHit(shadowOrigin, sl, sd * reach, rt)) continue;
     sum += e * reflectedLight(m, n, v, l);
   }
   if (HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE) {

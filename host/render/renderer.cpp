@@ -140,9 +140,11 @@ Status Renderer::createBuffers(uint32_t maxDepth) {
 
 void Renderer::createKernels(uint32_t maxDepth) {
   // Specialisation constants: 0, the pending-ray stack capacity (maxDepth + 1); 1, the feature
-  // mask that selects the variant. Bindings and push constants come from the kernels' SPIR-V.
-  trace_ = std::make_unique<vk::Kernel>(ctx_, "trace", curtain_shaders_find("trace"),
-                                        std::vector<uint32_t>{maxDepth + 1, features_.mask});
+  // mask that selects the variant; 2, not used by trace.comp; 3, the test-only fault
+  // (shared/config.h). Bindings and push constants come from the kernels' SPIR-V.
+  trace_ = std::make_unique<vk::Kernel>(
+      ctx_, "trace", curtain_shaders_find("trace"),
+      std::vector<uint32_t>{maxDepth + 1, features_.mask, 0u, options_.testFault});
   resolve_ = std::make_unique<vk::Kernel>(ctx_, "resolve", curtain_shaders_find("resolve"));
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
   bindSceneTexels(*trace_, gpu_);

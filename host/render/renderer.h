@@ -38,6 +38,8 @@ struct RenderOptions {
   bool flattenInstances = false;
   // Tests only: force this exact feature mask (0: none forced).
   uint32_t forcedFeatureMask = 0;
+  // Tests only: one known fault in the trace kernel, gpu::TEST_FAULT_* (shared/config.h; 0: none).
+  uint32_t testFault = 0;
 };
 
 struct RayCounts {

@@ -19,6 +19,10 @@ bool refractDir(vec3 d, vec3 n, float eta, out vec3 t) {
   if (!(cos2T > 0.0)) return false;
   float cosT = sqrt(cos2T);
   t = normalize(eta * d + (eta * cosI - cosT) * n);
+  if (TEST_FAULT == TEST_FAULT_REFRACTION_TILT) {  // tests only (shared/config.h)
+    vec3 b = cross(t, n);  // turned by atan(1e-3) in the plane of t and n
+    if (dot(b, b) > 0.0) t = normalize(t + 1e-3 * normalize(cross(b, t)));
+  }
   return true;
 }
 

@@ -109,6 +109,7 @@ bool areaLightSample(Light light, vec3 p, vec2 u, out vec3 y, out vec3 toLight, 
   float cosL = -dot(n, toLight);
   if (cosL <= 0.0) return false;
   e = light.intensity * (area * cosL / d2);
+  if (TEST_FAULT == TEST_FAULT_AREA_LIGHT_PDF) e /= 1.05;  // tests only (shared/config.h)
   dist = len;
   return true;
 }

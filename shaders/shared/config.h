@@ -37,5 +37,16 @@ CURTAIN_CONST(float, DEFAULT_MIN_CONTRIBUTION, 1.0f / 1024.0f);
 // Length of the host-made per-dimension sample tables (sample index modulo this).
 CURTAIN_CONST(uint, SAMPLE_TABLE_SIZE, 4096u);
 
+// Test-only fault injection (tests/support/fault_injection.h, issue 17): RenderOptions::testFault
+// sets specialisation constant 3 of the trace kernel to one of these; the default, none, leaves
+// every faulted branch a constant false that the driver's compiler removes.
+CURTAIN_CONST(uint, TEST_FAULT_NONE, 0u);
+CURTAIN_CONST(uint, TEST_FAULT_POINT_LIGHT_UNSHADOWED, 1u);  // point lights trace no shadow ray
+CURTAIN_CONST(uint, TEST_FAULT_AREA_LIGHT_PDF, 2u);          // area-light sample pdf 5% too high
+CURTAIN_CONST(uint, TEST_FAULT_REFRACTION_TILT, 3u);         // refracted rays turned by 1e-3 rad
+#ifndef __cplusplus
+layout(constant_id = 3) const uint TEST_FAULT = TEST_FAULT_NONE;
+#endif
+
 CURTAIN_END_SHARED
 #endif

@@ -1,7 +1,10 @@
 // Test-only faults for the negative controls (design.md §4, issue 17): each returns a copy of a
 // scene with one known defect, meant to be handed to the renderer under test while the reference
 // (the oracle) renders the original. A comparison that still passes on such a scene cannot detect
-// that defect. Header-only: nothing outside tests/ ever sees these.
+// that defect. Header-only: nothing outside tests/ ever sees these. Faults inside the trace
+// kernel (a light kind without shadow rays, an area-light pdf off, a tilted refraction) are
+// selected instead by RenderOptions::testFault (shared/config.h TEST_FAULT_*; controls in
+// tests/effects/test_shader_fault_controls.cpp).
 #pragma once
 
 #include <algorithm>
