@@ -39,6 +39,7 @@ cleanup() {
   exit $rc
 }
 trap cleanup EXIT
+trap 'exit 143' TERM INT  # a signal (e.g. CTest's timeout) still runs cleanup
 
 "$src/tools/slurm/local_cluster.sh" start "$cluster"
 . "$cluster/env.sh"
@@ -59,8 +60,8 @@ cat "$work"/out/logs/merge_*.out
 "$curtain" render "$SCENE" --spp "$SPP" --size "$SIZE" --seed 7 --exr "$work/seed7.exr" \
   -o "$work/seed7.png" --quiet
 
-# The merged image against the single run: max relative difference bound 1e-6 (issue 22).
-# Measured: see the exr_compare line below (recorded in bench/scaling_cluster.md).
+# The merged image against the single run: max relative difference bound 1e-6 (issue 22);
+# measured 2.96e-7 (pixel (47, 21) B, absolute 1.9e-6; build of 3553f81 on lavapipe), margin 3.4x.
 python3 "$src/tests/slurm/exr_compare.py" "$work/out/image.exr" "$work/single.exr" --bound 1e-6
 # Negative control: another seed's image differs far beyond the bound, so the comparison can fail.
 if python3 "$src/tests/slurm/exr_compare.py" "$work/out/image.exr" "$work/seed7.exr" --bound 1e-6; then

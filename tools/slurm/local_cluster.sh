@@ -131,7 +131,11 @@ start() {
     --log-file="$DIR/log/munged.log" --seed-file="$DIR/munge/munged.seed"
   local t0=$SECONDS
   until [ -S "$DIR/munge/munge.socket" ]; do
-    ((SECONDS - t0 < 10)) || { cat "$DIR/log/munged.out" "$DIR/log/munged.log" >&2 || true; die "munged did not start"; }
+    if ((SECONDS - t0 >= 10)); then
+      cat "$DIR/log/munged.out" "$DIR/log/munged.log" >&2 || true
+      stop_daemons
+      die "munged did not start"
+    fi
     sleep 0.2
   done
 
@@ -143,7 +147,11 @@ start() {
   local state=""
   while ((SECONDS - t0 < START_TIMEOUT)); do
     for d in "${DAEMONS[@]}"; do
-      [ -n "$(running_pid "$d")" ] || { tail -n 20 "$DIR/log/$d.out" "$DIR/log/$d.log" >&2 2>/dev/null || true; stop_daemons; die "$d exited during start-up (logs in $DIR/log)"; }
+      if [ -z "$(running_pid "$d")" ]; then
+        tail -n 20 "$DIR/log/$d.out" "$DIR/log/$d.log" >&2 2>/dev/null || true
+        stop_daemons
+        die "$d exited during start-up (logs in $DIR/log)"
+      fi
     done
     state=$(sinfo -h -N -n "$host" -o %t 2>/dev/null || true)
     if [ "$state" = idle ]; then

@@ -56,4 +56,5 @@ merge_job=$(sbatch "${common[@]}" --dependency="afterok:$array_job" --kill-on-in
   --output="$outdir/logs/merge_%j.out" "$tools/merge.sbatch" "$mode" "$outdir" "$tasks")
 merge_job=${merge_job%%;*}
 printf 'ARRAY_JOB=%s\nMERGE_JOB=%s\n' "$array_job" "$merge_job" >"$outdir/jobs.env"
-echo "submit: array job $array_job ($tasks tasks, $mode), merge job $merge_job (afterok:$array_job); logs in $outdir/logs"
+echo "submit: array job $array_job ($tasks tasks, $mode)," \
+  "merge job $merge_job (afterok:$array_job); logs in $outdir/logs"

@@ -26,10 +26,13 @@ states() {
   grep -v '^$' <<<"$out"
 }
 
+# States from which a job can still move on (squeue(1) "JOB STATE CODES"), and UNKNOWN.
+unfinished='PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED|REQUEUED|REQUEUE_HOLD|REQUEUE_FED'
+unfinished+='|RESIZING|SIGNALING|STAGE_OUT|UNKNOWN'
 start=$SECONDS
 while :; do
   now=$(states "$@")
-  if ! grep -qE ' (PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED|REQUEUED|REQUEUE_HOLD|REQUEUE_FED|RESIZING|SIGNALING|STAGE_OUT|UNKNOWN)$' <<<"$now"; then
+  if ! grep -qE " ($unfinished)\$" <<<"$now"; then
     break
   fi
   if ((SECONDS - start >= timeout)); then
