@@ -28,7 +28,7 @@ std::string usageText() {
          "  curtain view [SCENE] [--size WxH] [--max-depth D] [--spp MAX] [--device NAME|INDEX]\n"
          "               [--spp-per-frame N] [--frames N] [--screenshot out.png] [--script events.txt]\n"
          "               [--validation]   (a window; F1 in it lists the keys)\n"
-         "  curtain info [SCENE] [--device NAME|INDEX]\n"
+         "  curtain info [SCENE] [--device NAME|INDEX] [--bvh-cache DIR]\n"
          "SCENE is a .gltf/.glb, .json (Curtain), .nff or .obj file; without one, the built-in\n"
          "Whitted scene. See scenes/FORMAT.md. --env and its options apply to render, view and\n"
          "converge; a scene with no light gets a white sky of radiance 1 (docs/environment.md).\n";

@@ -14,9 +14,11 @@
 #include "app/partial_render.h"
 #include "app/sampling_report.h"
 #include "app/view_command.h"
+#include "core/bvh_cache.h"
 #include "core/bvh_wide.h"
 #include "core/feature_set.h"
 #include "core/gpu_geometry.h"
+#include "core/instancing.h"
 #include "core/scene_hash.h"
 #include "render/headless.h"
 #include "vk/context.h"
@@ -43,17 +45,33 @@ const char* lightTypeName(uint32_t t) {
   }
 }
 
+// The BVH cache's refusals and write failures as warnings; what it did, unless quiet.
+void reportBvhCache(const BvhCacheOutcome& c, bool quiet) {
+  if (!c.message.empty()) std::fprintf(stderr, "curtain: warning: %s\n", c.message.c_str());
+  if (!quiet && c.state != BvhCacheOutcome::State::Off) {
+    std::fprintf(stderr, "curtain: BVH cache %s: %s (%.3f s)\n", bvhCacheStateName(c.state),
+                 c.file.c_str(), c.seconds);
+  }
+}
+
 int runInfo(const CliOptions& o) {
   Result<Scene> loaded = loadCommandScene(o);
   if (!loaded.ok()) return fail(loaded.error());
   const Scene& s = loaded.value();
-  GpuGeometry g = flattenGeometry(s);
-  Result<Bvh> bvh = buildBinnedSahBvh(g);
+  // What the renderer uploads: instanced meshes once under a top level (docs/instancing.md).
+  GpuGeometry g = flattenGeometry(s, /*instancing=*/true);
+  Result<std::vector<Bvh>> meshBvhs = buildInstancedMeshBvhs(g);
+  if (!meshBvhs.ok()) return fail(makeError(s.source, meshBvhs.error().message));
+  BvhCacheOutcome cache;
+  Result<Bvh> bvh = loadOrBuildBvh(g, {}, o.bvhCache.value_or(""),
+                                   o.bvhCache ? sceneContentHash(s) : 0, &cache);
   if (!bvh.ok()) return fail(makeError(s.source, bvh.error().message));
+  reportBvhCache(cache, o.quiet);
   const BvhStats& b = bvh->stats;
   std::printf("scene: %s\n", s.source.c_str());
   std::printf("primitives: %zu triangles (%zu meshes, %zu instances), %zu spheres, %zu cones\n",
-              g.triangles.size(), s.meshes.size(), s.instances.size(), s.spheres.size(), s.cones.size());
+              triangleCount(s), s.meshes.size(), s.instances.size(), s.spheres.size(), s.cones.size());
+  std::printf("%s", describeInstancing(g, meshBvhs.value()).c_str());
   std::printf("materials: %zu\n", s.materials.size());
   for (size_t i = 0; i < s.materials.size(); ++i) {
     const Material& m = s.materials[i];
@@ -89,7 +107,7 @@ int runInfo(const CliOptions& o) {
   }
   std::printf("gpu buffers:\n");
   size_t total = 0;
-  for (const GpuBufferInfo& info : sceneBufferSizes(s, g, bvh.value())) {
+  for (const GpuBufferInfo& info : sceneBufferSizes(s, g, bvh.value(), meshBvhs.value())) {
     std::printf("  %-18s %12zu bytes\n", info.name.c_str(), info.bytes);
     total += info.bytes;
   }
@@ -119,6 +137,13 @@ int runRender(const CliOptions& o) {
   Scene& scene = loaded.value();
   Result<RenderOptions> options = renderOptionsFor(o, scene);
   if (!options.ok()) return fail(options.error());
+  // The scene's content hash keys the BVH cache and goes into a partial's header.
+  const bool needHash = o.partial || o.bvhCache;
+  const std::string sceneHash = needHash ? hashHex(sceneContentHash(scene)) : "";
+  if (o.bvhCache) {
+    options->bvhCacheDir = *o.bvhCache;
+    options->bvhCacheKey = std::stoull(sceneHash, nullptr, 16);
+  }
   const RenderOptions& ro = options.value();
   // The sample sequence of the whole run: --spp (or the scene's); a partial renders [first, end).
   const uint32_t totalSamples = o.spp.value_or(scene.settings.samplesPerPixel);
@@ -142,6 +167,7 @@ int runRender(const CliOptions& o) {
   auto renderer = Renderer::create(*ctx.value(), scene, ro);
   if (!renderer.ok()) return fail(renderer.error());
   const double createSeconds = secondsSince(t0);
+  reportBvhCache(renderer.value()->bvhCacheOutcome(), o.quiet);
   startup.bvhSeconds = renderer.value()->bvh().stats.buildSeconds;
   startup.tableSeconds = renderer.value()->sampleTables().buildSeconds;
   startup.gpuSetupSeconds = std::max(0.0, createSeconds - startup.bvhSeconds - startup.tableSeconds);
@@ -169,7 +195,7 @@ int runRender(const CliOptions& o) {
   const std::optional<double> time = requestedTime(o);
   if (o.partial) {
     PartialRun run;
-    run.sceneHash = hashHex(sceneContentHash(scene));
+    run.sceneHash = sceneHash;
     run.options = imageOptionsText(ro, renderer.value()->effectiveMaxDepth(), totalSamples, time);
     run.scene = scene.source;
     run.device = ctx.value()->deviceName();
@@ -200,7 +226,8 @@ int runRender(const CliOptions& o) {
     j["sampling"] = samplingJson(tables, ro.pixelFilter);
     j["bvh"] = {{"nodes", renderer.value()->bvh().stats.nodeCount},
                 {"depth", renderer.value()->bvh().stats.maxDepth},
-                {"sah_cost", renderer.value()->bvh().stats.sahCost}};
+                {"sah_cost", renderer.value()->bvh().stats.sahCost},
+                {"cache", bvhCacheStateName(renderer.value()->bvhCacheOutcome().state)}};
     std::ofstream f(*o.stats);
     if (!f) return fail(makeError(*o.stats, "cannot open for writing"));
     f << j.dump(2) << "\n";

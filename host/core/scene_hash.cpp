@@ -1,41 +1,17 @@
 #include "scene_hash.h"
 
 #include <cstdio>
-#include <cstring>
-#include <type_traits>
 #include <vector>
+
+#include "fnv1a.h"
 
 namespace curtain {
 
 namespace {
 
-// FNV-1a, 64 bits: offset basis and prime from the FNV reference (isthe.com/chongo/tech/comp/fnv).
-class Fnv1a {
+class Fnv1a : public Fnv1a64 {
  public:
-  void bytes(const void* data, size_t size) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < size; ++i) {
-      h_ ^= p[i];
-      h_ *= 1099511628211ull;
-    }
-  }
-  // Trivially copyable values without implicit padding (glm vectors and matrices of 4-byte
-  // components, the shared GPU structs of 4-byte fields, integers).
-  template <typename T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes(&v, sizeof(T));
-  }
-  template <typename T>
-  void vec(const std::vector<T>& v) {
-    pod(uint64_t(v.size()));
-    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
-  }
   void flag(bool b) { pod(uint8_t(b ? 1 : 0)); }
-  uint64_t value() const { return h_; }
-
- private:
-  uint64_t h_ = 14695981039346656037ull;
 };
 
 static_assert(sizeof(gpu::Material) % 4 == 0 && sizeof(gpu::Light) % 4 == 0,

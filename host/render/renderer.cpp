@@ -74,7 +74,8 @@ Status Renderer::init() {
 
 Status Renderer::buildAndUploadScene() {
   GpuGeometry geometry = flattenGeometry(scene_, !options_.flattenInstances);
-  Result<Bvh> bvh = buildBinnedSahBvh(geometry);
+  Result<Bvh> bvh =
+      loadOrBuildBvh(geometry, {}, options_.bvhCacheDir, options_.bvhCacheKey, &bvhCache_);
   if (!bvh.ok()) return makeError(scene_.source, bvh.error().message);
   bvh_ = std::move(bvh.value());
   Result<std::vector<Bvh>> meshBvhs = buildInstancedMeshBvhs(geometry);

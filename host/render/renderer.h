@@ -8,6 +8,7 @@
 
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh.h"
+#include "core/bvh_cache.h"
 #include "core/feature_set.h"
 #include "core/sample_points.h"
 #include "core/image_io.h"
@@ -36,6 +37,10 @@ struct RenderOptions {
   bool fullVariant = false;
   // Every instance flattened to world triangles, no two-level BVH (docs/instancing.md).
   bool flattenInstances = false;
+  // --bvh-cache (core/bvh_cache.h): the folder ("" for none) and the entry's key, the scene's
+  // content hash (core/scene_hash.h).
+  std::string bvhCacheDir;
+  uint64_t bvhCacheKey = 0;
   // Tests only: force this exact feature mask (0: none forced).
   uint32_t forcedFeatureMask = 0;
   // Tests only: one known fault in the trace kernel, gpu::TEST_FAULT_* (shared/config.h; 0: none).
@@ -104,6 +109,7 @@ class Renderer {
   ErrorEstimate estimateError();
 
   const Bvh& bvh() const { return bvh_; }
+  const BvhCacheOutcome& bvhCacheOutcome() const { return bvhCache_; }
   const std::vector<Bvh>& meshBvhs() const { return meshBvhs_; }
   const FeatureSet& features() const { return features_; }
   const SampleTables& sampleTables() const { return tables_; }
@@ -144,6 +150,7 @@ class Renderer {
   VkQueryPool queries_ = VK_NULL_HANDLE;
   uint32_t samplesDone_ = 0;
   uint32_t firstSample_ = 0;
+  BvhCacheOutcome bvhCache_;
   RayCounts rays_;
   double gpuSeconds_ = 0.0;
   double lastDispatchSeconds_ = 0.0;
