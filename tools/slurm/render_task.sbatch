@@ -8,15 +8,23 @@
 # MODE frames:FIRST: task i renders frame FIRST+i, all SPP samples, into OUTDIR/parts/frame_FFFFF.exr
 #   (RENDER_OPTION must carry --fps F).
 # SCENE "builtin" is curtain's built-in scene. The environment names the tools folder
-# (CURTAIN_SLURM_TOOLS) and the binary (CURTAIN_BIN); submit.sh exports both. The task index is
-# SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN, so an array that starts above 0 maps the same way.
+# (CURTAIN_SLURM_TOOLS), the binary (CURTAIN_BIN) and the task count (CURTAIN_TASKS); submit.sh
+# exports all three. Without CURTAIN_TASKS, the task is SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN
+# of SLURM_ARRAY_TASK_COUNT (a contiguous array).
 set -euo pipefail
 mode=$1 scene=$2 spp=$3 outdir=$4
 shift 4
 tools=${CURTAIN_SLURM_TOOLS:?CURTAIN_SLURM_TOOLS must name tools/slurm}
 curtain=${CURTAIN_BIN:-curtain}
-index=$((SLURM_ARRAY_TASK_ID - ${SLURM_ARRAY_TASK_MIN:-0}))
-count=${SLURM_ARRAY_TASK_COUNT:?not a job array task}
+if [ -n "${CURTAIN_TASKS:-}" ]; then
+  # The split's task count given (submit.sh does; so does a re-run of some tasks,
+  # CURTAIN_TASKS=T sbatch --array=5,9 ...): the array ids are the task indices.
+  index=${SLURM_ARRAY_TASK_ID:?not a job array task}
+  count=$CURTAIN_TASKS
+else
+  index=$((${SLURM_ARRAY_TASK_ID:?not a job array task} - ${SLURM_ARRAY_TASK_MIN:-0}))
+  count=$SLURM_ARRAY_TASK_COUNT
+fi
 # A CPU Vulkan (lavapipe) takes as many threads as the task was given CPUs, not the whole node.
 export LP_NUM_THREADS=${LP_NUM_THREADS:-${SLURM_CPUS_PER_TASK:-1}}
 scene_arg=()
