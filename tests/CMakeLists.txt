@@ -94,6 +94,13 @@ if(TARGET curtain)
                          SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()
 
+  # Instancing (docs/instancing.md): a 100 x 100 grid of instances of an 80,000-triangle sphere
+  # renders at 320x240 in under 2 GiB of resident memory (7.9e8 triangles if flattened).
+  add_test(NAME instance_grid_memory
+           COMMAND python3 ${CMAKE_SOURCE_DIR}/tests/instancing/test_grid_memory.py
+                   $<TARGET_FILE:curtain> ${CMAKE_BINARY_DIR}/test-output/instance_grid)
+  set_tests_properties(instance_grid_memory PROPERTIES LABELS instancing TIMEOUT 600)
+
   # Scale-out (issue 22, label slurm; tools/slurm, tools/k8s, tests/slurm): the index-to-range
   # mapping Slurm and Kubernetes share, and a 4-task job array + dependent merge on a real
   # single-node Slurm that the test starts and stops, compared with one machine's render. Needs root

@@ -2,7 +2,9 @@
 
 #include "gpu_geometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace curtain {
 
@@ -59,6 +61,32 @@ Result<std::vector<Bvh>> buildInstancedMeshBvhs(const GpuGeometry& geometry,
     bvhs.push_back(std::move(b.value()));
   }
   return bvhs;
+}
+
+std::string describeInstancing(const GpuGeometry& g, const std::vector<Bvh>& meshBvhs) {
+  if (g.instances.empty()) return "";
+  std::vector<size_t> placements(g.instancedMeshes.size(), 0);
+  for (const PlacedInstance& p : g.instances) ++placements[p.mesh];
+  size_t stored = 0, placed = 0, nodes = 0;
+  uint32_t depth = 0;
+  for (size_t m = 0; m < g.instancedMeshes.size(); ++m) {
+    const size_t n = g.instancedMeshes[m].geometry.triangles.size();
+    stored += n;
+    placed += n * placements[m];
+    if (m < meshBvhs.size()) {
+      nodes += meshBvhs[m].stats.nodeCount;
+      depth = std::max(depth, meshBvhs[m].stats.maxDepth);
+    }
+  }
+  char text[512];
+  std::snprintf(text, sizeof(text),
+                "instancing: %zu instances of %zu meshes place %zu triangles, %zu stored "
+                "(%.1fx less); %zu bytes per instance on the GPU\n"
+                "bottom level: %zu trees, %zu nodes in all, deepest %u\n",
+                g.instances.size(), g.instancedMeshes.size(), placed, stored,
+                stored > 0 ? double(placed) / double(stored) : 0.0, sizeof(gpu::Instance),
+                g.instancedMeshes.size(), nodes, depth);
+  return text;
 }
 
 }  // namespace curtain

@@ -3,6 +3,7 @@
 // (core/gpu_geometry.h) agree.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "bvh.h"
@@ -24,5 +25,9 @@ bool usesInstancing(const Scene& scene);
 // triangles, in the same order.
 Result<std::vector<Bvh>> buildInstancedMeshBvhs(const GpuGeometry& geometry,
                                                 const BvhBuildOptions& options = {});
+
+// `curtain info`'s lines for the two levels (empty without instances): the instanced meshes'
+// triangles stored and placed, and the bottom level's trees.
+std::string describeInstancing(const GpuGeometry& geometry, const std::vector<Bvh>& meshBvhs);
 
 }  // namespace curtain

@@ -140,8 +140,17 @@ std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
 }  // namespace
 
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& g,
-                                            const Bvh& bvh) {
+                                            const Bvh& bvh, const std::vector<Bvh>& meshBvhs) {
   Result<WideBvh> w = collapseToWide(bvh);  // 0 nodes if it cannot be made: uploadScene says why
+  if (w.ok() && !g.instances.empty() && meshBvhs.size() == g.instancedMeshes.size()) {
+    Result<InstanceLevels> l = mergeInstanceLevels(g, w.value(), bvh.primRefs, meshBvhs, {});
+    if (l.ok()) {
+      return bufferSizes(scene, g,
+                         {l->nodes.size(), l->primRefs.size(), l->triangles.size(),
+                          l->triangleNormals.size(), l->triangleAttributes.size(),
+                          l->instances.size()});
+    }
+  }
   return bufferSizes(scene, g,
                      {w.ok() ? w->nodes.size() : 0, bvh.primRefs.size(), g.triangles.size(),
                       g.triangleNormals.size(), g.triangleAttributes.size(), 0});

@@ -26,6 +26,7 @@ struct GpuScene {
   // Textures and vertex colours only (shared/textures.h): per-triangle attributes, texture
   // infos, every level's RGBA8 texels (an R8G8B8A8_UNORM texel view), material texture slots.
   vk::Buffer triangleAttributes, textureInfos, texels, materialTextures;
+  vk::Buffer instances;  // the two-level BVH only (render/instance_levels.h)
   vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
   const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`
@@ -40,8 +41,9 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& scene);
 void bindSceneTextures(vk::Kernel& kernel, const GpuScene& scene);
 
 // Payload sizes of every scene buffer, computed without a device (for `curtain info`).
+// With instances, meshBvhs is the bottom level (core/instancing.h), as for uploadScene.
 std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometry& geometry,
-                                            const Bvh& bvh);
+                                            const Bvh& bvh, const std::vector<Bvh>& meshBvhs = {});
 
 // Every position goes to the GPU relative to worldOrigin: the renderer passes the camera's
 // position (camera-relative coordinates, docs/whitted.md "Robust offsets"), so that a scene far
@@ -49,7 +51,10 @@ std::vector<GpuBufferInfo> sceneBufferSizes(const Scene& scene, const GpuGeometr
 // float inputs, exact when x is within a factor of 2 of o. The BVH's boxes are rounded outward so
 // that they still hold their (rounded) primitives. Directions, radii and motion (displacements)
 // do not change; the default origin leaves every value as it is (the batch tracer's world rays).
+// With instances (geometry.instances not empty) bvh is the top level and meshBvhs the bottom
+// level (core/instancing.h), merged into the same buffers (render/instance_levels.h).
 Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeometry& geometry,
-                             const Bvh& bvh, const glm::dvec3& worldOrigin = glm::dvec3(0.0));
+                             const Bvh& bvh, const glm::dvec3& worldOrigin = glm::dvec3(0.0),
+                             const std::vector<Bvh>& meshBvhs = {});
 
 }  // namespace curtain

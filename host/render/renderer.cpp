@@ -7,6 +7,7 @@
 #include "../../shaders/shared/push_constants.h"
 #include "camera_params.h"
 #include "core/camera_basis.h"
+#include "core/import/scene_validation.h"
 #include "core/instancing.h"
 #include "core/sample_tables.h"
 #include "embedded_shaders.h"
@@ -73,6 +74,10 @@ Status Renderer::init() {
 }
 
 Status Renderer::buildAndUploadScene() {
+  // The importers checked the two-level size; flattening every instance may need far more.
+  if (options_.flattenInstances) {
+    CURTAIN_TRY(checkFlattenedSize(scene_, hostMemoryLimitBytes(), /*instancing=*/false));
+  }
   GpuGeometry geometry = flattenGeometry(scene_, !options_.flattenInstances);
   Result<Bvh> bvh =
       loadOrBuildBvh(geometry, {}, options_.bvhCacheDir, options_.bvhCacheKey, &bvhCache_);

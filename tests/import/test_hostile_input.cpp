@@ -142,7 +142,9 @@ TEST(HostileInput, ImageHeadersRefusedBeforeDecoding) {
 }
 
 // 10,000 EXT_mesh_gpu_instancing instances of an 80,000-triangle strip, both made of zeros (no
-// bufferView), so the file is a few hundred bytes: flattened, 800 million triangles.
+// bufferView), so the file is a few hundred bytes: flattened, 800 million triangles. With the
+// two-level BVH (docs/instancing.md) the mesh is stored once and the file loads; flattening it
+// (--flatten-instances) is refused before anything is allocated.
 TEST(HostileInput, InstancesThatWouldFlattenPastHostMemory) {
   nlohmann::json g = {
       {"asset", {{"version", "2.0"}}},
@@ -157,12 +159,20 @@ TEST(HostileInput, InstancesThatWouldFlattenPastHostMemory) {
   EXPECT_LT(std::filesystem::file_size(path), 1000u);
   // The limit is set so that the message is the same on every machine.
   setenv("CURTAIN_HOST_MEMORY_MB", "16384", 1);
-  const std::string message = loadError(path);
+  Result<Scene> loaded = loadScene(path);
   unsetenv("CURTAIN_HOST_MEMORY_MB");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_EQ(loaded->instances.size(), 10000u);
+  // Stored once: 80,000 x 176 bytes + 10,000 x kBytesPerInstance (376) = 17.8 MB.
+  const FlattenedSize stored = estimateFlattenedSize(loaded.value());
+  EXPECT_EQ(stored.triangles, 80000u);
+  EXPECT_EQ(stored.bytes, 80000u * 176u + 10000u * kBytesPerInstance);
   // 48 (Triangle) + 128 (BVH build) bytes per triangle: 800,000,000 x 176 = 140.8 GB.
-  EXPECT_EQ(message, "instances.gltf: flattening 10000 instances gives 800000000 triangles, "
-                     "about 140.8 GB in host memory, more than the 17.2 GB there is (host memory "
-                     "limit)");
+  Status flat = checkFlattenedSize(loaded.value(), 16384ull << 20, /*instancing=*/false);
+  ASSERT_FALSE(flat.ok());
+  EXPECT_EQ(flat.error().message,
+            "instances.gltf: flattening 10000 instances gives 800000000 triangles, "
+            "about 140.8 GB in host memory, more than the 17.2 GB there is (host memory limit)");
 }
 
 }  // namespace

@@ -80,11 +80,44 @@ TEST(JsonSceneErrors, RootMustBeAnObject) {
 TEST(JsonSceneErrors, UnknownTopLevelKey) {
   EXPECT_EQ(parseError(R"({"sphere": []})"),
             "scene.json: /sphere: unknown key (allowed: camera, settings, background, ambient, "
-            "materials, lights, spheres, cones, meshes, gltf, heightfields, environment)");
+            "materials, lights, spheres, cones, meshes, instances, gltf, heightfields, environment)");
 }
 
 TEST(JsonSceneErrors, ListsMustBeArrays) {
   EXPECT_EQ(parseError(R"({"spheres": {}})"), "scene.json: /spheres: expected an array, got {}");
+}
+
+// ---- instances (docs/instancing.md) ---------------------------------------------------------
+
+constexpr const char* kTriangleMesh =
+    R"("meshes": [{"name": "t", "material": "m", "positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]],
+                   "indices": [0, 1, 2], "placed": false}])";
+
+TEST(JsonScene, InstancesPlaceNamedMeshes) {
+  Scene s = parseOk(withMaterial(std::string(kTriangleMesh) + R"(, "instances": [
+      {"mesh": "t", "transform": {"translate": [1, 2, 3]}},
+      {"mesh": "t", "transform": {"scale": [-1, 2, 1]}, "velocity": [0, 1, 0]}])"));
+  ASSERT_EQ(s.meshes.size(), 1u);
+  ASSERT_EQ(s.instances.size(), 2u);  // "placed": false: the mesh itself places none
+  EXPECT_EQ(s.instances[0].mesh, 0u);
+  expectVec3(glm::vec3(s.instances[0].objectToWorld[3]), glm::vec3(1, 2, 3));
+  EXPECT_FLOAT_EQ(s.instances[1].objectToWorld[0][0], -1.0f);
+  expectVec3(s.instances[1].velocity, glm::vec3(0, 1, 0));
+}
+
+TEST(JsonSceneErrors, InstanceOfAnUnknownMesh) {
+  EXPECT_EQ(parseError(withMaterial(std::string(kTriangleMesh) +
+                                    R"(, "instances": [{"mesh": "u"}])")),
+            "scene.json: /instances/0/mesh: no mesh is named 'u'");
+  EXPECT_EQ(parseError(withMaterial(std::string(kTriangleMesh) + R"(, "instances": [{}])")),
+            "scene.json: /instances/0: missing required key \"mesh\"");
+}
+
+TEST(JsonSceneErrors, MeshNamedTwice) {
+  EXPECT_EQ(parseError(withMaterial(R"("meshes": [
+      {"name": "t", "material": "m", "positions": [[0, 0, 0]], "indices": []},
+      {"name": "t", "material": "m", "positions": [[0, 0, 0]], "indices": []}])")),
+            "scene.json: /meshes/1/name: mesh name 't' is used twice");
 }
 
 // ---- camera -------------------------------------------------------------------------------------

@@ -27,8 +27,8 @@ class JsonSceneParser {
   Status parse(const Json& document) {
     JsonNode root{document, "", file_};
     CURTAIN_TRY(checkKeys(root, {"camera", "settings", "background", "ambient", "materials",
-                                 "lights", "spheres", "cones", "meshes", "gltf", "heightfields",
-                                 "environment"}));
+                                 "lights", "spheres", "cones", "meshes", "instances", "gltf",
+                                 "heightfields", "environment"}));
     if (root.has("settings")) {
       Result<RenderSettings> s = parseJsonSettings(root.child("settings"), scene_.settings);
       if (!s) return s.error();
@@ -61,6 +61,7 @@ class JsonSceneParser {
     CURTAIN_TRY(forEach(root, "spheres", [&](const JsonNode& n) { return parseSphere(n); }));
     CURTAIN_TRY(forEach(root, "cones", [&](const JsonNode& n) { return parseCone(n); }));
     CURTAIN_TRY(forEach(root, "meshes", [&](const JsonNode& n) { return parseMesh(n); }));
+    CURTAIN_TRY(forEach(root, "instances", [&](const JsonNode& n) { return parseInstance(n); }));
     CURTAIN_TRY(forEach(root, "gltf", [&](const JsonNode& n) { return parseGltf(n); }));
     CURTAIN_TRY(forEach(root, "heightfields", [&](const JsonNode& n) { return appendJsonHeightfield(scene_, n, baseDir_, [&](const JsonNode& o) { return readMaterial(o); }); }));
     if (!root.has("camera")) {
@@ -200,7 +201,7 @@ class JsonSceneParser {
 
   Status parseMesh(const JsonNode& node) {
     CURTAIN_TRY(checkKeys(node, {"name", "positions", "indices", "normals", "material", "transform",
-                                 "velocity", "motion"}));
+                                 "velocity", "motion", "placed"}));
     Mesh mesh;
     mesh.name = "mesh " + node.pointer.substr(node.pointer.rfind('/') + 1);
     if (node.has("name")) {
@@ -254,7 +255,43 @@ class JsonSceneParser {
     if (!motion) return motion.error();
     if (motion.value()) instance.motionKeys = meshMotionKeys(*motion.value(), instance.objectToWorld);
     CURTAIN_TRY(validateMesh(mesh, scene_.materials.size(), file_ + ": " + node.pointer));
+    bool placed = true;
+    if (node.has("placed")) {
+      Result<bool> p = readBool(node.child("placed"));
+      if (!p) return p.error();
+      placed = p.value();
+    }
+    if (node.has("name")) {
+      if (!meshIndex_.emplace(mesh.name, instance.mesh).second) {
+        return node.child("name").error("mesh name '" + mesh.name + "' is used twice");
+      }
+    }
     scene_.meshes.push_back(std::move(mesh));
+    if (placed) scene_.instances.push_back(instance);
+    return {};
+  }
+
+  // One more placement of a named mesh (docs/instancing.md): its own transform, velocity and
+  // motion, as a mesh entry has them.
+  Status parseInstance(const JsonNode& node) {
+    CURTAIN_TRY(checkKeys(node, {"mesh", "transform", "velocity", "motion"}));
+    CURTAIN_TRY(requireKey(node, "mesh"));
+    Result<std::string> name = readString(node.child("mesh"));
+    if (!name) return name.error();
+    auto it = meshIndex_.find(name.value());
+    if (it == meshIndex_.end()) {
+      return node.child("mesh").error("no mesh is named '" + name.value() + "'");
+    }
+    MeshInstance instance{it->second, glm::mat4(1.0f)};
+    if (node.has("transform")) {
+      Result<glm::mat4> t = parseJsonTransform(node.child("transform"));
+      if (!t) return t.error();
+      instance.objectToWorld = t.value();
+    }
+    CURTAIN_TRY(readVelocity(node, instance.velocity));
+    Result<std::optional<JsonMotion>> motion = readMotion(node);
+    if (!motion) return motion.error();
+    if (motion.value()) instance.motionKeys = meshMotionKeys(*motion.value(), instance.objectToWorld);
     scene_.instances.push_back(instance);
     return {};
   }
@@ -292,6 +329,7 @@ class JsonSceneParser {
   const std::string& file_;
   std::filesystem::path baseDir_;
   std::map<std::string, uint32_t> materialIndex_;
+  std::map<std::string, uint32_t> meshIndex_;  // named "meshes" entries, for "instances"
   bool moves_ = false;  // some "velocity" is not zero, or something has a "motion"
   std::optional<double> time_;  // the instant to sample motion at, instead of the shutter
 };

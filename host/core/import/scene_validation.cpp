@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/instancing.h"
+
 namespace curtain {
 namespace {
 
@@ -124,7 +126,7 @@ Status validateMesh(const Mesh& mesh, size_t materialCount, const std::string& w
   return checkMaterialIndex(mesh.material, materialCount, where);
 }
 
-FlattenedSize estimateFlattenedSize(const Scene& scene) {
+FlattenedSize estimateFlattenedSize(const Scene& scene, bool instancing) {
   bool normals = false, colors = false;
   for (const Mesh& m : scene.meshes) {
     normals = normals || !m.normals.empty();
@@ -133,10 +135,19 @@ FlattenedSize estimateFlattenedSize(const Scene& scene) {
   const uint64_t perTriangle = sizeof(gpu::Triangle) + (normals ? sizeof(gpu::TriangleNormals) : 0) +
                                (colors || !scene.textures.empty() ? sizeof(gpu::TriangleAttributes) : 0) +
                                kBvhBuildBytesPerTriangle;
+  const std::vector<bool> instanced =
+      instancing ? instancedMeshes(scene) : std::vector<bool>(scene.meshes.size(), false);
+  std::vector<bool> stored(scene.meshes.size(), false);
   FlattenedSize size;
   for (const MeshInstance& inst : scene.instances) {
     if (inst.mesh >= scene.meshes.size()) continue;  // validateScene reports it
     const uint64_t n = scene.meshes[inst.mesh].indices.size() / 3;
+    if (instanced[inst.mesh]) {
+      size.instancedTriangles += n;
+      size.bytes += kBytesPerInstance;
+      if (stored[inst.mesh]) continue;
+      stored[inst.mesh] = true;
+    }
     size.triangles += n;
     size.bytes += n * (perTriangle + inst.motionKeys.size() * sizeof(gpu::TriangleMotion));
   }
@@ -153,17 +164,20 @@ uint64_t hostMemoryLimitBytes() {
   return limit;
 }
 
-Status checkFlattenedSize(const Scene& scene, uint64_t limitBytes) {
-  const FlattenedSize size = estimateFlattenedSize(scene);
+Status checkFlattenedSize(const Scene& scene, uint64_t limitBytes, bool instancing) {
+  const FlattenedSize size = estimateFlattenedSize(scene, instancing);
   if (size.bytes <= limitBytes) return {};
   auto gb = [](uint64_t bytes) {
     char text[32];
     std::snprintf(text, sizeof(text), "%.1f GB", double(bytes) / 1e9);
     return std::string(text);
   };
+  const std::string what =
+      size.instancedTriangles > 0
+          ? std::to_string(scene.instances.size()) + " instances with instanced meshes stored once give "
+          : "flattening " + std::to_string(scene.instances.size()) + " instances gives ";
   return makeError(sourceDisplayName(scene.source),
-                   "flattening " + std::to_string(scene.instances.size()) + " instances gives " +
-                       std::to_string(size.triangles) + " triangles, about " + gb(size.bytes) +
+                   what + std::to_string(size.triangles) + " triangles, about " + gb(size.bytes) +
                        " in host memory, more than the " + gb(limitBytes) +
                        " there is (host memory limit)");
 }

@@ -36,18 +36,23 @@ Status validateMesh(const Mesh& mesh, size_t materialCount, const std::string& w
 // the file name of scene.source, e.g. "scene.json: sphere 2: radius -1 is not positive".
 Status validateScene(const Scene& scene);
 
-// What the renderer's flattening of every instance into world-space triangles (gpu_geometry.h)
-// and its BVH build would hold in host memory: per triangle its gpu::Triangle (48 bytes), the
-// normals (36) when any mesh has them, the attributes (144) when the scene has textures or
-// colours, 36 per motion key, and kBvhBuildBytesPerTriangle of BVH build state.
+// What the renderer's flattening (gpu_geometry.h) and its BVH builds would hold in host memory:
+// per triangle its gpu::Triangle (48 bytes), the normals (36) when any mesh has them, the
+// attributes (144) when the scene has textures or colours, 36 per motion key, and
+// kBvhBuildBytesPerTriangle of BVH build state. With `instancing` (the renderer's default,
+// core/instancing.h) an instanced mesh's triangles count once, plus kBytesPerInstance per
+// instance; without it every instance is flattened (--flatten-instances).
 struct FlattenedSize {
-  uint64_t triangles = 0;
+  uint64_t triangles = 0;  // triangles stored (instanced meshes once)
   uint64_t bytes = 0;
+  uint64_t instancedTriangles = 0;  // triangles the instances place, with instancing
 };
 // BuildPrim (40 bytes, held twice while a node is split), BVH nodes (32 bytes per 2 leaves) and
 // references (4): rounded up.
 inline constexpr uint64_t kBvhBuildBytesPerTriangle = 128;
-FlattenedSize estimateFlattenedSize(const Scene& scene);
+// PlacedInstance (136) on the host, gpu::Instance (112) for upload, and its top-level build state.
+inline constexpr uint64_t kBytesPerInstance = 136 + 112 + kBvhBuildBytesPerTriangle;
+FlattenedSize estimateFlattenedSize(const Scene& scene, bool instancing = true);
 
 // The host memory a scene may use: the machine's physical memory, or CURTAIN_HOST_MEMORY_MB
 // (mebibytes) when that is set to a smaller positive number (tests and the fuzz targets set it).
@@ -55,7 +60,9 @@ uint64_t hostMemoryLimitBytes();
 
 // "<file>: flattening 10000 instances gives 800000000 triangles, about 170.2 GB in host memory,
 // more than the 135.1 GB there is (host memory limit)": refused before anything is allocated.
-Status checkFlattenedSize(const Scene& scene, uint64_t limitBytes);
+// With instancing the message counts the triangles stored ("10000 instances of 1 instanced
+// mesh(es) give ...").
+Status checkFlattenedSize(const Scene& scene, uint64_t limitBytes, bool instancing = true);
 
 // The file-name part of scene.source used as the prefix of validation messages.
 std::string sourceDisplayName(const std::string& source);
