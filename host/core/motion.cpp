@@ -75,21 +75,23 @@ std::vector<glm::dmat4> instanceMotionKeys(const Camera& camera, const MeshInsta
   return keys;
 }
 
-std::vector<SphereKey> sphereMotionKeys(const Camera& camera, const SphereDesc& sphere) {
-  std::vector<SphereKey> keys = sphere.motionKeys;
-  if (keys.empty()) keys.push_back({sphere.center, sphere.radius});
+std::vector<SphereMotionKey> sphereMotionKeys(const Camera& camera, const SphereDesc& sphere) {
+  const glm::dvec3 v(sphere.velocity);
+  std::vector<SphereMotionKey> keys;
+  for (const SphereKey& k : sphere.motionKeys) keys.push_back({glm::dvec3(k.center), k.radius});
+  if (keys.empty()) keys.push_back({glm::dvec3(sphere.center), sphere.radius});
   if (!shutterIsOpen(camera)) {
     keys.resize(1);
-    keys[0].center += camera.shutterOpen * sphere.velocity;
+    keys[0].center += double(camera.shutterOpen) * v;
     return keys;
   }
   if (keys.size() == 1) {
-    if (sphere.velocity == glm::vec3(0.0f)) return keys;
+    if (v == glm::dvec3(0.0)) return keys;
     keys.push_back(keys[0]);
   }
   const uint32_t segments = static_cast<uint32_t>(keys.size() - 1);
   for (uint32_t k = 0; k <= segments; ++k) {
-    keys[k].center += float(motionKeyTime(camera, k, segments)) * sphere.velocity;
+    keys[k].center += motionKeyTime(camera, k, segments) * v;
   }
   return keys;
 }

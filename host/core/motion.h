@@ -50,7 +50,13 @@ double motionKeyTime(const Camera& camera, uint32_t k, uint32_t segments);
 // it stands still for this render (no velocity and no keys, or an empty shutter: then its pose at
 // shutter open), else the K + 1 keys.
 std::vector<glm::dmat4> instanceMotionKeys(const Camera& camera, const MeshInstance& instance);
-std::vector<SphereKey> sphereMotionKeys(const Camera& camera, const SphereDesc& sphere);
+// A sphere's centre and radius at one key, in double: the velocity is applied in double, so that
+// a sphere far from the origin moves by its velocity and not by the float steps of its position.
+struct SphereMotionKey {
+  glm::dvec3 center{0.0};
+  double radius = 1.0;
+};
+std::vector<SphereMotionKey> sphereMotionKeys(const Camera& camera, const SphereDesc& sphere);
 
 // The piecewise-linear transform of `keys` (K + 1 over [0, 1]) at shutter fraction u: between two
 // keys it is their lerp, which moves every point linearly as the model says.

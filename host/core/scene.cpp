@@ -55,9 +55,9 @@ Bounds3 sceneBounds(const Scene& scene) {
     }
   }
   for (const SphereDesc& s : scene.spheres) {
-    for (const SphereKey& k : sphereMotionKeys(scene.camera, s)) {
-      b.extend(k.center - glm::vec3(k.radius));
-      b.extend(k.center + glm::vec3(k.radius));
+    for (const SphereMotionKey& k : sphereMotionKeys(scene.camera, s)) {
+      b.extend(glm::vec3(k.center - glm::dvec3(k.radius)));
+      b.extend(glm::vec3(k.center + glm::dvec3(k.radius)));
     }
   }
   for (const ConeDesc& c : scene.cones) {

@@ -122,11 +122,11 @@ World flattenScene(const Scene& scene) {
   for (const MeshInstance& instance : scene.instances) appendInstance(scene, instance, world);
   for (const SphereDesc& s : scene.spheres) {
     CURTAIN_CHECK_LT(s.material, scene.materials.size());
-    const std::vector<SphereKey> keys = sphereMotionKeys(scene.camera, s);
-    WorldSphere sphere{glm::dvec3(keys[0].center), double(keys[0].radius), s.material, {}, {}};
+    const std::vector<SphereMotionKey> keys = sphereMotionKeys(scene.camera, s);
+    WorldSphere sphere{keys[0].center, keys[0].radius, s.material, {}, {}};
     if (keys.size() > 1) {
       sphere.motion = spanOf(scene, keys.size());
-      for (const SphereKey& k : keys) sphere.keys.emplace_back(glm::dvec3(k.center), double(k.radius));
+      for (const SphereMotionKey& k : keys) sphere.keys.emplace_back(k.center, k.radius);
     }
     world.spheres.push_back(sphere);
   }

@@ -178,15 +178,15 @@ TEST(MotionBvh, EveryPrimitiveInsideItsNodesAtEveryTime) {
     }
   }
   for (uint32_t s = 0; s < scene.spheres.size(); ++s) {
-    const std::vector<SphereKey> keys = sphereMotionKeys(scene.camera, scene.spheres[s]);
+    const std::vector<SphereMotionKey> keys = sphereMotionKeys(scene.camera, scene.spheres[s]);
     const uint32_t ref = (gpu::PRIM_SPHERE << gpu::PRIM_KIND_SHIFT) | s;
     const Bounds3 pb = primitiveBounds(g, ref);
     for (int sample = 0; sample < 256; ++sample) {
       const double x = unit(rng) * double(keys.size() - 1);
       const size_t k = std::min(size_t(x), keys.size() - (keys.size() > 1 ? 2 : 1));
       const double f = keys.size() > 1 ? x - double(k) : 0.0;
-      const SphereKey& a = keys[k];
-      const SphereKey& b = keys[std::min(k + 1, keys.size() - 1)];
+      const SphereMotionKey& a = keys[k];
+      const SphereMotionKey& b = keys[std::min(k + 1, keys.size() - 1)];
       const glm::dvec3 c = glm::mix(glm::dvec3(a.center), glm::dvec3(b.center), f);
       const double r = glm::mix(double(a.radius), double(b.radius), f);
       for (int axis = 0; axis < 3; ++axis) {

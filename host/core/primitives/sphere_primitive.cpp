@@ -11,16 +11,18 @@ namespace curtain {
 namespace {
 
 void appendSphere(const Scene& scene, const SphereDesc& s, GpuGeometry& g) {
-  const std::vector<SphereKey> keys = sphereMotionKeys(scene.camera, s);
+  const std::vector<SphereMotionKey> keys = sphereMotionKeys(scene.camera, s);
   const uint32_t segments = static_cast<uint32_t>(keys.size() - 1);
   CURTAIN_CHECK_LE(segments, gpu::MOTION_MAX_SEGMENTS);
-  gpu::Sphere sphere{keys[0].center, keys[0].radius, s.material, 0u};
+  gpu::Sphere sphere{glm::vec3(keys[0].center), float(keys[0].radius), s.material, 0u};
   if (segments > 0) {
     // The first key shares the word with K: a documented limit of 2^24 sphere keys per scene.
     CURTAIN_CHECK_LE(g.sphereMotion.size() + segments, size_t(gpu::SPHERE_MOTION_FIRST_MASK));
     sphere.motion = (segments << gpu::SPHERE_MOTION_SHIFT) | uint32_t(g.sphereMotion.size());
     for (uint32_t k = 1; k <= segments; ++k) {
-      g.sphereMotion.push_back({keys[k].center - keys[0].center, keys[k].radius});
+      // The displacement from key 0 in double, rounded once (gpu_types.h: displacements, so
+      // that moving the whole scene leaves them unchanged).
+      g.sphereMotion.push_back({glm::vec3(keys[k].center - keys[0].center), float(keys[k].radius)});
     }
   }
   g.spheres.push_back(sphere);
