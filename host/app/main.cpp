@@ -17,6 +17,7 @@
 #include "core/bvh_cache.h"
 #include "core/bvh_wide.h"
 #include "core/feature_set.h"
+#include "core/fnv1a.h"
 #include "core/gpu_geometry.h"
 #include "core/instancing.h"
 #include "core/scene_hash.h"
@@ -45,6 +46,16 @@ const char* lightTypeName(uint32_t t) {
   }
 }
 
+// The BVH cache's key: the scene's content and the binary that builds it, so that a changed
+// builder never reads a tree an older one stored.
+uint64_t bvhCacheKey(uint64_t sceneHash) {
+  Fnv1a64 f;
+  f.pod(sceneHash);
+  const std::string build = std::string(curtainVersion()) + " " + curtainCommit();
+  f.bytes(build.data(), build.size());
+  return f.value();
+}
+
 // The BVH cache's refusals and write failures as warnings; what it did, unless quiet.
 void reportBvhCache(const BvhCacheOutcome& c, bool quiet) {
   if (!c.message.empty()) std::fprintf(stderr, "curtain: warning: %s\n", c.message.c_str());
@@ -64,7 +75,7 @@ int runInfo(const CliOptions& o) {
   if (!meshBvhs.ok()) return fail(makeError(s.source, meshBvhs.error().message));
   BvhCacheOutcome cache;
   Result<Bvh> bvh = loadOrBuildBvh(g, {}, o.bvhCache.value_or(""),
-                                   o.bvhCache ? sceneContentHash(s) : 0, &cache);
+                                   o.bvhCache ? bvhCacheKey(sceneContentHash(s)) : 0, &cache);
   if (!bvh.ok()) return fail(makeError(s.source, bvh.error().message));
   reportBvhCache(cache, o.quiet);
   const BvhStats& b = bvh->stats;
@@ -138,11 +149,10 @@ int runRender(const CliOptions& o) {
   Result<RenderOptions> options = renderOptionsFor(o, scene);
   if (!options.ok()) return fail(options.error());
   // The scene's content hash keys the BVH cache and goes into a partial's header.
-  const bool needHash = o.partial || o.bvhCache;
-  const std::string sceneHash = needHash ? hashHex(sceneContentHash(scene)) : "";
+  const uint64_t sceneHash = o.partial || o.bvhCache ? sceneContentHash(scene) : 0;
   if (o.bvhCache) {
     options->bvhCacheDir = *o.bvhCache;
-    options->bvhCacheKey = std::stoull(sceneHash, nullptr, 16);
+    options->bvhCacheKey = bvhCacheKey(sceneHash);
   }
   const RenderOptions& ro = options.value();
   // The sample sequence of the whole run: --spp (or the scene's); a partial renders [first, end).
@@ -195,7 +205,7 @@ int runRender(const CliOptions& o) {
   const std::optional<double> time = requestedTime(o);
   if (o.partial) {
     PartialRun run;
-    run.sceneHash = sceneHash;
+    run.sceneHash = hashHex(sceneHash);
     run.options = imageOptionsText(ro, renderer.value()->effectiveMaxDepth(), totalSamples, time);
     run.scene = scene.source;
     run.device = ctx.value()->deviceName();

@@ -49,26 +49,21 @@ Result<std::vector<uint8_t>> resolveOnDevice(vk::Context& ctx, const Accumulatio
 }  // namespace
 
 int runMerge(const CliOptions& o) {
-  std::vector<NamedPartial> parts;
-  for (const std::string& file : o.inputs) {
-    Result<PartialImage> p = readPartialExr(file);
-    if (!p.ok()) return fail(p.error());
-    parts.push_back(NamedPartial{file, std::move(p.value())});
-  }
+  Result<MergeResult> merged = mergePartialFiles(o.inputs, o.allowGaps);
+  if (!merged.ok()) return fail(merged.error());
+  const MergeResult& m = merged.value();
   if (o.report) {
     std::printf("%-40s %8s %8s  %s\n", "partial", "first", "end", "scene hash, device, version");
-    for (const NamedPartial& p : parts) {
-      const PartialInfo& i = p.partial.info;
+    for (const PartialHeader& p : m.parts) {
+      const PartialInfo& i = p.info;
       std::printf("%-40s %8u %8u  %s, %s, %s %s\n", p.file.c_str(), i.first, i.end,
                   i.sceneHash.c_str(), i.device.c_str(), i.version.c_str(), i.commit.c_str());
     }
   }
-  Result<MergeResult> merged = mergePartials(std::move(parts), o.allowGaps);
-  if (!merged.ok()) return fail(merged.error());
-  const MergeResult& m = merged.value();
   for (const std::string& note : m.notes) std::fprintf(stderr, "curtain: warning: %s\n", note.c_str());
   const ErrorEstimate e = estimateErrorFromSums(m.sums);
-  std::printf("merged %zu partials of %s: %u of %u samples per pixel\n", o.inputs.size(),
+  std::printf("merged %zu partial%s of %s: %u of %u samples per pixel\n", o.inputs.size(),
+              o.inputs.size() == 1 ? "" : "s",
               m.info.scene.c_str(), m.samples, m.info.total);
   std::printf("estimated error (half-buffers): RMSE %.3g, relMSE %.3g\n", e.rmse, e.relMse);
   if (o.report) std::printf("options: %s\n", m.info.options.c_str());

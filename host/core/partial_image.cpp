@@ -77,11 +77,6 @@ Result<uint32_t> sampleNumber(const std::string& file, const std::map<std::strin
   return n.value();
 }
 
-std::string rangeText(const NamedPartial& p) {
-  return p.file + " [" + std::to_string(p.partial.info.first) + ", " +
-         std::to_string(p.partial.info.end) + ")";
-}
-
 // The first key=value pair in which two option lists differ, as "key=a vs key=b".
 std::string firstDifference(const std::string& a, const std::string& b) {
   auto split = [](const std::string& s) {
@@ -153,7 +148,10 @@ Status writePartialExr(const std::filesystem::path& path, const PartialImage& p)
   return {};
 }
 
-Result<PartialImage> readPartialExr(const std::filesystem::path& path) {
+namespace {
+
+// The header checks and, unless headerOnly, the sums.
+Result<PartialImage> readPartial(const std::filesystem::path& path, bool headerOnly) {
   const std::string file = path.string();
   EXRVersion version;
   if (ParseEXRVersionFromFile(&version, path.c_str()) != TINYEXR_SUCCESS) {
@@ -204,24 +202,9 @@ Result<PartialImage> readPartialExr(const std::filesystem::path& path) {
   for (size_t k = 0; k < kChannels.size(); ++k) {
     if (index[k] < 0) return makeError(file, std::string("partial has no channel ") + kChannels[k].name);
   }
-  if (LoadEXRImageFromFile(&h.image, &h.header, path.c_str(), &err) != TINYEXR_SUCCESS) {
-    return makeError(file, "cannot read partial EXR: " + takeError(err));
-  }
-  h.imageLoaded = true;
-  if (h.image.width != w || h.image.height != ht || !h.image.images) {
-    return makeError(file, "partial image data does not match its header");
-  }
   PartialImage p;
   p.sums.width = uint32_t(w);
   p.sums.height = uint32_t(ht);
-  const size_t pixels = size_t(w) * size_t(ht);
-  p.sums.all.assign(pixels, glm::vec4(0.0f));
-  p.sums.odd.assign(pixels, glm::vec4(0.0f));
-  for (size_t k = 0; k < kChannels.size(); ++k) {
-    const float* src = reinterpret_cast<const float*>(h.image.images[index[k]]);
-    std::vector<glm::vec4>& dst = kChannels[k].odd ? p.sums.odd : p.sums.all;
-    for (size_t i = 0; i < pixels; ++i) dst[i][kChannels[k].component] = src[i];
-  }
   auto text = [&](const char* key) {
     auto it = attrs.find(key);
     return it == attrs.end() ? std::string() : it->second;
@@ -250,15 +233,53 @@ Result<PartialImage> readPartialExr(const std::filesystem::path& path) {
                                std::to_string(info.end) + ") of " + std::to_string(info.total) +
                                " samples is not a range inside the sequence");
   }
+  if (headerOnly) return p;
+  if (LoadEXRImageFromFile(&h.image, &h.header, path.c_str(), &err) != TINYEXR_SUCCESS) {
+    return makeError(file, "cannot read partial EXR: " + takeError(err));
+  }
+  h.imageLoaded = true;
+  if (h.image.width != w || h.image.height != ht || !h.image.images) {
+    return makeError(file, "partial image data does not match its header");
+  }
+  const size_t pixels = size_t(w) * size_t(ht);
+  p.sums.all.assign(pixels, glm::vec4(0.0f));
+  p.sums.odd.assign(pixels, glm::vec4(0.0f));
+  for (size_t k = 0; k < kChannels.size(); ++k) {
+    const float* src = reinterpret_cast<const float*>(h.image.images[index[k]]);
+    std::vector<glm::vec4>& dst = kChannels[k].odd ? p.sums.odd : p.sums.all;
+    for (size_t i = 0; i < pixels; ++i) dst[i][kChannels[k].component] = src[i];
+  }
   return p;
 }
 
-Result<MergeResult> mergePartials(std::vector<NamedPartial> parts, bool allowGaps) {
-  if (parts.empty()) return Error{"merge: no partials given"};
-  const NamedPartial& ref = parts.front();
-  for (const NamedPartial& p : parts) {
-    const PartialInfo& a = ref.partial.info;
-    const PartialInfo& b = p.partial.info;
+std::string rangeText(const PartialHeader& p) {
+  return p.file + " [" + std::to_string(p.info.first) + ", " + std::to_string(p.info.end) + ")";
+}
+
+}  // namespace
+
+Result<PartialImage> readPartialExr(const std::filesystem::path& path) {
+  return readPartial(path, false);
+}
+
+Result<PartialHeader> readPartialHeader(const std::filesystem::path& path) {
+  Result<PartialImage> p = readPartial(path, true);
+  if (!p.ok()) return p.error();
+  return PartialHeader{path.string(), p->info, p->sums.width, p->sums.height};
+}
+
+Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, bool allowGaps) {
+  if (files.empty()) return Error{"merge: no partials given"};
+  std::vector<PartialHeader> parts;
+  for (const std::string& file : files) {
+    Result<PartialHeader> h = readPartialHeader(file);
+    if (!h.ok()) return h.error();
+    parts.push_back(std::move(h.value()));
+  }
+  const PartialHeader& ref = parts.front();
+  for (const PartialHeader& p : parts) {
+    const PartialInfo& a = ref.info;
+    const PartialInfo& b = p.info;
     if (b.sceneHash != a.sceneHash) {
       return Error{"merge: " + ref.file + " and " + p.file + " are partials of different scenes (" +
                    a.scene + " hash " + a.sceneHash + ", " + b.scene + " hash " + b.sceneHash + ")"};
@@ -268,19 +289,18 @@ Result<MergeResult> mergePartials(std::vector<NamedPartial> parts, bool allowGap
                    " were rendered with different options (" + firstDifference(a.options, b.options) +
                    ")"};
     }
-    if (p.partial.sums.width != ref.partial.sums.width ||
-        p.partial.sums.height != ref.partial.sums.height) {
+    if (p.width != ref.width || p.height != ref.height) {
       return Error{"merge: " + ref.file + " and " + p.file + " differ in image size"};
     }
   }
-  std::stable_sort(parts.begin(), parts.end(), [](const NamedPartial& x, const NamedPartial& y) {
-    return x.partial.info.first < y.partial.info.first;
+  std::stable_sort(parts.begin(), parts.end(), [](const PartialHeader& x, const PartialHeader& y) {
+    return x.info.first < y.info.first;
   });
-  const uint32_t total = parts.front().partial.info.total;
+  const uint32_t total = parts.front().info.total;
   MergeResult m;
   for (size_t k = 0; k < parts.size(); ++k) {
-    const PartialInfo& cur = parts[k].partial.info;
-    const uint32_t expected = k == 0 ? 0u : parts[k - 1].partial.info.end;
+    const PartialInfo& cur = parts[k].info;
+    const uint32_t expected = k == 0 ? 0u : parts[k - 1].info.end;
     if (k > 0 && cur.first < expected) {
       return Error{"merge: " + rangeText(parts[k - 1]) + " and " + rangeText(parts[k]) +
                    " overlap (samples " + std::to_string(cur.first) + " to " +
@@ -295,36 +315,45 @@ Result<MergeResult> mergePartials(std::vector<NamedPartial> parts, bool allowGap
     }
     m.samples += cur.end - cur.first;
   }
-  const NamedPartial& last = parts.back();
-  if (last.partial.info.end < total && !allowGaps) {
-    return Error{"merge: samples " + std::to_string(last.partial.info.end) + " to " +
-                 std::to_string(total - 1) + " of " + std::to_string(total) +
-                 " are in no partial (after " + rangeText(last) + "); --allow-gaps merges what there is"};
+  const PartialHeader& last = parts.back();
+  if (last.info.end < total && !allowGaps) {
+    return Error{"merge: samples " + std::to_string(last.info.end) + " to " + std::to_string(total - 1) +
+                 " of " + std::to_string(total) + " are in no partial (after " + rangeText(last) +
+                 "); --allow-gaps merges what there is"};
   }
-  for (const NamedPartial& p : parts) {
-    const PartialInfo& a = parts.front().partial.info;
-    const PartialInfo& b = p.partial.info;
-    if (b.version != a.version || b.commit != a.commit) {
-      m.notes.push_back(p.file + " was made by curtain " + b.version + " " + b.commit + ", " +
-                        parts.front().file + " by " + a.version + " " + a.commit);
+  const PartialHeader& first = parts.front();
+  for (const PartialHeader& p : parts) {
+    if (p.info.version != first.info.version || p.info.commit != first.info.commit) {
+      m.notes.push_back(p.file + " was made by curtain " + p.info.version + " " + p.info.commit + ", " +
+                        first.file + " by " + first.info.version + " " + first.info.commit);
     }
-    if (b.device != a.device) {
-      m.notes.push_back(p.file + " was rendered on " + b.device + ", " + parts.front().file + " on " +
-                        a.device + ": the merge equals no single run bit for bit");
+    if (p.info.device != first.info.device) {
+      m.notes.push_back(p.file + " was rendered on " + p.info.device + ", " + first.file + " on " +
+                        first.info.device + ": the merge equals no single run bit for bit");
     }
   }
   // The left fold in range order (partial_image.h): the first partial's sums, then each next
-  // partial's added in float, component by component.
-  m.sums = std::move(parts.front().partial.sums);
-  for (size_t k = 1; k < parts.size(); ++k) {
-    const AccumulationSums& s = parts[k].partial.sums;
+  // partial's added in float, component by component; one partial in memory at a time.
+  for (size_t k = 0; k < parts.size(); ++k) {
+    Result<PartialImage> p = readPartialExr(parts[k].file);
+    if (!p.ok()) return p.error();
+    if (p->info.sceneHash != parts[k].info.sceneHash || p->info.first != parts[k].info.first ||
+        p->info.end != parts[k].info.end) {
+      return makeError(parts[k].file, "changed while the merge read it");
+    }
+    if (k == 0) {
+      m.sums = std::move(p->sums);
+      continue;
+    }
+    const AccumulationSums& s = p->sums;
     for (size_t i = 0; i < m.sums.all.size(); ++i) {
       m.sums.all[i] += s.all[i];
       m.sums.odd[i] += s.odd[i];
     }
   }
-  m.info = parts.front().partial.info;
-  m.info.end = last.partial.info.end;
+  m.info = first.info;
+  m.info.end = last.info.end;
+  m.parts = std::move(parts);
   return m;
 }
 

@@ -63,22 +63,28 @@ Status writePartialExr(const std::filesystem::path& path, const PartialImage& pa
 // Refuses (naming the file) anything but a Curtain partial of format 1 with all 8 float channels.
 Result<PartialImage> readPartialExr(const std::filesystem::path& path);
 
-struct NamedPartial {
-  std::string file;  // for messages
-  PartialImage partial;
+// A partial's header alone (its sums are not read), with the file and the image size.
+struct PartialHeader {
+  std::string file;
+  PartialInfo info;
+  uint32_t width = 0;
+  uint32_t height = 0;
 };
+Result<PartialHeader> readPartialHeader(const std::filesystem::path& path);
 
 struct MergeResult {
   AccumulationSums sums;
-  PartialInfo info;  // the first partial's, with first/end the union's extent
-  uint32_t samples = 0;  // samples per pixel merged
-  std::vector<std::string> notes;  // differences that do not refuse (version, device)
+  PartialInfo info;                  // the first partial's, with end the last one's
+  std::vector<PartialHeader> parts;  // in range order
+  uint32_t samples = 0;              // samples per pixel merged
+  std::vector<std::string> notes;    // differences that do not refuse (version, device)
 };
 
-// Checks, then merges by the contract above. Refusals name the files: different scene hashes,
-// different options, different sizes, overlapping ranges, and (unless allowGaps) samples of
-// [0, total) that no partial holds.
-Result<MergeResult> mergePartials(std::vector<NamedPartial> partials, bool allowGaps);
+// Reads every header and checks them before any sums are read; refusals name the files:
+// different scene hashes, different options, different sizes, overlapping ranges, and (unless
+// allowGaps) samples of [0, total) that no partial holds. Then adds the partials' sums by the
+// contract above, reading one partial at a time (memory: the result and one partial).
+Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, bool allowGaps);
 
 // The mean radiance of each pixel: sum / count (0 where the count is 0), as the renderer's
 // linear image.

@@ -136,11 +136,10 @@ TEST(ScaleOut, MergeIsBitIdenticalWhereTheAdditionsAreTheGpus) {
   ASSERT_EQ(one.exitCode, 0) << one.output;
   EXPECT_EQ(readFile(outPath("merged_one.exr")), readFile(outPath("whole_bits.exr")));
   EXPECT_EQ(readFile(outPath("merged_one.png")), readFile(outPath("whole_bits.png")));
-  // Every range after the first holds one sample: each merge addition is the one the GPU makes.
-  renderPartial("bits_a.exr", "0:6");
-  renderPartial("bits_b.exr", "6:7");
-  renderPartial("bits_c.exr", "7:8");
-  RunResult r = merge("bits_a.exr bits_b.exr bits_c.exr", "merged_bits");
+  // The range after the first holds one sample: the merge's addition is the one the GPU makes.
+  renderPartial("bits_a.exr", "0:7");
+  renderPartial("bits_b.exr", "7:8");
+  RunResult r = merge("bits_b.exr bits_a.exr", "merged_bits");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(maxRelativeDifference(outPath("whole_bits.exr"), outPath("merged_bits.exr")), 0.0);
   EXPECT_EQ(readFile(outPath("merged_bits.exr")), readFile(outPath("whole_bits.exr")));
