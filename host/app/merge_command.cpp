@@ -1,5 +1,6 @@
 #include "app/merge_command.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -49,6 +50,8 @@ Result<std::vector<uint8_t>> resolveOnDevice(vk::Context& ctx, const Accumulatio
 }  // namespace
 
 int runMerge(const CliOptions& o) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   Result<MergeResult> merged = mergePartialFiles(o.inputs, o.allowGaps);
   if (!merged.ok()) return fail(merged.error());
   const MergeResult& m = merged.value();
@@ -61,17 +64,11 @@ int runMerge(const CliOptions& o) {
     }
   }
   for (const std::string& note : m.notes) std::fprintf(stderr, "curtain: warning: %s\n", note.c_str());
-  const ErrorEstimate e = estimateErrorFromSums(m.sums);
-  std::printf("merged %zu partial%s of %s: %u of %u samples per pixel\n", o.inputs.size(),
-              o.inputs.size() == 1 ? "" : "s",
-              m.info.scene.c_str(), m.samples, m.info.total);
-  std::printf("estimated error (half-buffers): RMSE %.3g, relMSE %.3g\n", e.rmse, e.relMse);
-  if (o.report) std::printf("options: %s\n", m.info.options.c_str());
-
   LinearImage linear{m.sums.width, m.sums.height, meanRadiance(m.sums)};
   if (o.exr) {
     if (Status st = writeImage(*o.exr, linear); !st.ok()) return fail(st.error());
   }
+  uint64_t validationMessages = 0;
   if (o.outputGiven || !o.exr) {
     Result<double> ev = parseFiniteNumber("exposure", optionValue(m.info.options, "exposure"), -64, 64);
     Result<uint32_t> tonemap =
@@ -87,9 +84,16 @@ int runMerge(const CliOptions& o) {
     if (Status st = writePng(o.output, m.sums.width, m.sums.height, rgba.value()); !st.ok()) {
       return fail(st.error());
     }
-    return validationStatus(ctx.value()->validationMessageCount());
+    validationMessages = ctx.value()->validationMessageCount();
   }
-  return 0;
+  // After the files are written: the wall time is the whole merge's (reading, adding, writing).
+  const ErrorEstimate e = estimateErrorFromSums(m.sums);
+  std::printf("merged %zu partial%s of %s: %u of %u samples per pixel, wall %.3f s\n",
+              o.inputs.size(), o.inputs.size() == 1 ? "" : "s", m.info.scene.c_str(), m.samples,
+              m.info.total, std::chrono::duration<double>(Clock::now() - start).count());
+  std::printf("estimated error (half-buffers): RMSE %.3g, relMSE %.3g\n", e.rmse, e.relMse);
+  if (o.report) std::printf("options: %s\n", m.info.options.c_str());
+  return validationStatus(validationMessages);
 }
 
 }  // namespace curtain
