@@ -32,6 +32,7 @@ static_assert(offsetof(Triangle, flags) == 28);
 static_assert(offsetof(Triangle, v2) == 32);
 
 static_assert(sizeof(TriangleNormals) == 36);
+static_assert(sizeof(TriangleNormals) == TRIANGLE_NORMALS_TEXELS * sizeof(uint));
 static_assert(sizeof(Sphere) == 24);
 static_assert(offsetof(Sphere, radius) == 12);
 static_assert(offsetof(Sphere, material) == 16);

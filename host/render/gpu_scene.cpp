@@ -66,19 +66,25 @@ RelativeScene makeRelative(const GpuGeometry& g, const Bvh& bvh,
   return r;
 }
 
+// How the kernels read a scene buffer: through a storage descriptor, or only through texel views
+// (lib/scene_buffers.glsl, bindSceneTexels and the textures' texels).
+enum class ReadAs { Storage, Texels };
+
 template <typename T>
-Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what) {
+Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, const char* what,
+                               ReadAs readAs = ReadAs::Storage) {
   if (data.empty()) return vk::Buffer{};  // left out: see gpu_scene.h
   // A storage descriptor covers the whole buffer, so the buffer must fit the device's range
-  // (the Vulkan minimum is 2^27 bytes; lavapipe and most GPUs allow 2^32 - 1 or more).
+  // (the Vulkan minimum is 2^27 bytes; lavapipe allows 2^27, most GPUs 2^32 - 1 or more). A
+  // buffer read only through texel views is bounded by maxTexelBufferElements instead, which
+  // uploadScene checks per view before any upload.
   const uint64_t bytes = uint64_t(data.size()) * sizeof(T);
   const uint64_t range = ctx.properties().limits.maxStorageBufferRange;
-  if (bytes > range) {
+  if (readAs == ReadAs::Storage && bytes > range) {
     return Error{std::string("the scene's ") + what + " buffer needs " + std::to_string(bytes) +
                  " bytes, more than this device's " + std::to_string(range) +
                  " (maxStorageBufferRange)"};
   }
-  // Texel usage too: the traversal may read nodes, references and triangles through texel views.
   Result<vk::Buffer> b = vk::Buffer::create(
       ctx, data.size() * sizeof(T),
       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
@@ -98,6 +104,7 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   kernel.bindTexels(gpu::BINDING_SPHERES, g.bound(g.spheres), VK_FORMAT_R32G32_UINT);
   kernel.bindTexels(gpu::BINDING_CONES, g.bound(g.cones), VK_FORMAT_R32G32_UINT);
   kernel.bindTexels(gpu::BINDING_INSTANCES, g.bound(g.instances), VK_FORMAT_R32G32B32A32_UINT);
+  kernel.bindTexels(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals), VK_FORMAT_R32_UINT);
 }
 
 void bindSceneTextures(vk::Kernel& kernel, const GpuScene& g) {
@@ -200,7 +207,8 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
                {"triangles", uint64_t(gpu::TRIANGLE_TEXELS) * triangles.size()},
                {"spheres", uint64_t(gpu::SPHERE_TEXELS) * g.spheres.size()},
                {"cones", uint64_t(gpu::CONE_TEXELS) * g.cones.size()},
-               {"instances", uint64_t(gpu::INSTANCE_TEXELS) * levels.instances.size()}};
+               {"instances", uint64_t(gpu::INSTANCE_TEXELS) * levels.instances.size()},
+               {"triangle normals", uint64_t(gpu::TRIANGLE_NORMALS_TEXELS) * normals.size()}};
   for (const auto& v : views) {
     if (v.texels > maxTexels) {
       return makeError(scene.source, std::string("the scene's ") + v.what + " need " +
@@ -209,19 +217,20 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
                                          std::to_string(maxTexels) + " (maxTexelBufferElements)");
     }
   }
-#define CURTAIN_UPLOAD(field, data, what)                \
-  {                                                      \
-    Result<vk::Buffer> b = makeStorage(ctx, data, what); \
-    if (!b.ok()) return b.error();                       \
-    s.field = std::move(b.value());                      \
+#define CURTAIN_UPLOAD_AS(field, data, what, readAs)             \
+  {                                                              \
+    Result<vk::Buffer> b = makeStorage(ctx, data, what, readAs); \
+    if (!b.ok()) return b.error();                               \
+    s.field = std::move(b.value());                              \
   }
-  CURTAIN_UPLOAD(nodes, nodes, "BVH nodes")
-  CURTAIN_UPLOAD(primRefs, primRefs, "primitive references")
-  CURTAIN_UPLOAD(triangles, triangles, "triangles")
-  CURTAIN_UPLOAD(triangleNormals, normals, "triangle normals")
-  CURTAIN_UPLOAD(instances, levels.instances, "instances")
-  CURTAIN_UPLOAD(spheres, g.spheres, "spheres")
-  CURTAIN_UPLOAD(cones, g.cones, "cones")
+#define CURTAIN_UPLOAD(field, data, what) CURTAIN_UPLOAD_AS(field, data, what, ReadAs::Storage)
+  CURTAIN_UPLOAD_AS(nodes, nodes, "BVH nodes", ReadAs::Texels)
+  CURTAIN_UPLOAD_AS(primRefs, primRefs, "primitive references", ReadAs::Texels)
+  CURTAIN_UPLOAD_AS(triangles, triangles, "triangles", ReadAs::Texels)
+  CURTAIN_UPLOAD_AS(triangleNormals, normals, "triangle normals", ReadAs::Texels)
+  CURTAIN_UPLOAD_AS(instances, levels.instances, "instances", ReadAs::Texels)
+  CURTAIN_UPLOAD_AS(spheres, g.spheres, "spheres", ReadAs::Texels)
+  CURTAIN_UPLOAD_AS(cones, g.cones, "cones", ReadAs::Texels)
   CURTAIN_UPLOAD(materials, scene.materials, "materials")
   CURTAIN_UPLOAD(lights, lights, "lights")
   CURTAIN_UPLOAD(sphereMotion, g.sphereMotion, "sphere motion")
@@ -242,10 +251,11 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
                                          std::to_string(maxTexels) + " (maxTexelBufferElements)");
     }
     CURTAIN_UPLOAD(textureInfos, t->infos, "texture infos")
-    CURTAIN_UPLOAD(texels, t->texels, "texels")
+    CURTAIN_UPLOAD_AS(texels, t->texels, "texels", ReadAs::Texels)
     CURTAIN_UPLOAD(materialTextures, t->materials, "material textures")
   }
 #undef CURTAIN_UPLOAD
+#undef CURTAIN_UPLOAD_AS
   Result<vk::Buffer> placeholder = vk::Buffer::create(
       ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
       vk::MemoryKind::DeviceLocal, "placeholder");

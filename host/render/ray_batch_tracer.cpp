@@ -53,7 +53,6 @@ Result<std::unique_ptr<RayBatchTracer>> RayBatchTracer::create(vk::Context& ctx,
         // why).
         std::vector<uint32_t>{0u, primitiveFeatureMask(t->bvh_), uint32_t(mode)});
     bindSceneTexels(*kernel, g);
-    kernel->bind(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals));
     // Static rays only: the kernel traces at stillTime() (lib/motion.glsl), these are never read.
     kernel->bind(gpu::BINDING_SPHERE_MOTION, g.bound(g.sphereMotion));
     kernel->bind(gpu::BINDING_TRIANGLE_MOTION, g.bound(g.triangleMotion));

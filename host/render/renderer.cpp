@@ -155,7 +155,6 @@ void Renderer::createKernels(uint32_t maxDepth) {
   trace_->bind(gpu::BINDING_FRAME, frameBuffer_);
   bindSceneTexels(*trace_, gpu_);
   bindSceneTextures(*trace_, gpu_);
-  trace_->bind(gpu::BINDING_TRIANGLE_NORMALS, gpu_.bound(gpu_.triangleNormals));
   trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
   trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
   trace_->bind(gpu::BINDING_SAMPLE_TABLES, sampleTableBuffer_);

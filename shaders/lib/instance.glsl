@@ -88,7 +88,7 @@ SurfaceHit instanceSurface(Hit hit) {
   // without vertex normals the shading normal is the geometric one.
   s.shadingNormal = s.geometricNormal;
   if (HAS_SHADING_NORMALS && (tri.flags & TRIANGLE_HAS_NORMALS) != 0u) {
-    TriangleNormals n = triangleNormals[index];
+    TriangleNormals n = triangleNormalsAt(index);
     n.n0 = normalize(transposedLinear(inst.worldToObject, n.n0));
     n.n1 = normalize(transposedLinear(inst.worldToObject, n.n1));
     n.n2 = normalize(transposedLinear(inst.worldToObject, n.n2));

@@ -61,7 +61,7 @@ SurfaceHit surfaceAt(vec3 org, vec3 dir, Hit hit, RayTime rt) {
     s = triangleSurface(tri, hit.b1, hit.b2);
     if (HAS_SHADING_NORMALS && (tri.flags & TRIANGLE_HAS_NORMALS) != 0u) {
       s.shadingNormal =
-          triangleShadingNormal(triangleNormals[index], hit.b1, hit.b2, s.shadingNormal);
+          triangleShadingNormal(triangleNormalsAt(index), hit.b1, hit.b2, s.shadingNormal);
       if (HAS_MOTION_BLUR && rt.moving && (tri.flags >> TRIANGLE_MOTION_SHIFT) != 0u) {
         s.shadingNormal = carriedNormal(triangleAt(index), tri, s.shadingNormal);
       }

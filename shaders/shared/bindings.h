@@ -1,6 +1,6 @@
 // Descriptor binding slots of the trace and resolve kernels (set 0). BINDING_NODES, _PRIM_REFS,
-// _TRIANGLES, _SPHERES, _CONES and _INSTANCES are uniform texel buffers (lib/scene_buffers.glsl), the rest
-// storage or uniform buffers.
+// _TRIANGLES, _TRIANGLE_NORMALS, _SPHERES, _CONES and _INSTANCES are uniform texel buffers
+// (lib/scene_buffers.glsl), the rest storage or uniform buffers.
 #ifndef CURTAIN_SHARED_BINDINGS_H
 #define CURTAIN_SHARED_BINDINGS_H
 #include "bridge.h"
@@ -9,7 +9,7 @@ CURTAIN_CONST(uint, BINDING_FRAME, 0u);          // uniform FrameParams
 CURTAIN_CONST(uint, BINDING_NODES, 1u);          // BvhNode[]
 CURTAIN_CONST(uint, BINDING_PRIM_REFS, 2u);      // uint[]
 CURTAIN_CONST(uint, BINDING_TRIANGLES, 3u);      // Triangle[]
-CURTAIN_CONST(uint, BINDING_TRIANGLE_NORMALS, 4u);  // TriangleNormals[]
+CURTAIN_CONST(uint, BINDING_TRIANGLE_NORMALS, 4u);  // TriangleNormals[] (R32UI texels)
 CURTAIN_CONST(uint, BINDING_SPHERES, 5u);        // Sphere[]
 CURTAIN_CONST(uint, BINDING_MATERIALS, 6u);      // Material[]
 CURTAIN_CONST(uint, BINDING_LIGHTS, 7u);         // Light[]

@@ -43,6 +43,7 @@ CURTAIN_CONST(uint, TRIANGLE_TEXELS, 3u);
 CURTAIN_CONST(uint, SPHERE_TEXELS, 3u);
 CURTAIN_CONST(uint, CONE_TEXELS, 5u);
 CURTAIN_CONST(uint, INSTANCE_TEXELS, 7u);
+CURTAIN_CONST(uint, TRIANGLE_NORMALS_TEXELS, 9u);  // R32UI texels per TriangleNormals
 
 // A placed copy of a mesh in the two-level BVH (docs/instancing.md), 112 bytes, read as
 // INSTANCE_TEXELS RGBA32UI texels. The top-level tree's leaves reference instances
