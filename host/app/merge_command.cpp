@@ -63,14 +63,16 @@ int runMerge(const CliOptions& o) {
                   i.sceneHash.c_str(), i.device.c_str(), i.version.c_str(), i.commit.c_str());
     }
   }
-  for (const std::string& note : m.notes) std::fprintf(stderr, "curtain: warning: %s\n", note.c_str());
+  for (const std::string& note : m.notes)
+    std::fprintf(stderr, "curtain: warning: %s\n", note.c_str());
   LinearImage linear{m.sums.width, m.sums.height, meanRadiance(m.sums)};
   if (o.exr) {
     if (Status st = writeImage(*o.exr, linear); !st.ok()) return fail(st.error());
   }
   uint64_t validationMessages = 0;
   if (o.outputGiven || !o.exr) {
-    Result<double> ev = parseFiniteNumber("exposure", optionValue(m.info.options, "exposure"), -64, 64);
+    Result<double> ev =
+        parseFiniteNumber("exposure", optionValue(m.info.options, "exposure"), -64, 64);
     Result<uint32_t> tonemap =
         parseUnsigned("tonemap", optionValue(m.info.options, "tonemap"), 0, 0xFFFFFFFFu);
     if (!ev.ok() || !tonemap.ok()) {

@@ -78,12 +78,15 @@ bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && st
 // The structure checks of bvh_cache.h; "" when the tree is sound for `g`.
 std::string structureProblem(const Bvh& b, const GpuGeometry& g) {
   if (b.nodes.empty()) return "no nodes";
-  if (b.occlusionPriority.size() != b.nodes.size()) return "occlusion priorities do not match the nodes";
+  if (b.occlusionPriority.size() != b.nodes.size())
+    return "occlusion priorities do not match the nodes";
   std::vector<uint32_t> depth(b.nodes.size(), 0);
   for (size_t i = 0; i < b.nodes.size(); ++i) {
     const BvhNode& n = b.nodes[i];
-    if (!finite(n.boundsMin) || !finite(n.boundsMax)) return "node " + std::to_string(i) + " has non-finite bounds";
-    if (depth[i] > gpu::BVH_MAX_DEPTH) return "node " + std::to_string(i) + " is deeper than the traversal allows";
+    if (!finite(n.boundsMin) || !finite(n.boundsMax))
+      return "node " + std::to_string(i) + " has non-finite bounds";
+    if (depth[i] > gpu::BVH_MAX_DEPTH)
+      return "node " + std::to_string(i) + " is deeper than the traversal allows";
     if (n.primCount == 0) {
       // Children come after their parent, so the walk cannot cycle.
       if (n.leftOrFirst <= i || uint64_t(n.leftOrFirst) + 1 >= b.nodes.size()) {
@@ -121,9 +124,11 @@ Result<Bvh> readEntry(const std::filesystem::path& file, const GpuGeometry& g, u
   if (!in) return Error{"cannot open"};
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
   Header h;
-  if (bytes.size() < sizeof(Header)) return Error{"truncated (" + std::to_string(bytes.size()) + " bytes)"};
+  if (bytes.size() < sizeof(Header))
+    return Error{"truncated (" + std::to_string(bytes.size()) + " bytes)"};
   std::memcpy(&h, bytes.data(), sizeof(Header));
-  if (std::memcmp(h.magic, kMagic, sizeof(kMagic)) != 0) return Error{"not a Curtain BVH cache entry"};
+  if (std::memcmp(h.magic, kMagic, sizeof(kMagic)) != 0)
+    return Error{"not a Curtain BVH cache entry"};
   if (h.formatVersion != kFormatVersion || h.endianMark != kEndianMark) {
     return Error{"format " + std::to_string(h.formatVersion) + " or byte order not this build's"};
   }
@@ -131,14 +136,16 @@ Result<Bvh> readEntry(const std::filesystem::path& file, const GpuGeometry& g, u
     return Error{"made for another scene, geometry or build options"};
   }
   const uint64_t limit = bytes.size();
-  if (h.nodeCount > limit / sizeof(BvhNode) || h.primRefCount > limit / 4 || h.priorityCount > limit / 4) {
+  if (h.nodeCount > limit / sizeof(BvhNode) || h.primRefCount > limit / 4 ||
+      h.priorityCount > limit / 4) {
     return Error{"sizes in the header exceed the file"};
   }
-  const uint64_t expected = sizeof(Header) + h.nodeCount * sizeof(BvhNode) + h.primRefCount * 4 +
-                            h.priorityCount * 4;
+  const uint64_t expected =
+      sizeof(Header) + h.nodeCount * sizeof(BvhNode) + h.primRefCount * 4 + h.priorityCount * 4;
   if (expected != bytes.size()) {
-    return Error{(bytes.size() < expected ? "truncated (" : "too long (") + std::to_string(bytes.size()) +
-                 " bytes, the header says " + std::to_string(expected) + ")"};
+    return Error{(bytes.size() < expected ? "truncated (" : "too long (") +
+                 std::to_string(bytes.size()) + " bytes, the header says " +
+                 std::to_string(expected) + ")"};
   }
   Bvh b;
   b.nodes.resize(h.nodeCount);
@@ -190,14 +197,15 @@ Status writeEntry(const std::filesystem::path& file, const Bvh& b, uint64_t key,
   std::filesystem::create_directories(file.parent_path(), ec);
   // Another task may write the same entry at once: each writes its own temporary, the renames
   // replace one complete file by another.
-  const std::filesystem::path temp =
-      file.string() + ".tmp." + std::to_string(::getpid());
+  const std::filesystem::path temp = file.string() + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) return makeError(temp.string(), "cannot open for writing");
     out.write(reinterpret_cast<const char*>(&h), sizeof(h));
-    out.write(reinterpret_cast<const char*>(b.nodes.data()), std::streamsize(b.nodes.size() * sizeof(BvhNode)));
-    out.write(reinterpret_cast<const char*>(b.primRefs.data()), std::streamsize(b.primRefs.size() * 4));
+    out.write(reinterpret_cast<const char*>(b.nodes.data()),
+              std::streamsize(b.nodes.size() * sizeof(BvhNode)));
+    out.write(reinterpret_cast<const char*>(b.primRefs.data()),
+              std::streamsize(b.primRefs.size() * 4));
     out.write(reinterpret_cast<const char*>(b.occlusionPriority.data()),
               std::streamsize(b.occlusionPriority.size() * 4));
     if (!out.flush()) {
@@ -218,11 +226,16 @@ Status writeEntry(const std::filesystem::path& file, const Bvh& b, uint64_t key,
 
 const char* bvhCacheStateName(BvhCacheOutcome::State s) {
   switch (s) {
-    case BvhCacheOutcome::State::Hit: return "hit";
-    case BvhCacheOutcome::State::Stored: return "stored";
-    case BvhCacheOutcome::State::Rebuilt: return "rebuilt";
-    case BvhCacheOutcome::State::NotStored: return "not stored";
-    default: return "off";
+    case BvhCacheOutcome::State::Hit:
+      return "hit";
+    case BvhCacheOutcome::State::Stored:
+      return "stored";
+    case BvhCacheOutcome::State::Rebuilt:
+      return "rebuilt";
+    case BvhCacheOutcome::State::NotStored:
+      return "not stored";
+    default:
+      return "off";
   }
 }
 
@@ -237,8 +250,8 @@ std::filesystem::path bvhCacheFile(const GpuGeometry& g, const BvhBuildOptions& 
   return std::filesystem::path(cacheDir) / name;
 }
 
-Result<Bvh> loadOrBuildBvh(const GpuGeometry& g, const BvhBuildOptions& o, const std::string& cacheDir,
-                           uint64_t key, BvhCacheOutcome* outcome) {
+Result<Bvh> loadOrBuildBvh(const GpuGeometry& g, const BvhBuildOptions& o,
+                           const std::string& cacheDir, uint64_t key, BvhCacheOutcome* outcome) {
   BvhCacheOutcome local;
   BvhCacheOutcome& out = outcome ? *outcome : local;
   out = BvhCacheOutcome{};
@@ -258,14 +271,16 @@ Result<Bvh> loadOrBuildBvh(const GpuGeometry& g, const BvhBuildOptions& o, const
       cached->stats.buildSeconds = out.seconds;
       return cached;
     }
-    out.message = file.string() + ": BVH cache entry refused: " + cached.error().message + "; rebuilt";
+    out.message =
+        file.string() + ": BVH cache entry refused: " + cached.error().message + "; rebuilt";
   }
   Result<Bvh> built = buildBinnedSahBvh(g, o);
   if (!built.ok()) return built;
   Status st = writeEntry(file, built.value(), key, optHash, geoHash);
   if (!st.ok()) {
     out.state = BvhCacheOutcome::State::NotStored;
-    out.message = (out.message.empty() ? "" : out.message + "; ") + "BVH cache: " + st.error().message;
+    out.message =
+        (out.message.empty() ? "" : out.message + "; ") + "BVH cache: " + st.error().message;
   } else {
     out.state = present ? BvhCacheOutcome::State::Rebuilt : BvhCacheOutcome::State::Stored;
   }

@@ -25,8 +25,8 @@ namespace curtain {
 struct BvhCacheOutcome {
   enum class State { Off, Hit, Stored, Rebuilt, NotStored };
   State state = State::Off;
-  std::string file;     // the entry's path ("" when the cache is off)
-  std::string message;  // why an entry was refused (Rebuilt) or could not be written (NotStored)
+  std::string file;      // the entry's path ("" when the cache is off)
+  std::string message;   // why an entry was refused (Rebuilt) or could not be written (NotStored)
   double seconds = 0.0;  // reading the entry (Hit) or building and writing it
 };
 const char* bvhCacheStateName(BvhCacheOutcome::State state);  // "off", "hit", "stored", ...

@@ -174,18 +174,21 @@ Result<PartialImage> readPartial(const std::filesystem::path& path, bool headerO
   }
   auto format = attrs.find(kPartialFormatAttribute);
   if (format == attrs.end()) {
-    return makeError(file, "not a Curtain partial (no curtain.partial attribute; an image from "
-                           "`curtain render --exr` is not a partial, use --partial)");
+    return makeError(file,
+                     "not a Curtain partial (no curtain.partial attribute; an image from "
+                     "`curtain render --exr` is not a partial, use --partial)");
   }
   if (format->second != kPartialFormatVersion) {
-    return makeError(file, "Curtain partial format '" + format->second + "' is not supported (this "
-                           "curtain reads format " + kPartialFormatVersion + ")");
+    return makeError(file, "Curtain partial format '" + format->second +
+                               "' is not supported (this "
+                               "curtain reads format " +
+                               kPartialFormatVersion + ")");
   }
   const int w = h.header.data_window.max_x - h.header.data_window.min_x + 1;
   const int ht = h.header.data_window.max_y - h.header.data_window.min_y + 1;
   if (w < 1 || ht < 1 || w > kMaxSide || ht > kMaxSide || uint64_t(w) * uint64_t(ht) > kMaxPixels) {
-    return makeError(file, "partial size " + std::to_string(w) + "x" + std::to_string(ht) +
-                               " is out of range");
+    return makeError(
+        file, "partial size " + std::to_string(w) + "x" + std::to_string(ht) + " is out of range");
   }
   std::array<int, kChannels.size()> index;
   index.fill(-1);
@@ -200,7 +203,8 @@ Result<PartialImage> readPartial(const std::filesystem::path& path, bool headerO
     h.header.requested_pixel_types[c] = TINYEXR_PIXELTYPE_FLOAT;
   }
   for (size_t k = 0; k < kChannels.size(); ++k) {
-    if (index[k] < 0) return makeError(file, std::string("partial has no channel ") + kChannels[k].name);
+    if (index[k] < 0)
+      return makeError(file, std::string("partial has no channel ") + kChannels[k].name);
   }
   PartialImage p;
   p.sums.width = uint32_t(w);
@@ -282,12 +286,13 @@ Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, boo
     const PartialInfo& b = p.info;
     if (b.sceneHash != a.sceneHash) {
       return Error{"merge: " + ref.file + " and " + p.file + " are partials of different scenes (" +
-                   a.scene + " hash " + a.sceneHash + ", " + b.scene + " hash " + b.sceneHash + ")"};
+                   a.scene + " hash " + a.sceneHash + ", " + b.scene + " hash " + b.sceneHash +
+                   ")"};
     }
     if (b.options != a.options) {
       return Error{"merge: " + ref.file + " and " + p.file +
-                   " were rendered with different options (" + firstDifference(a.options, b.options) +
-                   ")"};
+                   " were rendered with different options (" +
+                   firstDifference(a.options, b.options) + ")"};
     }
     if (p.width != ref.width || p.height != ref.height) {
       return Error{"merge: " + ref.file + " and " + p.file + " differ in image size"};
@@ -307,8 +312,9 @@ Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, boo
                    std::to_string(std::min(expected, cur.end) - 1) + " are in both)"};
     }
     if (cur.first > expected && !allowGaps) {
-      return Error{"merge: samples " + std::to_string(expected) + " to " + std::to_string(cur.first - 1) +
-                   " of " + std::to_string(total) + " are in no partial (" +
+      return Error{"merge: samples " + std::to_string(expected) + " to " +
+                   std::to_string(cur.first - 1) + " of " + std::to_string(total) +
+                   " are in no partial (" +
                    (k == 0 ? "before " + rangeText(parts[k])
                            : "between " + rangeText(parts[k - 1]) + " and " + rangeText(parts[k])) +
                    "); --allow-gaps merges what there is"};
@@ -317,15 +323,16 @@ Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, boo
   }
   const PartialHeader& last = parts.back();
   if (last.info.end < total && !allowGaps) {
-    return Error{"merge: samples " + std::to_string(last.info.end) + " to " + std::to_string(total - 1) +
-                 " of " + std::to_string(total) + " are in no partial (after " + rangeText(last) +
+    return Error{"merge: samples " + std::to_string(last.info.end) + " to " +
+                 std::to_string(total - 1) + " of " + std::to_string(total) +
+                 " are in no partial (after " + rangeText(last) +
                  "); --allow-gaps merges what there is"};
   }
   const PartialHeader& first = parts.front();
   for (const PartialHeader& p : parts) {
     if (p.info.version != first.info.version || p.info.commit != first.info.commit) {
-      m.notes.push_back(p.file + " was made by curtain " + p.info.version + " " + p.info.commit + ", " +
-                        first.file + " by " + first.info.version + " " + first.info.commit);
+      m.notes.push_back(p.file + " was made by curtain " + p.info.version + " " + p.info.commit +
+                        ", " + first.file + " by " + first.info.version + " " + first.info.commit);
     }
     if (p.info.device != first.info.device) {
       m.notes.push_back(p.file + " was rendered on " + p.info.device + ", " + first.file + " on " +

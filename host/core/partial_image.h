@@ -22,10 +22,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "error.h"
 
@@ -40,15 +39,15 @@ struct AccumulationSums {
 
 // What a partial's header says (all strings in the file; numbers in decimal).
 struct PartialInfo {
-  std::string sceneHash;   // "curtain.sceneHash": sceneContentHash as 16 hex digits
-  std::string options;     // "curtain.options": "key=value" pairs, one space between, fixed order
-  uint32_t first = 0;      // "curtain.sampleFirst": first sample index
-  uint32_t end = 0;        // "curtain.sampleEnd": one past the last
-  uint32_t total = 0;      // "curtain.sampleTotal": samples in the whole run's sequence (--spp)
-  std::string version;     // "curtain.version": e.g. "0.1.0"
-  std::string commit;      // "curtain.commit": git commit the binary was configured at, or ""
-  std::string scene;       // "curtain.scene": the scene's source, for messages only
-  std::string device;      // "curtain.device": the Vulkan device, for messages only
+  std::string sceneHash;  // "curtain.sceneHash": sceneContentHash as 16 hex digits
+  std::string options;    // "curtain.options": "key=value" pairs, one space between, fixed order
+  uint32_t first = 0;     // "curtain.sampleFirst": first sample index
+  uint32_t end = 0;       // "curtain.sampleEnd": one past the last
+  uint32_t total = 0;     // "curtain.sampleTotal": samples in the whole run's sequence (--spp)
+  std::string version;    // "curtain.version": e.g. "0.1.0"
+  std::string commit;     // "curtain.commit": git commit the binary was configured at, or ""
+  std::string scene;      // "curtain.scene": the scene's source, for messages only
+  std::string device;     // "curtain.device": the Vulkan device, for messages only
 };
 
 inline constexpr const char* kPartialFormatAttribute = "curtain.partial";  // value "1"

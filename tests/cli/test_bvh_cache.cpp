@@ -77,9 +77,10 @@ constexpr size_t kHeaderBytes = 136;
 TEST(BvhCache, SecondRenderReadsTheTreeAndMakesTheSameImage) {
   const fs::path dir = dirFor("render");
   auto render = [&](const std::string& stem) {
-    RunResult r = runCurtain("render " + scene("soft_shadows.json") + " --size 16x16 --spp 1 -o " +
-                             (dir / (stem + ".png")).string() + " --stats " +
-                             (dir / (stem + ".json")).string() + " --bvh-cache " + (dir / "cache").string());
+    RunResult r =
+        runCurtain("render " + scene("soft_shadows.json") + " --size 16x16 --spp 1 -o " +
+                   (dir / (stem + ".png")).string() + " --stats " +
+                   (dir / (stem + ".json")).string() + " --bvh-cache " + (dir / "cache").string());
     EXPECT_EQ(r.exitCode, 0) << r.output;
     return r;
   };
@@ -108,12 +109,14 @@ TEST(BvhCache, BadEntriesAreRefusedRebuiltAndRewritten) {
   auto expectRefused = [&](const std::string& bytes, const std::string& why) {
     writeFile(entry, bytes);
     RunResult r = info("glossy.json", cache);
-    EXPECT_NE(r.output.find("curtain: warning: " + entry.string() + ": BVH cache entry refused: " + why),
-              std::string::npos)
-        << "expected '" << why << "' in:\n" << r.output;
+    EXPECT_NE(
+        r.output.find("curtain: warning: " + entry.string() + ": BVH cache entry refused: " + why),
+        std::string::npos)
+        << "expected '" << why << "' in:\n"
+        << r.output;
     EXPECT_NE(r.output.find("curtain: BVH cache rebuilt: "), std::string::npos) << r.output;
-    EXPECT_EQ(bvhLine(r), tree);                // the rebuilt tree, not the bad one
-    EXPECT_EQ(readFile(entry), good);           // rewritten
+    EXPECT_EQ(bvhLine(r), tree);       // the rebuilt tree, not the bad one
+    EXPECT_EQ(readFile(entry), good);  // rewritten
     RunResult again = info("glossy.json", cache);
     EXPECT_NE(again.output.find("curtain: BVH cache hit: "), std::string::npos) << again.output;
   };
@@ -122,9 +125,10 @@ TEST(BvhCache, BadEntriesAreRefusedRebuiltAndRewritten) {
   expectRefused(flipped, "checksum mismatch (corrupt); rebuilt");
   expectRefused(good.substr(0, good.size() - 7), "truncated (");
   expectRefused(good.substr(0, 20), "truncated (20 bytes)");
-  expectRefused("not a tree at all, but long enough to hold a header................................"
-                "..............................................................",
-                "not a Curtain BVH cache entry");
+  expectRefused(
+      "not a tree at all, but long enough to hold a header................................"
+      "..............................................................",
+      "not a Curtain BVH cache entry");
   // A consistent checksum over an unsound tree: node 0's children point past the end.
   std::string unsound = good;
   const uint32_t farChild = 0xFFFFFFF0u;
@@ -153,7 +157,8 @@ TEST(BvhCache, AnotherScenesEntryUnderThisNameIsRefused) {
 TEST(BvhCache, AnUnwritableCacheWarnsAndStillRenders) {
   const fs::path dir = dirFor("unwritable");
   writeFile(dir / "a_file", "x");
-  RunResult r = runCurtain("info " + scene("glossy.json") + " --bvh-cache " + (dir / "a_file" / "cache").string());
+  RunResult r = runCurtain("info " + scene("glossy.json") + " --bvh-cache " +
+                           (dir / "a_file" / "cache").string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("curtain: warning: BVH cache: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("curtain: BVH cache not stored: "), std::string::npos) << r.output;

@@ -16,7 +16,9 @@ namespace curtain::test {
 namespace {
 
 std::string scene(const std::string& name) { return (sourceDir() / "scenes" / name).string(); }
-std::string outPath(const std::string& name) { return (outputDir("cli_frame_time") / name).string(); }
+std::string outPath(const std::string& name) {
+  return (outputDir("cli_frame_time") / name).string();
+}
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -26,8 +28,9 @@ std::string readFile(const std::string& path) {
 // spinning_cube.gltf (a LINEAR half turn about +Y and a CUBICSPLINE bob, scenes/README.md) at
 // one instant: its PNG, and the same samples as a partial (for its header).
 std::string renderCube(const std::string& stem, const std::string& when) {
-  RunResult r = runCurtain("render " + scene("spinning_cube.gltf") + " --size 64x48 --spp 2 --quiet -o " +
-                           outPath(stem + ".png") + " --partial " + outPath(stem + ".exr") + " " + when);
+  RunResult r =
+      runCurtain("render " + scene("spinning_cube.gltf") + " --size 64x48 --spp 2 --quiet -o " +
+                 outPath(stem + ".png") + " --partial " + outPath(stem + ".exr") + " " + when);
   EXPECT_EQ(r.exitCode, 0) << r.output;
   return readFile(outPath(stem + ".png"));
 }
@@ -65,8 +68,9 @@ TEST(FrameTime, TimeCollapsesTheShutterSoNothingIsBlurred) {
   // motion_blur.json has a shutter and moving spheres: at one instant the kernel variant has no
   // motion blur and the sample tables no time dimension.
   const std::string stats = outPath("instant.json");
-  RunResult r = runCurtain("render " + scene("motion_blur.json") + " --size 32x24 --spp 1 --quiet -o " +
-                           outPath("instant.png") + " --time 0.25 --stats " + stats);
+  RunResult r =
+      runCurtain("render " + scene("motion_blur.json") + " --size 32x24 --spp 1 --quiet -o " +
+                 outPath("instant.png") + " --time 0.25 --stats " + stats);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output.find("shutter interval is empty"), std::string::npos) << r.output;
   nlohmann::json j = nlohmann::json::parse(readFile(stats));
@@ -81,14 +85,18 @@ TEST(FrameTime, BadFrameOptionsAreErrors) {
     RunResult r = runCurtain(args);
     EXPECT_EQ(r.exitCode, 1) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("curtain: error: " + message), std::string::npos)
-        << "expected '" << message << "' in:\n" << r.output;
+        << "expected '" << message << "' in:\n"
+        << r.output;
   };
   expectError("render --frame 3", "--frame N needs --fps F (and --fps a --frame)");
   expectError("render --fps 24", "--frame N needs --fps F (and --fps a --frame)");
-  expectError("render --time 1 --frame 3 --fps 24", "--time and --frame/--fps: give one or the other");
+  expectError("render --time 1 --frame 3 --fps 24",
+              "--time and --frame/--fps: give one or the other");
   expectError("render --frame 1 --fps 0", "--fps: ");
   expectError("render --time nan", "--time: ");
-  expectError("view --time 1", "--sample-range, --partial, --time, --frame and --fps are options of `curtain render`");
+  expectError(
+      "view --time 1",
+      "--sample-range, --partial, --time, --frame and --fps are options of `curtain render`");
 }
 
 }  // namespace

@@ -21,7 +21,9 @@ namespace curtain::test {
 namespace {
 
 std::string scene(const std::string& name) { return (sourceDir() / "scenes" / name).string(); }
-std::string outPath(const std::string& name) { return (outputDir("cli_scale_out") / name).string(); }
+std::string outPath(const std::string& name) {
+  return (outputDir("cli_scale_out") / name).string();
+}
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -49,9 +51,10 @@ std::string errorLine(const RunResult& r) {
 // The whole run: PNG, linear EXR, its sums as one partial of [0, 8), --stats, and its summary's
 // error line.
 std::string renderWhole(const std::string& stem) {
-  RunResult r = runCurtain("render " + scene(kScene) + " --size 64x48 --spp 8 -o " +
-                           outPath(stem + ".png") + " --exr " + outPath(stem + ".exr") + " --stats " +
-                           outPath(stem + ".json") + " --partial " + outPath(stem + "_partial.exr"));
+  RunResult r =
+      runCurtain("render " + scene(kScene) + " --size 64x48 --spp 8 -o " + outPath(stem + ".png") +
+                 " --exr " + outPath(stem + ".exr") + " --stats " + outPath(stem + ".json") +
+                 " --partial " + outPath(stem + "_partial.exr"));
   EXPECT_EQ(r.exitCode, 0) << r.output;
   return errorLine(r);
 }
@@ -69,7 +72,8 @@ RunResult merge(const std::string& parts, const std::string& stem) {
 // Largest |a - b| / max(|a|, |b|) over every channel of two EXRs (0 where both are 0).
 double maxRelativeDifference(const std::string& a, const std::string& b) {
   Result<LinearImage> x = readExr(a), y = readExr(b);
-  EXPECT_TRUE(x.ok() && y.ok()) << (x.ok() ? "" : x.error().message) << (y.ok() ? "" : y.error().message);
+  EXPECT_TRUE(x.ok() && y.ok()) << (x.ok() ? "" : x.error().message)
+                                << (y.ok() ? "" : y.error().message);
   if (!x.ok() || !y.ok() || x->pixels.size() != y->pixels.size()) return 1e30;
   double worst = 0.0;
   for (size_t i = 0; i < x->pixels.size(); ++i) {
@@ -122,8 +126,9 @@ TEST(ScaleOut, ThreePartialsMergeToTheSingleRun) {
   RunResult r = merge("three_a.exr three_c.exr three_b.exr", "merged3");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const double d = maxRelativeDifference(outPath("whole3.exr"), outPath("merged3.exr"));
-  std::printf("[scale-out] 3 partials [0,2) [2,5) [5,8): max relative difference %.3g (bound %.1g)\n",
-              d, kMergeBound);
+  std::printf(
+      "[scale-out] 3 partials [0,2) [2,5) [5,8): max relative difference %.3g (bound %.1g)\n", d,
+      kMergeBound);
   // Measured 2.2e-7 (bound 1e-6, margin 4.5x).
   EXPECT_LE(d, kMergeBound);
   EXPECT_EQ(errorLine(r), wholeError);
@@ -183,7 +188,8 @@ void expectMergeRefused(const std::string& parts, const std::string& message) {
   RunResult r = merge(parts, "refused");
   EXPECT_EQ(r.exitCode, 1) << parts << "\n" << r.output;
   EXPECT_NE(r.output.find("curtain: error: merge: " + message), std::string::npos)
-      << "expected '" << message << "' in:\n" << r.output;
+      << "expected '" << message << "' in:\n"
+      << r.output;
 }
 
 // A partial written here rather than rendered (the merge checks headers and adds sums; no GPU):
@@ -215,8 +221,8 @@ TEST(ScaleOut, MergeRefusesPartialsOfDifferentScenesOrOptions) {
   renderPartial("q03.exr", "0:3", "soft_shadows.json");
   renderPartial("q38_scene.exr", "3:8", "anti_aliasing.json");
   const std::string q03 = outPath("q03.exr");
-  expectMergeRefused("q03.exr q38_scene.exr",
-                     q03 + " and " + outPath("q38_scene.exr") + " are partials of different scenes (");
+  expectMergeRefused("q03.exr q38_scene.exr", q03 + " and " + outPath("q38_scene.exr") +
+                                                  " are partials of different scenes (");
   // The same scene with another option (PartialRecordsTheRunInItsHeader shows the render records
   // them): the first option that differs is named.
   const std::string a = writeSyntheticPartial("s03.exr", 0, 3);
@@ -232,11 +238,14 @@ TEST(ScaleOut, MergeRefusesOverlapsAndGapsUnlessAllowed) {
   expectMergeRefused("p03.exr p28.exr",
                      p03 + " [0, 3) and " + p28 + " [2, 8) overlap (samples 2 to 2 are in both)");
   expectMergeRefused("p58.exr p03.exr", "samples 3 to 4 of 8 are in no partial (between " + p03 +
-                                            " [0, 3) and " + p58 + " [5, 8)); --allow-gaps merges what there is");
+                                            " [0, 3) and " + p58 +
+                                            " [5, 8)); --allow-gaps merges what there is");
   expectMergeRefused("p03.exr", "samples 3 to 7 of 8 are in no partial (after " + p03 + " [0, 3))");
-  expectMergeRefused("p58.exr", "samples 0 to 4 of 8 are in no partial (before " + p58 + " [5, 8))");
+  expectMergeRefused("p58.exr",
+                     "samples 0 to 4 of 8 are in no partial (before " + p58 + " [5, 8))");
   // --allow-gaps merges what there is, and says how much: 3 + 3 samples of radiance 1.
-  RunResult r = runCurtain("merge " + p03 + " " + p58 + " --allow-gaps --exr " + outPath("gaps.exr"));
+  RunResult r =
+      runCurtain("merge " + p03 + " " + p58 + " --allow-gaps --exr " + outPath("gaps.exr"));
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find(": 6 of 8 samples per pixel"), std::string::npos) << r.output;
   Result<LinearImage> merged = readExr(outPath("gaps.exr"));
@@ -246,12 +255,14 @@ TEST(ScaleOut, MergeRefusesOverlapsAndGapsUnlessAllowed) {
 
 TEST(ScaleOut, BadPartialsAndRangesAreErrorsNamingTheFileOrOption) {
   const std::string image = outPath("not_partial.exr");
-  RunResult r = runCurtain("render " + scene("soft_shadows.json") + " --size 8x8 --spp 1 --quiet -o " +
-                           outPath("not_partial.png") + " --exr " + image);
+  RunResult r =
+      runCurtain("render " + scene("soft_shadows.json") + " --size 8x8 --spp 1 --quiet -o " +
+                 outPath("not_partial.png") + " --exr " + image);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   r = runCurtain("merge " + image);
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.output.find("curtain: error: " + image + ": not a Curtain partial (no curtain.partial "
+  EXPECT_NE(r.output.find("curtain: error: " + image +
+                          ": not a Curtain partial (no curtain.partial "
                           "attribute"),
             std::string::npos)
       << r.output;
@@ -263,17 +274,22 @@ TEST(ScaleOut, BadPartialsAndRangesAreErrorsNamingTheFileOrOption) {
     RunResult e = runCurtain(args);
     EXPECT_EQ(e.exitCode, 1) << args << "\n" << e.output;
     EXPECT_NE(e.output.find("curtain: error: " + message), std::string::npos)
-        << "expected '" << message << "' in:\n" << e.output;
+        << "expected '" << message << "' in:\n"
+        << e.output;
   };
-  expectError("render --sample-range 5:3", "--sample-range: 5:3 is empty (END must be greater than FIRST)");
-  expectError("render --sample-range 4", "--sample-range: expected FIRST:END (samples FIRST to END-1), got '4'");
-  expectError("render --size 8x8 --spp 8 --quiet --sample-range 0:9 --partial " + outPath("x.exr"),
-              "--sample-range 0:9: END is past the run's 8 samples per pixel (give the whole run's --spp)");
+  expectError("render --sample-range 5:3",
+              "--sample-range: 5:3 is empty (END must be greater than FIRST)");
+  expectError("render --sample-range 4",
+              "--sample-range: expected FIRST:END (samples FIRST to END-1), got '4'");
+  expectError(
+      "render --size 8x8 --spp 8 --quiet --sample-range 0:9 --partial " + outPath("x.exr"),
+      "--sample-range 0:9: END is past the run's 8 samples per pixel (give the whole run's --spp)");
   expectError("render --partial x.exr --target-error 0.1",
               "--target-error cannot be used with --sample-range or --partial");
   expectError("merge", "merge: no partial EXR files given");
-  expectError("info --sample-range 0:1",
-              "--sample-range, --partial, --time, --frame and --fps are options of `curtain render`");
+  expectError(
+      "info --sample-range 0:1",
+      "--sample-range, --partial, --time, --frame and --fps are options of `curtain render`");
   expectError("render --allow-gaps", "--allow-gaps and --report are options of `curtain merge`");
 }
 
