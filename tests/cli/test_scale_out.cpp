@@ -152,8 +152,17 @@ TEST(ScaleOut, MergeIsBitIdenticalWhereTheAdditionsAreTheGpus) {
 }
 
 TEST(ScaleOut, PartialRecordsTheRunInItsHeader) {
-  renderPartial("header.exr", "2:5", "soft_shadows.json", "--seed 7 --sampler random");
-  Result<PartialImage> p = readPartialExr(outPath("header.exr"));
+  // Run in a folder of its own: with --partial and no -o no PNG is written (the tasks of a job
+  // array would race for curtain.png).
+  const std::filesystem::path dir = outputDir("cli_scale_out_header");
+  std::filesystem::remove(dir / "curtain.png");
+  RunResult r =
+      runShellCommand("cd '" + dir.string() + "' && '" + curtainBinary().string() + "' render " +
+                      scene("soft_shadows.json") + kOptions +
+                      " --seed 7 --sampler random --sample-range 2:5 --partial header.exr 2>&1");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "curtain.png"));
+  Result<PartialImage> p = readPartialExr(dir / "header.exr");
   ASSERT_TRUE(p.ok()) << p.error().message;
   const PartialInfo& i = p->info;
   EXPECT_EQ(i.first, 2u);
@@ -173,15 +182,6 @@ TEST(ScaleOut, PartialRecordsTheRunInItsHeader) {
     ASSERT_EQ(p->sums.all[k].w, 3.0f) << k;
     ASSERT_LE(p->sums.odd[k].w, 3.0f) << k;
   }
-  // No PNG unless -o asks: the tasks of a job array would race for curtain.png.
-  const std::filesystem::path dir = outputDir("cli_scale_out_no_png");
-  std::filesystem::remove(dir / "curtain.png");
-  RunResult r = runShellCommand("cd '" + dir.string() + "' && '" + curtainBinary().string() +
-                                "' render " + scene("soft_shadows.json") + kOptions +
-                                " --sample-range 0:1 --partial no_png.exr 2>&1");
-  EXPECT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_TRUE(std::filesystem::exists(dir / "no_png.exr"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "curtain.png"));
 }
 
 void expectMergeRefused(const std::string& parts, const std::string& message) {
