@@ -43,11 +43,11 @@ bool movesExactly(glm::vec3 p, glm::dvec3 o) {
   return true;
 }
 
-// A checker ground, a diffuse cube, a mirror cube, a glass sphere, a moving sphere and a height
-// field under a point light and a rectangle light; every position an integer, then moved by `o`.
-// The camera looks across the ground so that edges at several depths (cube silhouettes, checker
-// lines, shadow and refracted edges) are seen. Sets `exact` false if any position does not move
-// exactly.
+// A checker ground, a moving diffuse cube, a mirror cube, a glass sphere, a moving sphere and a
+// height field under a point light and a rectangle light; every position an integer, then moved by
+// `o`. The camera looks across the ground so that edges at several depths (cube silhouettes,
+// checker lines, shadow and refracted edges) are seen. Sets `exact` false if any position does not
+// move exactly.
 Scene quantisedScene(glm::dvec3 o, bool& exact) {
   exact = true;
   auto at = [&](glm::vec3 p) {
@@ -71,9 +71,10 @@ Scene quantisedScene(glm::dvec3 o, bool& exact) {
     }
   }
   addCube(scene, at({-5, 2, -3}), 2.0f, red);
+  scene.instances.back().velocity = glm::vec3(0.6f, 0.0f, 0.35f);  // moving over the shutter
   addCube(scene, at({6, 3, -6}), 3.0f, mirror);
   scene.spheres.push_back({at({1, 3, 2}), 3.0f, glass});
-  // A sphere moving over the shutter: its velocity is not a position and does not move.
+  // A sphere moving over the shutter; velocities are not positions and do not move.
   SphereDesc moving{at({-9, 1, 6}), 1.0f, red};
   moving.velocity = glm::vec3(0.7f, 0.3f, 0.0f);
   scene.spheres.push_back(moving);
@@ -158,18 +159,21 @@ class StabilityFarOrigin : public GpuTest {
 // heights were rounded at the world coordinate: 0 diverged, mean 3.3e-7, max 4.4e-4, relative
 // RMSE 3.5e-5; before velocities were applied in double (core/motion.cpp sphereMotionKeys) the
 // moving sphere's keys were rounded there too: mean 7.3e-7, relative RMSE 6.7e-5, GPU and oracle
-// alike. Both are caught by the mean bound (3e-8). Oracle now: 0 diverged, mean 2.6e-14,
-// relative RMSE 8.6e-13: bounds 0, 1e-10 and 1e-9.
+// alike; before moving triangles' displacements were taken in double (triangle_primitive.cpp
+// keyDisplacement) the moving cube's were rounded there on the GPU: 1 diverged, mean 1.0e-5,
+// relative RMSE 3.6e-3. All three are caught by the mean bound (3e-8). Oracle now: 0 diverged,
+// mean 2.6e-14, relative RMSE 8.6e-13: bounds 0, 1e-10 and 1e-9.
 TEST_F(StabilityFarOrigin, QuantisedSceneMoved1e5) {
   checkOffset("moved (1e5, 5e4, -1e5)", 1e5, 0.005, {0, 0.0, 1e-10}, 1e-9);
 }
 
 // Measured, GPU: bit-identical as at 1e5. Before the height-field fix 42 diverged, summed 0.393,
 // mean 5.7e-5, relative RMSE 5.2e-3; before the velocity fix 59 diverged, summed 1.68, mean
-// 2.4e-4, relative RMSE 0.019 (the oracle alike). The oracle works in absolute double coordinates
-// and ignores hits within 1e-9 (1 + |p|) (0.017 here) of the primitive it leaves, so 2 contact
-// pixels darken: 2 diverged, summed 0.0176, mean 2.5e-6, relative RMSE 6.9e-4: bounds 3, 0.03, 5e-6
-// and 1.5e-3.
+// 2.4e-4, relative RMSE 0.019 (the oracle alike); before the moving-triangle fix 75 diverged,
+// summed 2.36, mean 3.5e-4, relative RMSE 0.022 (GPU only). The oracle works in absolute double
+// coordinates and ignores hits within 1e-9 (1 + |p|) (0.017 here) of the primitive it leaves, so 2
+// contact pixels darken: 2 diverged, summed 0.0176, mean 2.5e-6, relative RMSE 6.9e-4: bounds 3,
+// 0.03, 5e-6 and 1.5e-3.
 TEST_F(StabilityFarOrigin, QuantisedSceneMoved1e7) {
   checkOffset("moved (1e7, 5e6, -1e7)", 1e7, 0.005, {3, 0.03, 5e-6}, 1.5e-3);
 }

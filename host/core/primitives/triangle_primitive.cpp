@@ -17,6 +17,14 @@ glm::vec3 transformPoint(const glm::dmat4& m, const glm::vec3& p) {
   return glm::vec3(m * glm::dvec4(glm::dvec3(p), 1.0));
 }
 
+// Where key k moves p from key 0, in double and rounded once: a displacement taken between the
+// two float world positions would carry their rounding, which far from the origin is coarser
+// than the motion (gpu_types.h: displacements, so that moving the scene leaves them unchanged).
+glm::vec3 keyDisplacement(const glm::dmat4& key, const glm::dmat4& key0, const glm::vec3& p) {
+  const glm::dvec4 q(glm::dvec3(p), 1.0);
+  return glm::vec3(glm::dvec3(key * q) - glm::dvec3(key0 * q));
+}
+
 // One instance's triangles at key 0, and for a moving instance its keys 1..K as displacements
 // from key 0.
 void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormals, bool attributes,
@@ -54,9 +62,9 @@ void appendInstance(const Scene& scene, const MeshInstance& inst, bool anyNormal
       t.motionFirstKey = static_cast<uint32_t>(g.triangleMotion.size());
       t.flags |= segments << gpu::TRIANGLE_MOTION_SHIFT;
       for (uint32_t k = 1; k <= segments; ++k) {
-        g.triangleMotion.push_back({transformPoint(keys[k], mesh.positions[idx[0]]) - t.v0,
-                                    transformPoint(keys[k], mesh.positions[idx[1]]) - t.v1,
-                                    transformPoint(keys[k], mesh.positions[idx[2]]) - t.v2});
+        g.triangleMotion.push_back({keyDisplacement(keys[k], keys[0], mesh.positions[idx[0]]),
+                                    keyDisplacement(keys[k], keys[0], mesh.positions[idx[1]]),
+                                    keyDisplacement(keys[k], keys[0], mesh.positions[idx[2]])});
       }
     }
     g.triangles.push_back(t);
