@@ -6,6 +6,7 @@ benchmark (docs/instancing.md). Flattened, N=100 and T=80,000 is 8e8 triangles.
   tools/make_instance_grid.py OUT.glb [--grid N] [--triangles T]
 """
 import argparse
+import array
 import json
 import math
 import struct
@@ -44,10 +45,10 @@ def main():
     n = a.grid
     offsets = [(3.0 * (x - (n - 1) / 2.0), 0.0, 3.0 * (z - (n - 1) / 2.0))
                for z in range(n) for x in range(n)]
-    blobs = [b"".join(struct.pack("<3f", *p) for p in pos),
-             b"".join(struct.pack("<3f", *p) for p in nrm),
-             struct.pack("<%dI" % len(idx), *idx),
-             b"".join(struct.pack("<3f", *t) for t in offsets)]
+    def floats(vectors):
+        return array.array("f", [c for v in vectors for c in v]).tobytes()  # little-endian hosts
+
+    blobs = [floats(pos), floats(nrm), array.array("I", idx).tobytes(), floats(offsets)]
     views, data = [], b""
     for b in blobs:
         views.append({"buffer": 0, "byteOffset": len(data), "byteLength": len(b)})

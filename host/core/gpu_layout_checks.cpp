@@ -31,8 +31,9 @@ static_assert(offsetof(Triangle, v1) == 16);
 static_assert(offsetof(Triangle, flags) == 28);
 static_assert(offsetof(Triangle, v2) == 32);
 
-static_assert(sizeof(TriangleNormals) == 36);
-static_assert(sizeof(TriangleNormals) == TRIANGLE_NORMALS_TEXELS * sizeof(uint));
+static_assert(sizeof(TriangleNormals) == 48);
+static_assert(sizeof(TriangleNormals) == TRIANGLE_NORMALS_TEXELS * 16);
+static_assert(offsetof(TriangleNormals, n1) == 16 && offsetof(TriangleNormals, n2) == 32);
 static_assert(sizeof(Sphere) == 24);
 static_assert(offsetof(Sphere, radius) == 12);
 static_assert(offsetof(Sphere, material) == 16);

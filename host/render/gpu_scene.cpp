@@ -96,7 +96,8 @@ Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, con
 }  // namespace
 
 void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
-  // The formats whose texel sizes make the strides WIDE_NODE_TEXELS, TRIANGLE_TEXELS, SPHERE_TEXELS
+  // The formats whose texel sizes make the strides WIDE_NODE_TEXELS, TRIANGLE_TEXELS,
+  // TRIANGLE_NORMALS_TEXELS, INSTANCE_TEXELS, SPHERE_TEXELS
   // and CONE_TEXELS of shared/gpu_types.h (asserted in core/gpu_layout_checks.cpp).
   kernel.bindTexels(gpu::BINDING_NODES, g.bound(g.nodes), VK_FORMAT_R32G32B32A32_UINT);
   kernel.bindTexels(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs), VK_FORMAT_R32_UINT);
@@ -104,7 +105,8 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   kernel.bindTexels(gpu::BINDING_SPHERES, g.bound(g.spheres), VK_FORMAT_R32G32_UINT);
   kernel.bindTexels(gpu::BINDING_CONES, g.bound(g.cones), VK_FORMAT_R32G32_UINT);
   kernel.bindTexels(gpu::BINDING_INSTANCES, g.bound(g.instances), VK_FORMAT_R32G32B32A32_UINT);
-  kernel.bindTexels(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals), VK_FORMAT_R32_UINT);
+  kernel.bindTexels(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals),
+                    VK_FORMAT_R32G32B32A32_UINT);
 }
 
 void bindSceneTextures(vk::Kernel& kernel, const GpuScene& g) {

@@ -18,9 +18,9 @@ layout(binding = BINDING_SPHERES) uniform usamplerBuffer sphereTexels;      // R
 layout(binding = BINDING_CONES) uniform usamplerBuffer coneTexels;          // RG32UI, Cone
 layout(binding = BINDING_INSTANCES) uniform usamplerBuffer instanceTexels;  // RGBA32UI, Instance
 // Read once per hit, not per traversal step, but through a texel view too: a storage buffer is
-// bounded by maxStorageBufferRange (2^27 bytes on lavapipe: 3.7M triangles' normals), a texel
-// view by maxTexelBufferElements (2^27 texels: 14.9M).
-layout(binding = BINDING_TRIANGLE_NORMALS) uniform usamplerBuffer triangleNormalTexels;  // R32UI
+// bounded by maxStorageBufferRange (2^27 bytes on lavapipe: 2.8M triangles' normals), a texel
+// view by maxTexelBufferElements (2^27 texels: 44.7M, as many as the triangle view reaches).
+layout(binding = BINDING_TRIANGLE_NORMALS) uniform usamplerBuffer triangleNormalTexels;  // RGBA32UI
 layout(scalar, binding = BINDING_SPHERE_MOTION) readonly buffer SphereMotionBuffer { SphereMotion sphereMotion[]; };
 layout(scalar, binding = BINDING_TRIANGLE_MOTION) readonly buffer TriangleMotionBuffer { TriangleMotion triangleMotion[]; };
 layout(scalar, binding = BINDING_HEIGHTFIELDS) readonly buffer HeightfieldBuffer { Heightfield heightfields[]; };
@@ -39,12 +39,12 @@ Triangle triangleAt(uint i) {
   return Triangle(uintBitsToFloat(a.xyz), a.w, uintBitsToFloat(b.xyz), b.w, uintBitsToFloat(c.xyz), c.w);
 }
 
-// TriangleNormals i: nine floats from 9 i (36 bytes, TRIANGLE_NORMALS_TEXELS R32UI texels).
 TriangleNormals triangleNormalsAt(uint i) {
   int base = int(TRIANGLE_NORMALS_TEXELS * i);
-  float f[9];
-  for (int k = 0; k < 9; ++k) f[k] = uintBitsToFloat(texelFetch(triangleNormalTexels, base + k).x);
-  return TriangleNormals(vec3(f[0], f[1], f[2]), vec3(f[3], f[4], f[5]), vec3(f[6], f[7], f[8]));
+  vec4 a = uintBitsToFloat(texelFetch(triangleNormalTexels, base));
+  vec4 b = uintBitsToFloat(texelFetch(triangleNormalTexels, base + 1));
+  vec4 c = uintBitsToFloat(texelFetch(triangleNormalTexels, base + 2));
+  return TriangleNormals(a.xyz, 0.0, b.xyz, 0.0, c.xyz, 0.0);
 }
 
 Sphere sphereAt(uint i) {

@@ -9,7 +9,7 @@ CURTAIN_CONST(uint, BINDING_FRAME, 0u);          // uniform FrameParams
 CURTAIN_CONST(uint, BINDING_NODES, 1u);          // BvhNode[]
 CURTAIN_CONST(uint, BINDING_PRIM_REFS, 2u);      // uint[]
 CURTAIN_CONST(uint, BINDING_TRIANGLES, 3u);      // Triangle[]
-CURTAIN_CONST(uint, BINDING_TRIANGLE_NORMALS, 4u);  // TriangleNormals[] (R32UI texels)
+CURTAIN_CONST(uint, BINDING_TRIANGLE_NORMALS, 4u);  // TriangleNormals[] (RGBA32UI texels)
 CURTAIN_CONST(uint, BINDING_SPHERES, 5u);        // Sphere[]
 CURTAIN_CONST(uint, BINDING_MATERIALS, 6u);      // Material[]
 CURTAIN_CONST(uint, BINDING_LIGHTS, 7u);         // Light[]

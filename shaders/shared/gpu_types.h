@@ -43,7 +43,7 @@ CURTAIN_CONST(uint, TRIANGLE_TEXELS, 3u);
 CURTAIN_CONST(uint, SPHERE_TEXELS, 3u);
 CURTAIN_CONST(uint, CONE_TEXELS, 5u);
 CURTAIN_CONST(uint, INSTANCE_TEXELS, 7u);
-CURTAIN_CONST(uint, TRIANGLE_NORMALS_TEXELS, 9u);  // R32UI texels per TriangleNormals
+CURTAIN_CONST(uint, TRIANGLE_NORMALS_TEXELS, 3u);  // RGBA32UI texels per TriangleNormals
 
 // A placed copy of a mesh in the two-level BVH (docs/instancing.md), 112 bytes, read as
 // INSTANCE_TEXELS RGBA32UI texels. The top-level tree's leaves reference instances
@@ -76,10 +76,16 @@ CURTAIN_CONST(uint, TRIANGLE_HAS_NORMALS, 1u);  // shading normals in triangleNo
 CURTAIN_CONST(uint, TRIANGLE_MOTION_SHIFT, 8u);
 
 // Per-vertex shading normals, parallel to the triangle buffer; only made when a mesh has normals.
+// 48 bytes, read as TRIANGLE_NORMALS_TEXELS RGBA32UI texels: padded so that three texels hold one
+// triangle's normals and the view reaches as many triangles as the triangle view does (a 36-byte
+// record needs nine R32UI texels: lavapipe's 2^27 texels would stop at 14.9M triangles).
 struct TriangleNormals {
   vec3 n0;
+  float pad0;
   vec3 n1;
+  float pad1;
   vec3 n2;
+  float pad2;
 };
 
 // Per-vertex surface attributes of a triangle for textures and vertex colours (glTF TEXCOORD_0,

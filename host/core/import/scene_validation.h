@@ -37,7 +37,7 @@ Status validateMesh(const Mesh& mesh, size_t materialCount, const std::string& w
 Status validateScene(const Scene& scene);
 
 // What the renderer's flattening (gpu_geometry.h) and its BVH builds would hold in host memory:
-// per triangle its gpu::Triangle (48 bytes), the normals (36) when any mesh has them, the
+// per triangle its gpu::Triangle (48 bytes), the normals (48) when any mesh has them, the
 // attributes (144) when the scene has textures or colours, 36 per motion key, and
 // kBvhBuildBytesPerTriangle of BVH build state. With `instancing` (the renderer's default,
 // core/instancing.h) an instanced mesh's triangles count once, plus kBytesPerInstance per
