@@ -38,7 +38,73 @@ glm::dvec3 toLocal(const glm::dvec3& w, const glm::dvec3& t, const glm::dvec3& b
   return {glm::dot(w, t), glm::dot(w, b), glm::dot(w, n)};
 }
 
+constexpr int kAlbedoQuad = 64;
+
+// E at one node: the midpoint rule over the visible-normal sampler's unit square.
+double albedoAtNode(double roughness, double mu) {
+  const double alpha = roughness * roughness;
+  if (alpha < kGltfSmoothAlpha) return 1.0;
+  const glm::dvec3 v(std::sqrt(std::max(0.0, 1.0 - mu * mu)), 0.0, mu);
+  double sum = 0.0;
+  for (int a = 0; a < kAlbedoQuad; ++a) {
+    for (int b = 0; b < kAlbedoQuad; ++b) {
+      const glm::dvec2 u((a + 0.5) / kAlbedoQuad, (b + 0.5) / kAlbedoQuad);
+      const glm::dvec3 h = sampleGgxVisibleNormal(v, alpha, u);
+      const double lz = 2.0 * glm::dot(v, h) * h.z - v.z;
+      if (lz > 0.0) sum += ggxSmithG2(alpha, mu, lz) / ggxSmithG1(alpha, mu);
+    }
+  }
+  return sum / (kAlbedoQuad * kAlbedoQuad);
+}
+
 }  // namespace
+
+double ggxDirectionalAlbedoIntegrated(double roughness, double mu) {
+  return albedoAtNode(std::clamp(roughness, 0.0, 1.0), std::clamp(mu, 1e-6, 1.0));
+}
+
+double ggxDirectionalAlbedo(double roughness, double mu) {
+  const double r = std::clamp(roughness, 0.0, 1.0);
+  if (r * r < kGltfSmoothAlpha) return 1.0;
+  // Chebyshev polynomials T_k of x = 2 r - 1 and y = 2 mu^(1/4) - 1 by their recurrence.
+  const double x = 2.0 * r - 1.0, y = 2.0 * std::pow(std::clamp(mu, 0.0, 1.0), 0.25) - 1.0;
+  double tx[7] = {1.0, x}, ty[7] = {1.0, y};
+  for (int k = 2; k < 7; ++k) {
+    tx[k] = 2.0 * x * tx[k - 1] - tx[k - 2];
+    ty[k] = 2.0 * y * ty[k - 1] - ty[k - 2];
+  }
+  // kFit[a][b] multiplies T_a(x) T_b(y) (tools/gltf_ggx_albedo_table.py).
+  static constexpr double kFit[7][7] = {
+      {7.315509911e-01, 1.630846315e-01, -2.404957683e-01, 1.561896058e-01, -6.352927474e-02,
+       1.676770554e-02, -1.997490110e-03},
+      {2.298914084e-01, -8.663503895e-01, 4.655957791e-01, -3.047561305e-01, 1.655188275e-01,
+       -5.158041901e-02, 6.535495019e-03},
+      {-3.722145235e-01, 5.637406936e-01, -5.099271455e-01, 2.874844862e-01, -1.370104541e-01,
+       4.557246769e-02, -6.796201930e-03},
+      {2.736979760e-01, -4.937677242e-01, 3.951481993e-01, -2.399973846e-01, 9.612732912e-02,
+       -2.580625997e-02, 3.387135941e-03},
+      {-2.924239906e-01, 5.508765627e-01, -4.143274007e-01, 2.678565305e-01, -1.126234879e-01,
+       2.190459190e-02, -2.355865024e-04},
+      {5.256050221e-01, -9.658978257e-01, 7.485438908e-01, -4.799684773e-01, 2.379540523e-01,
+       -7.100659995e-02, 8.467042127e-03},
+      {-4.183278837e-01, 7.728444720e-01, -6.121037426e-01, 4.056402185e-01, -2.185538267e-01,
+       8.086299618e-02, -1.441689522e-02},
+  };
+  double e = 0.0;
+  for (int a = 0; a < 7; ++a) {
+    for (int b = 0; b < 7; ++b) e += kFit[a][b] * tx[a] * ty[b];
+  }
+  return std::clamp(e, 0.05, 1.0);
+}
+
+glm::dvec3 gltfMultipleScattering(const GltfMaterialPoint& m, double cosV) {
+  const glm::dvec3 f0d = dielectricF0(m);
+  const glm::dvec3 dielectricAvg = m.specularWeight * (f0d + (1.0 - f0d) / 21.0);
+  const glm::dvec3 metalAvg = m.baseColor + (1.0 - m.baseColor) / 21.0;
+  const glm::dvec3 fAvg = (1.0 - m.metallic) * dielectricAvg + m.metallic * metalAvg;
+  const double e = ggxDirectionalAlbedo(m.roughness, cosV);
+  return 1.0 + fAvg * ((1.0 - e) / e);
+}
 
 double gltfAlpha(const GltfMaterialPoint& m) {
   const double r = std::clamp(m.roughness, 0.0, 1.0);
@@ -73,8 +139,8 @@ double ggxVisibleNormalDensity(double alpha, const glm::dvec3& vLocal, const glm
   if (!(vLocal.z > 0.0) || !(hLocal.z > 0.0)) return 0.0;
   const double vh = glm::dot(vLocal, hLocal);
   if (!(vh > 0.0)) return 0.0;
-  const double d = ggxFromCosSin(alpha, hLocal.z * hLocal.z,
-                                 hLocal.x * hLocal.x + hLocal.y * hLocal.y);
+  const double d =
+      ggxFromCosSin(alpha, hLocal.z * hLocal.z, hLocal.x * hLocal.x + hLocal.y * hLocal.y);
   return ggxSmithG1(alpha, vLocal.z) * vh * d / vLocal.z;
 }
 
@@ -130,7 +196,8 @@ GltfBrdfValue gltfBrdf(const GltfMaterialPoint& m, const glm::dvec3& n, const gl
   const double nh = glm::dot(n, h);
   const double d = ggxFromCosSin(alpha, nh * nh, glm::dot(nxh, nxh));
   const double g2 = ggxSmithG2(alpha, nv, nl);
-  f.specular = gltfSpecularFresnel(m, c) * (d * g2 / (4.0 * nv * nl));
+  f.specular =
+      gltfSpecularFresnel(m, c) * gltfMultipleScattering(m, nv) * (d * g2 / (4.0 * nv * nl));
   return f;
 }
 
@@ -155,7 +222,8 @@ GltfSpecularSample gltfSampleSpecular(const GltfMaterialPoint& m, const glm::dve
   s.pdf = ggxVisibleNormalDensity(alpha, vLocal, hLocal) / (4.0 * vh);
   const double nl = glm::dot(n, s.direction);
   if (nl > 0.0) {
-    s.weight = gltfSpecularFresnel(m, vh) * (ggxSmithG2(alpha, nv, nl) / ggxSmithG1(alpha, nv));
+    s.weight = gltfSpecularFresnel(m, vh) * gltfMultipleScattering(m, nv) *
+               (ggxSmithG2(alpha, nv, nl) / ggxSmithG1(alpha, nv));
   }
   return s;
 }

@@ -7,8 +7,8 @@
 // of Visible Normals", JCGT 7(4)).
 //
 // Model (alpha = roughness^2, h = normalize(v + l), c = |v.h|):
-//   f = (1 - m) [ (1 - s max(Fd(c))) (1 - t) baseColor / pi + s Fd(c) D G2 / (4 n.v n.l) ]
-//       + m Fm(c) D G2 / (4 n.v n.l)
+//   f = (1 - m) [ (1 - s max(Fd(c))) (1 - t) baseColor / pi + s Fd(c) D G2 / (4 n.v n.l) K ]
+//       + m Fm(c) D G2 / (4 n.v n.l) K,  K = gltfMultipleScattering(n.v)
 // with Fd = Schlick(F0 = min(((ior-1)/(ior+1))^2 specularColor, 1), F90 = 1), Fm =
 // Schlick(baseColor, 1), m = metallic, s = specularWeight, t = transmission (the transmitted
 // fraction t of the base is the caller's). One-sided: zero unless n.v > 0 and n.l > 0. Below
@@ -53,6 +53,19 @@ double ggxVisibleNormalDensity(double alpha, const glm::dvec3& vLocal, const glm
 // normal distributed as D_v for unit vLocal with z > 0, alpha > 0, u in [0,1)^2.
 glm::dvec3 sampleGgxVisibleNormal(const glm::dvec3& vLocal, double alpha, glm::dvec2 u);
 
+// The directional albedo E(mu) of the GGX lobe with Fresnel 1 (height-correlated Smith) at
+// perceptual roughness r, as the fit of shaders/lib/gltf_brdf.glsl gltfGgxAlbedo evaluates it
+// (7 x 7 Chebyshev coefficients from tools/gltf_ggx_albedo_table.py; worst relative error 2.1%
+// against the integral); 1 where alpha < kGltfSmoothAlpha. And the integral itself: the mean of
+// G2 / G1(v) over visible normals by the midpoint rule on a 64 x 64 grid of
+// sampleGgxVisibleNormal's unit square.
+double ggxDirectionalAlbedoIntegrated(double roughness, double mu);
+double ggxDirectionalAlbedo(double roughness, double mu);
+// Multiple-scattering compensation of the specular part (Kulla & Conty 2017, in Turquin 2019's
+// scaled form): 1 + F_avg (1 - E(n.v)) / E(n.v), F_avg = mix(s (F0d + (1 - F0d) / 21),
+// baseColor + (1 - baseColor) / 21, m), the cosine-weighted average of each Schlick term.
+glm::dvec3 gltfMultipleScattering(const GltfMaterialPoint& m, double cosV);
+
 // Fresnel of the specular part at c = |v.h|: mix(s Fd(c), Fm(c), m); and the base share
 // (1 - m)(1 - s max(Fd(c))), of which (1 - t) is the diffuse lobe and t the transmission.
 glm::dvec3 gltfSpecularFresnel(const GltfMaterialPoint& m, double cosVH);
@@ -73,7 +86,7 @@ GltfBrdfValue gltfBrdf(const GltfMaterialPoint& m, const glm::dvec3& n, const gl
 // the same map of u to directions as the GLSL.
 struct GltfSpecularSample {
   glm::dvec3 direction{0.0};  // unit; may be below the surface (then weight 0)
-  glm::dvec3 weight{0.0};     // f_specular n.l / pdf = gltfSpecularFresnel(v.h) G2 / G1(v)
+  glm::dvec3 weight{0.0};     // f_specular n.l / pdf = gltfSpecularFresnel(v.h) K G2 / G1(v)
   double pdf = 0.0;           // solid-angle density D_v(h) / (4 v.h); 0 for a delta sample
   bool isDelta = false;       // smooth: the mirror direction, weight gltfSpecularFresnel(n.v)
 };

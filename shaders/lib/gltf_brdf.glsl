@@ -27,10 +27,16 @@
 // gltfSampleSpecular returns the mirror direction with weight gltfSpecularFresnel(n.v).
 // Every function returns finite values for every unit input (grazing, n.v <= 0, alpha = 0).
 //
-// Energy: single scattering only. A white metal's directional albedo at n.v = 1 is 0.996, 0.916,
-// 0.627, 0.307 at roughness 0.25, 0.5, 0.75, 1 (0.988, 0.857, 0.663, 0.451 at n.v = 0.5;
-// tests/oracle/test_gltf_brdf.cpp prints them): the rest is the multiple scattering Kulla & Conty
-// 2017 compensate, not done here. The specification's dielectric is not energy conserving toward
+// Energy: the single-scattering GGX lobe alone loses what scatters more than once between
+// microfacets (a white metal's directional albedo E(n.v) is 0.996, 0.916, 0.627, 0.307 at roughness
+// 0.25, 0.5, 0.75, 1 at n.v = 1; tests/oracle/test_gltf_brdf.cpp). The specular part is
+// multiplied by the multiple-scattering compensation 1 + F_avg (1 - E(n.v)) / E(n.v) of Kulla &
+// Conty 2017 ("Revisiting Physically Based Shading at Imageworks", SIGGRAPH course), in the
+// scaled single-scattering form of Turquin 2019 ("Practical multiple scattering compensation for
+// microfacet models"): with Fresnel 1 the lobe's albedo becomes exactly 1, and F_avg (the cosine-
+// weighted hemispherical average of the Fresnel factor) colours what is added. E(mu, roughness) is
+// the fit gltfGgxAlbedo below (docs/gltf_brdf.md). Not reciprocal (the factor depends on v
+// only), as in Turquin. The specification's dielectric is not energy conserving toward
 // grazing views: its base is scaled by 1 - F(v.h) per light direction, not by the specular lobe's
 // albedo, so a white dielectric reflects 1.13 at roughness 0.25, n.v = 0.3 (1.34 at n.v = 0.1).
 #ifndef CURTAIN_LIB_GLTF_BRDF_GLSL
@@ -86,6 +92,57 @@ float gltfTransmissionShare(GltfSurface s, float vDotH) {
   return gltfBaseShare(s, vDotH) * s.transmission;
 }
 
+// E(mu, roughness), the directional albedo of the GGX lobe with Fresnel 1 (height-correlated
+// Smith): a least-squares fit (weighted by 1 / E^2) of 7 x 7 Chebyshev polynomials T_a(2 r - 1)
+// T_b(2 mu^(1/4) - 1) to the numerical integral at 31 x 32 nodes (tools/gltf_ggx_albedo_table.py
+// makes the nodes and the coefficients; docs/gltf_brdf.md). Worst relative error 2.1% (roughness
+// 0.1, mu 0.05, where E = 0.977); 1 below the smooth cut. The oracle evaluates the same fit
+// (host/oracle/gltf_brdf.cpp ggxDirectionalAlbedo) and checks it against its own integral. A table
+// would be exact but a large constant array indexed at run time is far too slow on lavapipe.
+float gltfGgxAlbedo(float roughness, float mu) {
+  float r = clamp(roughness, 0.0, 1.0);
+  if (r * r < GLTF_SMOOTH_ALPHA) return 1.0;
+  float x = 2.0 * r - 1.0, y = 2.0 * sqrt(sqrt(clamp(mu, 0.0, 1.0))) - 1.0;
+  float tx0 = 1.0, tx1 = x, tx2 = 2.0 * x * tx1 - tx0, tx3 = 2.0 * x * tx2 - tx1;
+  float tx4 = 2.0 * x * tx3 - tx2, tx5 = 2.0 * x * tx4 - tx3, tx6 = 2.0 * x * tx5 - tx4;
+  float ty0 = 1.0, ty1 = y, ty2 = 2.0 * y * ty1 - ty0, ty3 = 2.0 * y * ty2 - ty1;
+  float ty4 = 2.0 * y * ty3 - ty2, ty5 = 2.0 * y * ty4 - ty3, ty6 = 2.0 * y * ty5 - ty4;
+  float e = 0.0;
+  e += ty0 * (7.315509911e-01 * tx0 + 2.298914084e-01 * tx1 - 3.722145235e-01 * tx2
+                + 2.736979760e-01 * tx3 - 2.924239906e-01 * tx4 + 5.256050221e-01 * tx5
+                - 4.183278837e-01 * tx6);
+  e += ty1 * (1.630846315e-01 * tx0 - 8.663503895e-01 * tx1 + 5.637406936e-01 * tx2
+                - 4.937677242e-01 * tx3 + 5.508765627e-01 * tx4 - 9.658978257e-01 * tx5
+                + 7.728444720e-01 * tx6);
+  e += ty2 * (- 2.404957683e-01 * tx0 + 4.655957791e-01 * tx1 - 5.099271455e-01 * tx2
+                + 3.951481993e-01 * tx3 - 4.143274007e-01 * tx4 + 7.485438908e-01 * tx5
+                - 6.121037426e-01 * tx6);
+  e += ty3 * (1.561896058e-01 * tx0 - 3.047561305e-01 * tx1 + 2.874844862e-01 * tx2
+                - 2.399973846e-01 * tx3 + 2.678565305e-01 * tx4 - 4.799684773e-01 * tx5
+                + 4.056402185e-01 * tx6);
+  e += ty4 * (- 6.352927474e-02 * tx0 + 1.655188275e-01 * tx1 - 1.370104541e-01 * tx2
+                + 9.612732912e-02 * tx3 - 1.126234879e-01 * tx4 + 2.379540523e-01 * tx5
+                - 2.185538267e-01 * tx6);
+  e += ty5 * (1.676770554e-02 * tx0 - 5.158041901e-02 * tx1 + 4.557246769e-02 * tx2
+                - 2.580625997e-02 * tx3 + 2.190459190e-02 * tx4 - 7.100659995e-02 * tx5
+                + 8.086299618e-02 * tx6);
+  e += ty6 * (- 1.997490110e-03 * tx0 + 6.535495019e-03 * tx1 - 6.796201930e-03 * tx2
+                + 3.387135941e-03 * tx3 - 2.355865024e-04 * tx4 + 8.467042127e-03 * tx5
+                - 1.441689522e-02 * tx6);
+  return clamp(e, 0.05, 1.0);
+}
+
+// The multiple-scattering factor 1 + F_avg (1 - E(n.v)) / E(n.v) of the specular part (see the
+// header), F_avg = mix(specularWeight (F0d + (1 - F0d) / 21), baseColor + (1 - baseColor) / 21,
+// metallic): Schlick's average 2 int F(mu) mu dmu = F0 + (1 - F0) / 21. nv in (0, 1].
+vec3 gltfMultipleScattering(GltfSurface s, float nv) {
+  vec3 f0d = gltfDielectricF0(s);
+  vec3 favg = mix(s.specularWeight * (f0d + (1.0 - f0d) / 21.0),
+                  s.baseColor + (1.0 - s.baseColor) / 21.0, s.metallic);
+  float e = gltfGgxAlbedo(s.roughness, nv);
+  return 1.0 + favg * ((1.0 - e) / e);
+}
+
 // D(h) = alpha^2 / (pi (cos^2 alpha^2 + sin^2)^2), sin^2 = |n x h|^2 passed in, exact near the
 // peak where 1 - cos^2 would cancel. alpha >= GLTF_SMOOTH_ALPHA.
 float gltfGgxD(float a2, float cosH, float sin2H) {
@@ -106,7 +163,8 @@ vec3 gltfDiffuseCos(GltfSurface s, vec3 n, vec3 v, vec3 l) {
   return gltfBaseShare(s, vh) * (1.0 - s.transmission) * s.baseColor * (nl / PI);
 }
 
-// f_s max(n.l, 0), zero when gltfIsSmooth (a delta lobe: only gltfSampleSpecular reaches it).
+// f_s max(n.l, 0) (compensated: gltfMultipleScattering), zero when gltfIsSmooth (a delta lobe:
+// only gltfSampleSpecular reaches it).
 vec3 gltfSpecularCos(GltfSurface s, vec3 n, vec3 v, vec3 l) {
   float nv = dot(n, v), nl = dot(n, l);
   if (!(nv > 0.0 && nl > 0.0) || gltfIsSmooth(s)) return vec3(0.0);
@@ -116,7 +174,7 @@ vec3 gltfSpecularCos(GltfSurface s, vec3 n, vec3 v, vec3 l) {
   float d = gltfGgxD(a2, dot(n, h), dot(nxh, nxh));
   // V n.l = n.l / (2 (n.l sqrt(a2 + (1-a2) nv^2) + n.v sqrt(a2 + (1-a2) nl^2))): no 1/0 at grazing.
   float vCos = nl / (2.0 * (nl * gltfSmithRadical(a2, nv) + nv * gltfSmithRadical(a2, nl)));
-  return gltfSpecularFresnel(s, dot(v, h)) * (d * vCos);
+  return gltfSpecularFresnel(s, dot(v, h)) * gltfMultipleScattering(s, nv) * (d * vCos);
 }
 
 // f(v, l) max(n.l, 0) without the delta lobe: what a light sample adds.
@@ -154,7 +212,8 @@ float gltfSpecularPdf(GltfSurface s, vec3 n, vec3 v, vec3 l) {
 
 struct GltfSpecularSample {
   vec3 direction;  // unit l, reflected about the sampled microfacet normal (may be below n)
-  vec3 weight;     // f_s n.l / pdf = gltfSpecularFresnel(v.h) G2 / G1(v); 0 if n.l <= 0 or n.v <= 0
+  vec3 weight;     // f_s n.l / pdf = gltfSpecularFresnel(v.h) gltfMultipleScattering G2 / G1(v);
+                   // 0 if n.l <= 0 or n.v <= 0
   float pdf;       // solid-angle density of `direction` (gltfSpecularPdf); 0 for a delta sample
   bool isDelta;    // the mirror direction of a smooth surface: not to be weighed by MIS
 };
@@ -195,7 +254,7 @@ GltfSpecularSample gltfSampleSpecular(GltfSurface s, vec3 n, vec3 v, vec2 u) {
   // G2 / G1(v) = (1 + L(v)) / (1 + L(v) + L(l)), Smith L(c) = (sqrt(a2 + (1-a2) c^2) / c - 1) / 2,
   // times n.v n.l above and below: no division by a grazing cosine.
   float g2OverG1 = nl * (nv + sv) / (nl * sv + nv * gltfSmithRadical(a2, nl));
-  r.weight = gltfSpecularFresnel(s, vh) * g2OverG1;
+  r.weight = gltfSpecularFresnel(s, vh) * gltfMultipleScattering(s, nv) * g2OverG1;
   return r;
 }
 

@@ -64,7 +64,11 @@ TEST(GltfBrdf, Reciprocal) {
     dvec3 v = randomUnit(rng), l = randomUnit(rng);
     v.z = std::abs(v.z);
     l.z = std::abs(l.z);
-    dvec3 a = gltfBrdf(m, n, v, l).total(), b = gltfBrdf(m, n, l, v).total();
+    // The single-scattering BRDF: the multiple-scattering factor K(n.v) is not reciprocal
+    // (gltf_brdf.h, Turquin 2019's form), so it is divided out of each direction's specular part.
+    GltfBrdfValue fa = gltfBrdf(m, n, v, l), fb = gltfBrdf(m, n, l, v);
+    dvec3 a = fa.diffuse + fa.specular / gltfMultipleScattering(m, v.z);
+    dvec3 b = fb.diffuse + fb.specular / gltfMultipleScattering(m, l.z);
     for (int k = 0; k < 3; ++k) {
       double scale = std::max(std::abs(a[k]), 1e-300);
       worst = std::max(worst, std::abs(a[k] - b[k]) / scale);
@@ -324,7 +328,8 @@ TEST(GltfBrdf, SampleWeightIsBrdfCosOverPdf) {
 
 TEST(GltfBrdf, WhiteFurnaceAlbedoOfAWhiteMetal) {
   // The single-scattering albedo of a white metal (F = 1): mean of the sample weight G2 / G1 over
-  // 2^20 visible-normal samples, and the stratified quadrature as a cross-check.
+  // 2^20 visible-normal samples (the weight divided by the compensation K(n.v)), and the
+  // stratified quadrature as a cross-check; with K the albedo is 1 (Kulla & Conty 2017).
   const dvec3 n(0, 0, 1);
   for (double nv : {1.0, 0.5}) {
     for (double r : {0.25, 0.5, 0.75, 1.0}) {
@@ -336,12 +341,16 @@ TEST(GltfBrdf, WhiteFurnaceAlbedoOfAWhiteMetal) {
       for (int k = 0; k < count; ++k) {
         sum += gltfSampleSpecular(m, n, viewAt(nv), dvec2(u(rng), u(rng))).weight.x;
       }
-      double e = sum / count;
+      const double k = gltfMultipleScattering(m, nv).x;
+      double compensated = sum / count, e = compensated / k;
       Estimate q = albedo(m, nv, 512, 9).total;
       std::printf("[gltf] white furnace, white metal, roughness %.2f n.v %.1f: albedo %.4f "
-                  "(quadrature %.4f +- %.4f)\n", r, nv, e, q.mean, q.stdError);
-      EXPECT_NEAR(e, q.mean, 4.0 * q.stdError + 1e-3);
+                  "(quadrature %.4f +- %.4f), compensated %.5f\n", r, nv, e, q.mean / k,
+                  q.stdError / k, compensated);
+      EXPECT_NEAR(compensated, q.mean, 4.0 * q.stdError + 1e-3);
       EXPECT_LE(e, 1.0);
+      // Measured worst 2.0e-3 (roughness 0.25, n.v 0.5: noise and the albedo fit), bound 3e-3.
+      EXPECT_NEAR(compensated, 1.0, 3e-3);
       if (r == 0.5 && nv == 1.0) {
         // Measured 0.9156 (both estimators agree to 2e-4), bound +- 0.002.
         EXPECT_NEAR(e, 0.9156, 0.002);
