@@ -15,13 +15,13 @@
 #include "lib/triangle.glsl"
 #include "lib/triangle_hit.glsl"
 
-// Tests one primitive reference; on a hit closer than tMax updates hit and returns true.
-bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, RayTime rt,
-                        inout Hit hit) {
+// Tests one reference to a world primitive (any kind but an instance); on a hit closer than tMax
+// updates hit and returns true.
+bool intersectWorldPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax,
+                             RayTime rt, inout Hit hit) {
   uint kind = ref >> PRIM_KIND_SHIFT;
   uint index = ref & PRIM_INDEX_MASK;
   if (HAS_TRIANGLES && kind == PRIM_TRIANGLE) return intersectTriangleAt(org, shear, index, tMax, rt, hit);
-  if (HAS_INSTANCES && kind == PRIM_INSTANCE) return intersectInstance(org, dir, index, tMax, rt, hit);
   float t, b1 = 0.0, b2 = 0.0;
   bool found = false;
   if (HAS_SPHERES && kind == PRIM_SPHERE) {
@@ -39,13 +39,24 @@ bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float
   return found;
 }
 
+// Tests one primitive reference, descending into an instance's mesh; on a hit closer than tMax
+// updates hit and returns true. Each traversal form calls only its own mesh-level walk: the
+// driver inlines every function, so a walk reachable from another site is compiled again there.
+bool intersectPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, RayTime rt,
+                        inout Hit hit) {
+  if (HAS_INSTANCES && (ref >> PRIM_KIND_SHIFT) == PRIM_INSTANCE) {
+    return intersectInstance(org, dir, ref & PRIM_INDEX_MASK, tMax, rt, hit);
+  }
+  return intersectWorldPrimitive(org, dir, shear, ref, tMax, rt, hit);
+}
+
 // Whether primitive reference ref lies on the ray within (0, tMax) (shadow rays).
 bool occludesPrimitive(vec3 org, vec3 dir, TriangleShear shear, uint ref, float tMax, RayTime rt) {
   if (HAS_INSTANCES && (ref >> PRIM_KIND_SHIFT) == PRIM_INSTANCE) {
     return occludedByInstance(org, dir, ref & PRIM_INDEX_MASK, tMax, rt);
   }
   Hit unused;
-  return intersectPrimitive(org, dir, shear, ref, tMax, rt, unused);
+  return intersectWorldPrimitive(org, dir, shear, ref, tMax, rt, unused);
 }
 
 // The surface at a hit of the ray org + t dir. The point is recomputed from the primitive rather

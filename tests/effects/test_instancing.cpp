@@ -107,8 +107,8 @@ TEST_F(Instancing, KhronosSamplesWithSharedMeshes) {
       continue;
     }
     Figures f = compare(scene, path.stem().string(), 96, 64, 2);
-    // Measured: 0 of 6144 diverged; mean |diff| vs oracle 1.6e-8 (NegativeScaleTest), 5.8e-9
-    // (SimpleMeshes); two-level vs flattened 2.5e-11 and 0. Bounds as above.
+    // Measured: 0 of 6144 diverged; mean |diff| vs oracle 1.6e-8 (NegativeScaleTest), 2.1e-8
+    // (SimpleMeshes); two-level vs flattened 3.5e-11 and 0. Bounds as above.
     EXPECT_TRUE(withinBounds(f.instancedVsOracle, {2, 0.02, 6e-7})) << model;
     EXPECT_TRUE(withinBounds(f.instancedVsFlat, {2, 0.02, 6e-7})) << model;
   }
