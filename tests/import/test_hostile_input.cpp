@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "core/environment/environment_map.h"
 #include "core/import/gltf_importer.h"
 #include "core/import/json_document.h"
 #include "core/import/json_fields.h"
@@ -173,6 +174,17 @@ TEST(HostileInput, InstancesThatWouldFlattenPastHostMemory) {
   EXPECT_EQ(flat.error().message,
             "instances.gltf: flattening 10000 instances gives 800000000 triangles, "
             "about 140.8 GB in host memory, more than the 17.2 GB there is (host memory limit)");
+}
+
+// The image fuzz target's finding (tests/fuzz/regressions/image): a run-length encoded Radiance
+// HDR whose second scanline ends inside a dump; stb_image 2.27 reads zeros past the end and never
+// advances on a zero count, so it looped forever. Refused before stb sees it.
+TEST(HostileInput, TruncatedHdrScanlineIsRefusedNotLoopedOn) {
+  const std::string path = regression("image/hdr_rle_zero_count_at_end.hdr").string();
+  Result<EnvironmentMap> map = loadEnvironmentMap(path);
+  ASSERT_FALSE(map.ok());
+  EXPECT_NE(map.error().message.find("Radiance HDR data ends inside scanline 1"), std::string::npos)
+      << map.error().message;
 }
 
 }  // namespace

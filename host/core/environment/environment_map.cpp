@@ -67,6 +67,58 @@ Result<EnvironmentMap> fromFloats(const std::string& path, const float* data, in
   return map;
 }
 
+// The run-length encoded scanlines of a Radiance HDR file walked as stb_image's decoder walks
+// them (Ward's "new" RLE: per scanline 2, 2, the width in two bytes, then each of the four
+// components as runs (count > 128: one value count - 128 times) and dumps (count bytes)). stb
+// 2.27 never advances on a count of 0 and reads zeros past the end of its buffer, so a truncated
+// or zero-count scanline would loop forever (found by the image fuzz target); such files are
+// refused here first. A scanline that does not start with the RLE marker makes stb read the rest
+// of the image flat, which always ends.
+Status checkHdrScanlines(const std::vector<unsigned char>& bytes, int w, int h,
+                         const std::string& path) {
+  if (w < 8 || w >= 32768) return {};  // stb reads such images flat
+  // The pixels start after the header's blank line and the resolution line.
+  const std::string text(bytes.begin(), bytes.end());
+  size_t pos = text.find("\n\n");
+  if (pos == std::string::npos) return makeError(path, "Radiance HDR header has no end");
+  pos = text.find('\n', pos + 2);
+  if (pos == std::string::npos) return makeError(path, "Radiance HDR resolution line has no end");
+  ++pos;
+  const size_t end = bytes.size();
+  for (int y = 0; y < h; ++y) {
+    if (pos + 4 > end) return makeError(path, "Radiance HDR data ends at scanline " + std::to_string(y));
+    if (bytes[pos] != 2 || bytes[pos + 1] != 2 || (bytes[pos + 2] & 0x80)) return {};
+    const int length = (bytes[pos + 2] << 8) | bytes[pos + 3];
+    if (length != w) {
+      return makeError(path, "Radiance HDR scanline " + std::to_string(y) + " has length " +
+                                 std::to_string(length) + ", not the width " + std::to_string(w));
+    }
+    pos += 4;
+    for (int k = 0; k < 4; ++k) {
+      for (int i = 0; i < w;) {
+        if (pos >= end) {
+          return makeError(path, "Radiance HDR data ends inside scanline " + std::to_string(y));
+        }
+        int count = bytes[pos++];
+        const bool run = count > 128;
+        if (run) count -= 128;
+        if (count == 0 || count > w - i) {
+          return makeError(path, "Radiance HDR scanline " + std::to_string(y) +
+                                     " has a run-length count of " + std::to_string(count) +
+                                     " with " + std::to_string(w - i) + " pixels left");
+        }
+        const size_t need = run ? 1 : size_t(count);
+        if (pos + need > end) {
+          return makeError(path, "Radiance HDR data ends inside scanline " + std::to_string(y));
+        }
+        pos += need;
+        i += count;
+      }
+    }
+  }
+  return {};
+}
+
 Result<EnvironmentMap> decodeHdr(const std::vector<unsigned char>& bytes, const std::string& path) {
   const auto* p = bytes.data();
   const int size = int(bytes.size());
@@ -79,6 +131,7 @@ Result<EnvironmentMap> decodeHdr(const std::vector<unsigned char>& bytes, const 
   CURTAIN_TRY(checkSize(path, w, h));
   CURTAIN_TRY(checkImageDimensions(w, h, bytes.size(), kEnvironmentMaxWidth,
                                    kEnvironmentMaxHeight, path));
+  CURTAIN_TRY(checkHdrScanlines(bytes, w, h, path));
   float* data = stbi_loadf_from_memory(p, size, &w, &h, &n, 3);
   if (!data) {
     return makeError(path, std::string("cannot decode the Radiance HDR file: ") +
