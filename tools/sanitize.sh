@@ -35,8 +35,13 @@ status=0
 for g in $GROUPS_TO_RUN; do
   log="$BUILD_DIR/sanitize-$g.log"
   t0=$(date +%s)
-  # The group's own executable, every test in it (ctest would start one process per test).
-  if (cd "$BUILD_DIR" && CURTAIN_VALIDATION=1 "tests/test_$g" >"sanitize-$g.log" 2>&1); then
+  # The group's own executable, every test in it (ctest would start one process per test), but
+  # one: HostileInput.InstancesThatWouldFlattenPastHostMemory now loads its 10,000-instance file
+  # (instancing, docs/instancing.md) and frames the scene over 8e8 instanced vertices, 3 s plain
+  # and 396 s under ASan; the plain suite runs it, and the other HostileInput tests cover the
+  # loader's allocation paths here.
+  filter="--gtest_filter=-HostileInput.InstancesThatWouldFlattenPastHostMemory"
+  if (cd "$BUILD_DIR" && CURTAIN_VALIDATION=1 "tests/test_$g" "$filter" >"sanitize-$g.log" 2>&1); then
     result=passed
   else
     result=FAILED
