@@ -7,56 +7,24 @@ BVH in under 2 GiB of resident memory, and the image is neither black nor blown 
 Peak resident memory is the child's ru_maxrss (Linux: KiB)."""
 import os
 import resource
-import struct
 import subprocess
 import sys
 import time
-import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+import gltf_gallery  # noqa: E402
 import make_instance_grid  # noqa: E402
 
 LIMIT_KIB = 2 * 1024 * 1024  # 2 GiB
 
 
 def png_rgb_means(path):
-    """Mean R, G, B in [0, 1] of an 8-bit non-interlaced RGB/RGBA PNG (what curtain writes)."""
-    data = open(path, "rb").read()
-    pos, idat, width, height, channels = 8, b"", 0, 0, 0
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            assert depth == 8 and colour in (2, 6), "unexpected PNG format"
-            channels = 3 if colour == 2 else 4
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw, stride = zlib.decompress(idat), width * channels
-    prev, sums = bytearray(stride), [0, 0, 0]
-    for y in range(height):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - channels] if i >= channels else 0
-            b, c = prev[i], prev[i - channels] if i >= channels else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c
-                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        for x in range(width):
-            for k in range(3):
-                sums[k] += line[x * channels + k]
-        prev = line
-    return [s / (255.0 * width * height) for s in sums]
+    """Mean R, G, B in [0, 1] of a PNG, decoded by the gallery's reader."""
+    width, height, rows = gltf_gallery.read_png(path)
+    data = b"".join(rows)
+    return [sum(data[k::3]) / (255.0 * width * height) for k in range(3)]
 
 
 def main():

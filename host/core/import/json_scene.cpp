@@ -199,6 +199,20 @@ class JsonSceneParser {
     return out;
   }
 
+  // A mesh entry's or an instance's "transform", "velocity" and "motion" into `instance`.
+  Status readPlacement(const JsonNode& node, MeshInstance& instance) {
+    if (node.has("transform")) {
+      Result<glm::mat4> t = parseJsonTransform(node.child("transform"));
+      if (!t) return t.error();
+      instance.objectToWorld = t.value();
+    }
+    CURTAIN_TRY(readVelocity(node, instance.velocity));
+    Result<std::optional<JsonMotion>> motion = readMotion(node);
+    if (!motion) return motion.error();
+    if (motion.value()) instance.motionKeys = meshMotionKeys(*motion.value(), instance.objectToWorld);
+    return {};
+  }
+
   Status parseMesh(const JsonNode& node) {
     CURTAIN_TRY(checkKeys(node, {"name", "positions", "indices", "normals", "material", "transform",
                                  "velocity", "motion", "placed"}));
@@ -245,15 +259,7 @@ class JsonSceneParser {
     if (!material) return material.error();
     mesh.material = material.value();
     MeshInstance instance{static_cast<uint32_t>(scene_.meshes.size()), glm::mat4(1.0f)};
-    if (node.has("transform")) {
-      Result<glm::mat4> t = parseJsonTransform(node.child("transform"));
-      if (!t) return t.error();
-      instance.objectToWorld = t.value();
-    }
-    CURTAIN_TRY(readVelocity(node, instance.velocity));
-    Result<std::optional<JsonMotion>> motion = readMotion(node);
-    if (!motion) return motion.error();
-    if (motion.value()) instance.motionKeys = meshMotionKeys(*motion.value(), instance.objectToWorld);
+    CURTAIN_TRY(readPlacement(node, instance));
     CURTAIN_TRY(validateMesh(mesh, scene_.materials.size(), file_ + ": " + node.pointer));
     bool placed = true;
     if (node.has("placed")) {
@@ -283,15 +289,7 @@ class JsonSceneParser {
       return node.child("mesh").error("no mesh is named '" + name.value() + "'");
     }
     MeshInstance instance{it->second, glm::mat4(1.0f)};
-    if (node.has("transform")) {
-      Result<glm::mat4> t = parseJsonTransform(node.child("transform"));
-      if (!t) return t.error();
-      instance.objectToWorld = t.value();
-    }
-    CURTAIN_TRY(readVelocity(node, instance.velocity));
-    Result<std::optional<JsonMotion>> motion = readMotion(node);
-    if (!motion) return motion.error();
-    if (motion.value()) instance.motionKeys = meshMotionKeys(*motion.value(), instance.objectToWorld);
+    CURTAIN_TRY(readPlacement(node, instance));
     scene_.instances.push_back(instance);
     return {};
   }
