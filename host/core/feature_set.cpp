@@ -44,6 +44,8 @@ const char* featureName(uint32_t f) {
     case gpu::FEATURE_TEXTURES: return "textures";
     case gpu::FEATURE_ALPHA_MASK: return "alpha-mask";
     case gpu::FEATURE_INSTANCES: return "instances";
+    case gpu::FEATURE_SPECTRAL: return "spectral";
+    case gpu::FEATURE_MEDIA: return "media";
     default: return "unknown";
   }
 }

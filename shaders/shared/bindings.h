@@ -34,5 +34,7 @@ CURTAIN_CONST(uint, BINDING_TEXELS, 25u);               // every texture level's
 CURTAIN_CONST(uint, BINDING_MATERIAL_TEXTURES, 26u);    // MaterialTextures[], parallel to materials
 CURTAIN_CONST(uint, BINDING_VERTEX_ATTRIBUTES, 27u);    // per-triangle uvs, colours, tangents
 CURTAIN_CONST(uint, BINDING_INSTANCES, 28u);            // Instance[] (texel buffer)
+CURTAIN_CONST(uint, BINDING_DISPERSION, 29u);           // MaterialDispersion[], parallel to materials
+CURTAIN_CONST(uint, BINDING_MEDIA, 30u);                // Medium[] (shared/media.h)
 CURTAIN_END_SHARED
 #endif

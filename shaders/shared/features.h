@@ -38,7 +38,11 @@ CURTAIN_CONST(uint, FEATURE_ALPHA_MASK, 1u << 28);
 // Two-level BVH: meshes placed more than once are traced in their own space (shared/gpu_types.h
 // Instance, docs/instancing.md).
 CURTAIN_CONST(uint, FEATURE_INSTANCES, 1u << 29);
-CURTAIN_CONST(uint, FEATURE_COUNT, 30u);
-CURTAIN_CONST(uint, FEATURE_ALL, (1u << 30) - 1u);
+// Hero-wavelength spectral transport (dispersion, wavelength-dependent media; docs/spectral.md).
+CURTAIN_CONST(uint, FEATURE_SPECTRAL, 1u << 30);
+// Participating media: single scattering and transmittance in homogeneous media (docs/media.md).
+CURTAIN_CONST(uint, FEATURE_MEDIA, 1u << 31);
+CURTAIN_CONST(uint, FEATURE_COUNT, 32u);
+CURTAIN_CONST(uint, FEATURE_ALL, 0xFFFFFFFFu);
 CURTAIN_END_SHARED
 #endif
