@@ -15,6 +15,7 @@
 #include "../../shaders/shared/gpu_types.h"
 #include "../../shaders/shared/push_constants.h"
 #include "environment/environment_map.h"
+#include "media/media.h"
 #include "texture/texture.h"
 
 namespace curtain {
@@ -158,6 +159,7 @@ struct Scene {
   // Empty, or parallel to materials; materials past its end (added after a glTF include) have
   // no textures.
   std::vector<MaterialTextures> materialTextures;
+  SceneMedia media;  // participating media (core/media/media.h, docs/media.md)
 };
 
 // A material with every weight zero and the given diffuse colour, normalised or classic.

@@ -131,6 +131,12 @@ uint64_t sceneContentHash(const Scene& s) {
     h.pod(m.specularFactor);
     h.pod(m.specularColorFactor);
   }
+  // Only when present, so that the hash of a scene without media is what it was before them.
+  if (usesMedia(s.media)) {
+    h.pod(s.media.global);
+    h.pod(uint64_t(s.media.interior.size()));
+    for (const gpu::Medium& m : s.media.interior) h.pod(m);
+  }
   return h.value();
 }
 

@@ -80,7 +80,8 @@ TEST(JsonSceneErrors, RootMustBeAnObject) {
 TEST(JsonSceneErrors, UnknownTopLevelKey) {
   EXPECT_EQ(parseError(R"({"sphere": []})"),
             "scene.json: /sphere: unknown key (allowed: camera, settings, background, ambient, "
-            "materials, lights, spheres, cones, meshes, instances, gltf, heightfields, environment)");
+            "materials, lights, spheres, cones, meshes, instances, gltf, heightfields, environment, "
+            "medium)");
 }
 
 TEST(JsonSceneErrors, ListsMustBeArrays) {
@@ -290,7 +291,7 @@ TEST(JsonSceneErrors, MaterialMessages) {
             "non-negative numbers, got \"red\"");
   EXPECT_EQ(parseError(R"({"materials": {"a/b": {"kdd": 1}}})"),
             "scene.json: /materials/a~1b/kdd: unknown key (allowed: kd, ks, shininess, kr, kt, "
-            "ior, absorption, emission, roughness, fresnel, conductor, normalized, thin)");
+            "ior, absorption, emission, roughness, fresnel, conductor, normalized, thin, medium)");
   EXPECT_EQ(parseError(R"({"materials": {"": {}}})"),
             "scene.json: /materials/: material names must not be empty");
   EXPECT_EQ(parseError(R"({"materials": [1]})"),

@@ -10,6 +10,7 @@
 #include "json_environment.h"
 #include "json_fields.h"
 #include "json_heightfield.h"
+#include "json_media.h"
 #include "json_motion.h"
 #include "json_scene_parts.h"
 #include "scene_validation.h"
@@ -28,7 +29,7 @@ class JsonSceneParser {
     JsonNode root{document, "", file_};
     CURTAIN_TRY(checkKeys(root, {"camera", "settings", "background", "ambient", "materials",
                                  "lights", "spheres", "cones", "meshes", "instances", "gltf",
-                                 "heightfields", "environment"}));
+                                 "heightfields", "environment", "medium"}));
     if (root.has("settings")) {
       Result<RenderSettings> s = parseJsonSettings(root.child("settings"), scene_.settings);
       if (!s) return s.error();
@@ -40,6 +41,11 @@ class JsonSceneParser {
       Result<EnvironmentDesc> env = parseJsonEnvironment(root.child("environment"), baseDir_);
       if (!env) return env.error();
       scene_.environment = env.value();
+    }
+    if (root.has("medium")) {
+      Result<gpu::Medium> medium = parseJsonGlobalMedium(root.child("medium"));
+      if (!medium) return medium.error();
+      scene_.media.global = medium.value();
     }
     // The camera before the geometry: motion is sampled over its shutter.
     if (root.has("camera")) {
@@ -105,6 +111,12 @@ class JsonSceneParser {
       materialIndex_[item.key()] = static_cast<uint32_t>(scene_.materials.size());
       scene_.materials.push_back(material.value());
       scene_.materialNames.push_back(item.key());
+      if (m.has("medium")) {
+        Result<gpu::Medium> medium = parseJsonInteriorMedium(m.child("medium"));
+        if (!medium) return medium.error();
+        scene_.media.interior.resize(scene_.materials.size());
+        scene_.media.interior.back() = medium.value();
+      }
     }
     return {};
   }
