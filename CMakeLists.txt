@@ -18,6 +18,8 @@ if(CURTAIN_REQUIRE_SCENES AND NOT IS_DIRECTORY "${CURTAIN_SCENES_DIR}/spd")
 endif()
 
 find_package(Vulkan REQUIRED)
+# Host-side specialisation of the kernels (host/vk/spirv_specialise.h); Debian's spirv-tools.
+find_package(SPIRV-Tools-opt REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(tinyexr REQUIRED)

@@ -26,7 +26,7 @@ endif()
 # host/vk: the thin Vulkan layer.
 file(GLOB VK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vk/*.cpp)
 add_library(curtain_vk STATIC ${VK_SOURCES})
-target_link_libraries(curtain_vk PUBLIC curtain_core Vulkan::Vulkan)
+target_link_libraries(curtain_vk PUBLIC curtain_core Vulkan::Vulkan PRIVATE SPIRV-Tools-opt)
 target_compile_options(curtain_vk PRIVATE ${CURTAIN_WARNINGS})
 
 # host/render: GPU scene upload and the renderer, headless: no window system, no GLFW. The

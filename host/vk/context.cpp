@@ -303,6 +303,12 @@ void Context::createCommandObjects() {
 Context::~Context() {
   if (device_) {
     vkDeviceWaitIdle(device_);
+    for (auto& [key, k] : compiledKernels_) {
+      vkDestroyPipeline(device_, k.pipeline, nullptr);
+      vkDestroyPipelineLayout(device_, k.layout, nullptr);
+      vkDestroyDescriptorSetLayout(device_, k.setLayout, nullptr);
+      vkDestroyShaderModule(device_, k.module, nullptr);
+    }
     vkDestroyFence(device_, fence_, nullptr);
     vkDestroyPipelineCache(device_, pipelineCache_, nullptr);
     vkDestroyCommandPool(device_, commandPool_, nullptr);

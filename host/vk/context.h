@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,9 +63,18 @@ class Context {
   // Records commands with `record`, submits them to the queue and waits.
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
-  // Compiled pipelines are cached by the driver under their SPIR-V and specialisation constants,
-  // so a kernel variant (one FeatureSet) is compiled once per process.
   VkPipelineCache pipelineCache() const { return pipelineCache_; }
+
+  // Kernels compiled on this device (vk/kernel.cpp), by a hash of their name, SPIR-V and
+  // specialisation: a kernel variant is compiled once per context, however many renderers make
+  // it (lavapipe's VkPipelineCache keeps nothing). Destroyed with the context.
+  struct CompiledKernel {
+    VkShaderModule module = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+  };
+  std::map<uint64_t, CompiledKernel>& compiledKernels() { return compiledKernels_; }
 
   uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
                           VkMemoryPropertyFlags preferred) const;
@@ -94,6 +104,7 @@ class Context {
   VkCommandPool commandPool_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
+  std::map<uint64_t, CompiledKernel> compiledKernels_;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   double timestampPeriodNs_ = 0.0;

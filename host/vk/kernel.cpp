@@ -3,11 +3,86 @@
 #include <algorithm>
 
 #include "check.h"
+#include "core/fnv1a.h"
+#include "spirv_specialise.h"
 
 namespace curtain::vk {
 
+namespace {
+
+// The cache key of a compiled kernel: everything that decides its code.
+uint64_t kernelKey(const std::string& name, std::span<const uint32_t> spirv,
+                   const std::vector<uint32_t>& specialization, Specialisation where) {
+  Fnv1a64 h;
+  h.bytes(name.data(), name.size());
+  h.pod(uint64_t(spirv.size()));
+  h.bytes(spirv.data(), spirv.size_bytes());
+  h.pod(uint64_t(specialization.size()));
+  for (uint32_t v : specialization) h.pod(v);
+  h.pod(uint32_t(where));
+  return h.value();
+}
+
+// The module (specialised on the host unless `where` says otherwise), the set and pipeline
+// layouts as the reflected interface declares them, and the pipeline.
+Context::CompiledKernel compile(Context& ctx, const std::string& name,
+                                const KernelInterface& interface,
+                                const std::vector<VkDescriptorSetLayoutBinding>& lb,
+                                std::span<const uint32_t> spirv,
+                                const std::vector<uint32_t>& specialization,
+                                Specialisation where) {
+  VkDevice dev = ctx.device();
+  Context::CompiledKernel k;
+  // The interface stays the one the GLSL declares: a binding that the specialised code no longer
+  // reads is still in the set layout and must still be bound.
+  std::vector<uint32_t> specialised;
+  if (where == Specialisation::OnHost && !specialization.empty()) {
+    Result<std::vector<uint32_t>> s = specialiseSpirv(name, spirv, specialization);
+    if (!s.ok()) checkFailed(__FILE__, __LINE__, s.error().message);
+    specialised = std::move(s.value());
+    spirv = specialised;
+  }
+  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  smci.codeSize = spirv.size() * sizeof(uint32_t);
+  smci.pCode = spirv.data();
+  VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &k.module));
+
+  VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dslci.bindingCount = uint32_t(lb.size());
+  dslci.pBindings = lb.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &dslci, nullptr, &k.setLayout));
+
+  const uint32_t pushBytes = interface.pushConstantBytes;
+  CURTAIN_CHECK_LE(pushBytes, ctx.properties().limits.maxPushConstantsSize);
+  VkPushConstantRange pcr{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
+  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  plci.setLayoutCount = 1;
+  plci.pSetLayouts = &k.setLayout;
+  plci.pushConstantRangeCount = pushBytes ? 1 : 0;
+  plci.pPushConstantRanges = &pcr;
+  VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &k.layout));
+
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < specialization.size(); ++i) {
+    entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
+  }
+  VkSpecializationInfo si{uint32_t(entries.size()), entries.data(),
+                          specialization.size() * sizeof(uint32_t), specialization.data()};
+  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  cpci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  cpci.stage.module = k.module;
+  cpci.stage.pName = "main";
+  cpci.stage.pSpecializationInfo = entries.empty() ? nullptr : &si;
+  cpci.layout = k.layout;
+  VK_CHECK(vkCreateComputePipelines(dev, ctx.pipelineCache(), 1, &cpci, nullptr, &k.pipeline));
+  return k;
+}
+
+}  // namespace
+
 Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-               std::vector<uint32_t> specialization)
+               std::vector<uint32_t> specialization, Specialisation where)
     : ctx_(ctx), name_(std::move(name)) {
   CURTAIN_CHECK(!spirv.empty());
   // The embedded kernels are validated at build time; a module this cannot read is a bug.
@@ -16,11 +91,6 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
   interface_ = std::move(reflected.value());
   bound_.assign(interface_.bindings.size(), false);
   VkDevice dev = ctx.device();
-  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  smci.codeSize = spirv.size() * sizeof(uint32_t);
-  smci.pCode = spirv.data();
-  VK_CHECK(vkCreateShaderModule(dev, &smci, nullptr, &module_));
-
   std::vector<VkDescriptorSetLayoutBinding> lb;
   std::vector<VkDescriptorPoolSize> sizes;
   for (const ReflectedBinding& b : interface_.bindings) {
@@ -33,35 +103,17 @@ Kernel::Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
       it->descriptorCount += b.count;
     }
   }
-  VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dslci.bindingCount = uint32_t(lb.size());
-  dslci.pBindings = lb.data();
-  VK_CHECK(vkCreateDescriptorSetLayout(dev, &dslci, nullptr, &setLayout_));
-
-  const uint32_t pushBytes = interface_.pushConstantBytes;
-  CURTAIN_CHECK_LE(pushBytes, ctx.properties().limits.maxPushConstantsSize);
-  VkPushConstantRange pcr{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
-  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  plci.setLayoutCount = 1;
-  plci.pSetLayouts = &setLayout_;
-  plci.pushConstantRangeCount = pushBytes ? 1 : 0;
-  plci.pPushConstantRanges = &pcr;
-  VK_CHECK(vkCreatePipelineLayout(dev, &plci, nullptr, &layout_));
-
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < specialization.size(); ++i) {
-    entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
+  const uint64_t key = kernelKey(name_, spirv, specialization, where);
+  auto cached = ctx.compiledKernels().find(key);
+  if (cached == ctx.compiledKernels().end()) {
+    cached = ctx.compiledKernels()
+                 .emplace(key, compile(ctx, name_, interface_, lb, spirv, specialization, where))
+                 .first;
   }
-  VkSpecializationInfo si{uint32_t(entries.size()), entries.data(),
-                          specialization.size() * sizeof(uint32_t), specialization.data()};
-  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  cpci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  cpci.stage.module = module_;
-  cpci.stage.pName = "main";
-  cpci.stage.pSpecializationInfo = entries.empty() ? nullptr : &si;
-  cpci.layout = layout_;
-  VK_CHECK(vkCreateComputePipelines(dev, ctx.pipelineCache(), 1, &cpci, nullptr, &pipeline_));
+  module_ = cached->second.module;
+  setLayout_ = cached->second.setLayout;
+  layout_ = cached->second.layout;
+  pipeline_ = cached->second.pipeline;
 
   if (!sizes.empty()) {
     VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -81,10 +133,7 @@ Kernel::~Kernel() {
   VkDevice dev = ctx_.device();
   for (auto& [binding, view] : views_) vkDestroyBufferView(dev, view, nullptr);
   if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
-  vkDestroyPipeline(dev, pipeline_, nullptr);
-  vkDestroyPipelineLayout(dev, layout_, nullptr);
-  vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
-  vkDestroyShaderModule(dev, module_, nullptr);
+  // The module, layouts and pipeline belong to the context's cache.
 }
 
 size_t Kernel::slot(uint32_t binding) const {

@@ -20,10 +20,16 @@
 
 namespace curtain::vk {
 
+// Where the specialisation constants are applied: by the host, which then removes the code they
+// make dead before the driver sees the module (vk/spirv_specialise.h), or only by the driver
+// (bench_kernel_creation compares the two).
+enum class Specialisation { OnHost, InDriver };
+
 class Kernel {
  public:
   Kernel(Context& ctx, std::string name, std::span<const uint32_t> spirv,
-         std::vector<uint32_t> specialization = {});
+         std::vector<uint32_t> specialization = {},
+         Specialisation where = Specialisation::OnHost);
   ~Kernel();
   Kernel(const Kernel&) = delete;
   Kernel& operator=(const Kernel&) = delete;
@@ -57,6 +63,7 @@ class Kernel {
   std::string name_;
   KernelInterface interface_;
   std::vector<bool> bound_;  // parallel to interface_.bindings
+  // Owned by the context's cache of compiled kernels (Context::compiledKernels).
   VkShaderModule module_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
