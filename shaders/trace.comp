@@ -14,6 +14,8 @@
 #include "lib/camera.glsl"
 #include "lib/environment.glsl"
 #include "lib/surface_textures.glsl"
+#include "lib/spectrum.glsl"
+#include "lib/dispersion.glsl"
 
 layout(local_size_x = TRACE_GROUP_X, local_size_y = TRACE_GROUP_Y) in;
 
@@ -37,6 +39,13 @@ struct PendingRay {
 
 uint countRays[COUNTER_COUNT];
 
+// Spectral transport (docs/spectral.md; tables and dispersion in BINDING_DISPERSION, declared by
+// lib/spectrum.glsl). The full variant also runs RGB scenes: the wavelength table, made only for
+// spectral scenes, decides at run time. `lambdas`: the sample's hero wavelength (x) and its two
+// companions, in nm.
+bool spectralRun = false;
+vec3 lambdas = vec3(0.0);
+
 // Direct light at a hit from every light, with one shadow ray each (whitted.md step 4; area
 // lights: one sample each, distribution.md).
 vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce, RayTime rt,
@@ -45,6 +54,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.lightCount; ++i) {
     Light light = lights[i];
+    if (HAS_SPECTRAL && spectralRun) light.intensity = liftEmission3(light.intensity, lambdas);
     vec3 l, e, target;
     float dist, reach = 1.0;
     if (HAS_AREA_LIGHTS && light.type >= LIGHT_RECTANGLE) {
@@ -97,7 +107,9 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     if (pdf > 0.0 && dot(n, l) > 0.0) {
       countRays[COUNTER_SHADOW]++;
       if (dot(nf, l) > 0.0 && !anyHit(spawnOrigin(s, l, nf, rt), l, INFINITY, rt)) {
-        sum += environmentRadiance(frame.environment, l) * (diffuseTerm(m, n, v, l) / pdf);
+        vec3 sky = environmentRadiance(frame.environment, l);
+        if (HAS_SPECTRAL && spectralRun) sky = liftEmission3(sky, lambdas);
+        sum += sky * (diffuseTerm(m, n, v, l) / pdf);
       }
     }
   }
@@ -109,14 +121,21 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
   uint sp = 0u;
   stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u, 0.0);
   vec3 radiance = vec3(0.0);
+  // Parallel to the stack: the ray's companion wavelengths have dropped out (docs/spectral.md).
+  bool heroOnlyAt[RAY_STACK_CAPACITY];
+  if (HAS_SPECTRAL) heroOnlyAt[0] = false;
+  vec3 ambient = frame.ambient;
+  if (HAS_SPECTRAL && spectralRun) ambient = liftEmission3(ambient, lambdas);
   while (sp > 0u) {
     PendingRay ray = stack[--sp];
+    bool rayHeroOnly = HAS_SPECTRAL && heroOnlyAt[sp];
     Hit hit = closestHit(ray.origin, ray.dir, INFINITY, rt);
     if (ray.depth == 1u && hit.primRef != INVALID_INDEX) countRays[COUNTER_CAMERA_HITS]++;
     if (hit.primRef == INVALID_INDEX) {
       // The full variant also runs scenes without an environment: the kind decides at run time.
       bool env = HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE;
       vec3 sky = env ? environmentRadiance(frame.environment, ray.dir) : frame.background;
+      if (HAS_SPECTRAL && spectralRun) sky = liftEmission3(sky, lambdas);
       radiance += ray.scale * sky;
       continue;
     }
@@ -135,6 +154,8 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
       s.shadingNormal = normalMapped(s.material, triangle, hit.b1, hit.b2, coneWidth, ray.dir,
                                      s.geometricNormal, s.shadingNormal);
     }
+    // Spectral: the material's colours at the sample's three wavelengths (after its textures).
+    if (HAS_SPECTRAL && spectralRun) m = spectralMaterial(m, lambdas);
     bool entering = dot(ray.dir, s.geometricNormal) < 0.0;
     vec3 n = entering ? s.shadingNormal : -s.shadingNormal;
     vec3 nf = entering ? s.geometricNormal : -s.geometricNormal;
@@ -143,7 +164,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
 
     vec3 local = vec3(0.0);
     if (HAS_EMISSION) local += m.emission;
-    if (HAS_AMBIENT) local += frame.ambient * m.diffuse;
+    if (HAS_AMBIENT) local += ambient * m.diffuse;
     local += directLight(m, s, n, nf, v, bounce, rt, pixel, sampleIndex);
     radiance += scale * local;
 
@@ -151,6 +172,18 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
     float cosI = max(0.0, dot(v, n));
     bool thin = HAS_THIN_WALLED && (m.flags & MATERIAL_THIN_WALLED) != 0u;
     float eta = (entering || thin) ? 1.0 / m.ior : m.ior;
+    // A dispersive interface: one eta per wavelength; the refracted ray follows the hero's.
+    bool dispersive = false;
+    vec3 etas = vec3(eta);
+    if (HAS_SPECTRAL && spectralRun && HAS_REFRACTION && !thin) {
+      MaterialDispersion md = materialDispersion(s.material);
+      if (md.model != DISPERSION_NONE) {
+        vec3 iors = dispersiveIor3(md, m.ior, lambdas);
+        etas = entering ? 1.0 / iors : iors;
+        eta = etas.x;
+        dispersive = true;
+      }
+    }
     vec3 wR, wT;
     vec3 refracted = ray.dir;
     bool canRefract = HAS_REFRACTION && (thin || refractDir(ray.dir, n, eta, refracted));
@@ -179,6 +212,12 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
       wT = m.transmission;
       if (!canRefract && HAS_REFRACTION) { wR += wT; wT = vec3(0.0); }
     }
+    if (HAS_SPECTRAL && dispersive) {
+      // Fresnel and total internal reflection per wavelength; the companions drop out of the
+      // refracted ray and the hero carries their share (x3, once per path; Wilkie et al. 2014).
+      if (!isGltfMaterial(m)) dispersiveWeights(m, cosI, etas, wR, wT);
+      wT = vec3(wT.x * (rayHeroOnly ? 1.0 : 3.0), 0.0, 0.0);
+    }
     if (!canRefract) wT = vec3(0.0);
     if (HAS_GLOSSY && m.roughness > 0.0 && !isGltfMaterial(m)) {
       // Glossy reflection: one direction from the normalised Phong lobe around the mirror one.
@@ -192,6 +231,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
     if (dot(refracted, nf) >= 0.0) wT = vec3(0.0);
 
     // Push the refracted ray first so the reflected one is expanded next (depth-first).
+    if (HAS_SPECTRAL && sp < RAY_STACK_CAPACITY) heroOnlyAt[sp] = rayHeroOnly || dispersive;
     vec3 weightT = ray.weight * wT;
     if (maxComponent(weightT) >= frame.minContribution && maxComponent(weightT) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
@@ -203,6 +243,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
         countRays[COUNTER_STACK_OVERFLOW]++;
       }
     }
+    if (HAS_SPECTRAL && sp < RAY_STACK_CAPACITY) heroOnlyAt[sp] = rayHeroOnly;
     vec3 weightR = ray.weight * wR;
     if (maxComponent(weightR) >= frame.minContribution && maxComponent(weightR) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
@@ -227,6 +268,7 @@ void main() {
   uvec2 pixel = gl_WorkGroupID.xy * uvec2(TRACE_GROUP_X, TRACE_GROUP_Y) + inTile;
   if (pixel.x >= frame.imageSize.x || pixel.y >= frame.imageSize.y) return;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) countRays[i] = 0u;
+  spectralRun = HAS_SPECTRAL && frame.tableOffsets[SAMPLE_DIM_WAVELENGTH] != INVALID_INDEX;
   RayTime rt = RayTime(frame.camera.shutterOpen, frame.hasMotion != 0u,
                        vec2(frame.camera.shutterOpen, frame.camera.shutterClose));
   // The accumulation contract: each sample is added to the pixel's running float sum in sample
@@ -250,12 +292,17 @@ void main() {
       film -= uvec2(1u);
       sub = vec2(0.0);
     }
+    if (HAS_SPECTRAL && spectralRun) {
+      lambdas = sampleHeroWavelengths(
+          samplePoint(SAMPLE_DIM_WAVELENGTH, 0u, 0u, pixel, sampleIndex).x);
+    }
     vec3 origin, dir;
     vec3 l = vec3(0.0);
     if (cameraRay(frame.camera, pixel, film, sub, lens, origin, dir)) {
       countRays[COUNTER_CAMERA]++;
       l = traceRayTree(origin, dir, rt, pixel, sampleIndex);
     }
+    if (HAS_SPECTRAL && spectralRun) l = spectralToRgb(l, lambdas);
     sumAll += vec4(l, 1.0);
     // The "odd" half-buffer takes one sample of each pair (2k, 2k+1), which one chosen by a hash
     // of k. Not plain parity: in a (0,2)-sequence (PMJ02) each pair splits across the halves of

@@ -127,6 +127,9 @@ int runInfo(const CliOptions& o) {
   std::string used, absent;
   for (const std::string& n : f.used()) used += " " + n;
   for (const std::string& n : f.absent()) absent += " " + n;
+  std::printf("transport: %s\n", f.has(gpu::FEATURE_SPECTRAL)
+                                      ? "spectral (hero wavelengths, docs/spectral.md)"
+                                      : "rgb");
   std::printf("features:%s\nleft out:%s\nkernel variant: %s\nlargest useful ray depth: %u\n",
               used.c_str(), absent.c_str(), f.variantName().c_str(), f.maxUsefulDepth);
   const std::vector<uint32_t> dims = neededDimensions(f);

@@ -25,6 +25,7 @@ std::string sampleDimensionName(uint32_t dim) {
   if (dim == gpu::SAMPLE_DIM_PIXEL) return "pixel";
   if (dim == gpu::SAMPLE_DIM_LENS) return "lens";
   if (dim == gpu::SAMPLE_DIM_TIME) return "time";
+  if (dim == gpu::SAMPLE_DIM_WAVELENGTH) return "wavelength";
   if (dim >= gpu::SAMPLE_DIM_LIGHT && dim < gpu::SAMPLE_DIM_LIGHT + gpu::SAMPLE_TABLE_BOUNCES) {
     return "light[" + std::to_string(dim - gpu::SAMPLE_DIM_LIGHT) + "]";
   }

@@ -2,6 +2,7 @@
 
 #include "gpu_geometry.h"
 #include "instancing.h"
+#include "spectral/scene_dispersion.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -116,6 +117,7 @@ FeatureSet analyzeScene(const Scene& scene, uint32_t requestedMaxDepth) {
   if (usesSurfaceAttributes(scene)) m |= gpu::FEATURE_TEXTURES;
   if (usesAlphaMask(scene)) m |= gpu::FEATURE_ALPHA_MASK;
   if (usesInstancing(scene)) m |= gpu::FEATURE_INSTANCES;
+  if (usesDispersion(scene)) m |= gpu::FEATURE_SPECTRAL;  // docs/spectral.md
   if (usesMedia(scene.media)) m |= gpu::FEATURE_MEDIA;
   if (scene.camera.projection == gpu::CAMERA_FISHEYE) m |= gpu::FEATURE_CAMERA_FISHEYE;
   if (scene.camera.projection == gpu::CAMERA_EQUIRECTANGULAR) m |= gpu::FEATURE_CAMERA_PANORAMA;

@@ -32,6 +32,7 @@ std::vector<uint32_t> neededDimensions(const FeatureSet& f) {
   std::vector<uint32_t> dims{gpu::SAMPLE_DIM_PIXEL};
   if (f.has(gpu::FEATURE_DEPTH_OF_FIELD)) dims.push_back(gpu::SAMPLE_DIM_LENS);
   if (f.has(gpu::FEATURE_MOTION_BLUR)) dims.push_back(gpu::SAMPLE_DIM_TIME);
+  if (f.has(gpu::FEATURE_SPECTRAL)) dims.push_back(gpu::SAMPLE_DIM_WAVELENGTH);
   const uint32_t bounces = std::min(f.maxUsefulDepth, gpu::SAMPLE_TABLE_BOUNCES);
   // Area lights and the environment each take one point per bounce from the light tables.
   if (f.has(gpu::FEATURE_AREA_LIGHTS) || f.has(gpu::FEATURE_ENVIRONMENT)) {

@@ -14,6 +14,7 @@
 #include "../../shaders/shared/config.h"
 #include "../../shaders/shared/gpu_types.h"
 #include "../../shaders/shared/push_constants.h"
+#include "../../shaders/shared/dispersion.h"
 #include "environment/environment_map.h"
 #include "media/media.h"
 #include "texture/texture.h"
@@ -159,6 +160,10 @@ struct Scene {
   // Empty, or parallel to materials; materials past its end (added after a glTF include) have
   // no textures.
   std::vector<MaterialTextures> materialTextures;
+  // Empty, or parallel to materials (materials past its end do not disperse): IOR as a function
+  // of wavelength (shared/dispersion.h, docs/spectral.md); any dispersive one selects the
+  // spectral kernel.
+  std::vector<gpu::MaterialDispersion> dispersion;
   SceneMedia media;  // participating media (core/media/media.h, docs/media.md)
 };
 

@@ -137,6 +137,11 @@ uint64_t sceneContentHash(const Scene& s) {
     h.pod(uint64_t(s.media.interior.size()));
     for (const gpu::Medium& m : s.media.interior) h.pod(m);
   }
+  // Only when present, so that the hash of a scene without dispersion is what it was before.
+  if (!s.dispersion.empty()) {
+    h.pod(uint64_t(s.dispersion.size()));
+    for (const gpu::MaterialDispersion& d : s.dispersion) h.pod(d);
+  }
   return h.value();
 }
 

@@ -5,6 +5,7 @@
 #include "../../shaders/shared/bindings.h"
 #include "core/bvh_wide.h"
 #include "core/heightfield/heightfield_grid.h"
+#include "core/spectral/spectral_buffer.h"
 #include "core/texture/texture_gpu.h"
 #include "instance_levels.h"
 #include "storage_limits.h"
@@ -241,6 +242,8 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD(heightfieldHeights, g.heightfieldHeights, "height field heights")
   CURTAIN_UPLOAD(heightfieldMinMax, g.heightfieldMinMax, "height field quadtrees")
   CURTAIN_UPLOAD(triangleAttributes, attributes, "triangle attributes")
+  const std::vector<glm::vec4> spectral = makeSpectralGpuData(scene);  // docs/spectral.md
+  CURTAIN_UPLOAD(dispersion, spectral, "spectral tables and dispersion")
   // Vertex colours alone need the material slots too (every slot empty).
   if (usesSurfaceAttributes(scene)) {
     CURTAIN_TRY(checkTexturesFit(scene, maxTexels));

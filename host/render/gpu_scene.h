@@ -27,6 +27,7 @@ struct GpuScene {
   // infos, every level's RGBA8 texels (an R8G8B8A8_UNORM texel view), material texture slots.
   vk::Buffer triangleAttributes, textureInfos, texels, materialTextures;
   vk::Buffer instances;  // the two-level BVH only (render/instance_levels.h)
+  vk::Buffer dispersion;  // spectral tables + dispersion, spectral scenes only (shared/dispersion.h)
   vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
   const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`

@@ -156,6 +156,7 @@ void Renderer::createKernels(uint32_t maxDepth) {
   bindSceneTexels(*trace_, gpu_);
   bindSceneTextures(*trace_, gpu_);
   trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
+  trace_->bind(gpu::BINDING_DISPERSION, gpu_.bound(gpu_.dispersion));
   trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
   trace_->bind(gpu::BINDING_SAMPLE_TABLES, sampleTableBuffer_);
   trace_->bind(gpu::BINDING_BLUE_NOISE_MASK, gpu_.bound(blueNoiseMask_));

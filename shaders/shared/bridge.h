@@ -17,10 +17,15 @@ using uvec4 = glm::uvec4;
 #define CURTAIN_BEGIN_SHARED namespace curtain::gpu {
 #define CURTAIN_END_SHARED }
 #define CURTAIN_CONST(type, name, value) inline constexpr type name = value
+// A constant float table: CURTAIN_FLOAT_TABLE(NAME, n) v0, v1, ... CURTAIN_TABLE_END;
+#define CURTAIN_FLOAT_TABLE(name, n) inline constexpr float name[n] = {
+#define CURTAIN_TABLE_END }
 #else
 #define CURTAIN_BEGIN_SHARED
 #define CURTAIN_END_SHARED
 #define CURTAIN_CONST(type, name, value) const type name = value
+#define CURTAIN_FLOAT_TABLE(name, n) const float name[n] = float[n](
+#define CURTAIN_TABLE_END )
 #endif
 
 #endif

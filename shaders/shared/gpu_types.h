@@ -233,7 +233,10 @@ CURTAIN_CONST(uint, SAMPLE_DIM_TIME, 2u);
 CURTAIN_CONST(uint, SAMPLE_DIM_LIGHT, 3u);  // 3..6
 CURTAIN_CONST(uint, SAMPLE_DIM_GLOSS, 7u);  // 7..10
 CURTAIN_CONST(uint, SAMPLE_TABLE_BOUNCES, 4u);
-CURTAIN_CONST(uint, SAMPLE_DIM_COUNT, 12u);  // 11 used, one pad
+// The hero wavelength's u (x; docs/spectral.md), made only for spectral scenes: whether the table
+// exists is also the kernel's run-time test for spectral transport.
+CURTAIN_CONST(uint, SAMPLE_DIM_WAVELENGTH, 11u);
+CURTAIN_CONST(uint, SAMPLE_DIM_COUNT, 12u);
 CURTAIN_CONST(uint, BLUE_NOISE_MASK_SIZE, 64u);
 
 CURTAIN_CONST(uint, SAMPLER_RANDOM, 0u);

@@ -8,6 +8,8 @@
 #include "gltf_importer.h"
 #include "json_document.h"
 #include "json_environment.h"
+#include "../spectral/dispersion.h"
+#include "json_dispersion.h"
 #include "json_fields.h"
 #include "json_heightfield.h"
 #include "json_media.h"
@@ -116,6 +118,15 @@ class JsonSceneParser {
         if (!medium) return medium.error();
         scene_.media.interior.resize(scene_.materials.size());
         scene_.media.interior.back() = medium.value();
+      }
+      if (m.has("dispersion")) {
+        Material& mat = scene_.materials.back();
+        Result<gpu::MaterialDispersion> d = parseJsonDispersion(m.child("dispersion"), mat.ior);
+        if (!d) return d.error();
+        scene_.dispersion.resize(scene_.materials.size());
+        scene_.dispersion.back() = d.value();
+        // The constant ior (RGB uses, `info`) is the d line's.
+        mat.ior = float(spectral::dispersiveIor(d.value(), mat.ior, spectral::kLambdaDNm));
       }
     }
     return {};

@@ -165,6 +165,7 @@ Result<RenderSettings> parseJsonSettings(const JsonNode& node, const RenderSetti
 Result<Material> parseJsonMaterial(const JsonNode& node) {
   CURTAIN_TRY(checkKeys(node, {"kd", "ks", "shininess", "kr", "kt", "ior", "absorption", "emission",
                                "roughness", "fresnel", "conductor", "normalized", "thin",
+                               "dispersion",  // json_dispersion.h, read by the caller
                                "medium"}));  // "medium": json_media.h, read by the caller
   Material m{};
   m.phongExponent = 1.0f;
