@@ -19,6 +19,7 @@
 #include "gltf_primitive.h"
 #include "gltf_textures.h"
 #include "scene_validation.h"
+#include "../spectral/dispersion.h"
 
 namespace curtain {
 namespace {
@@ -120,6 +121,10 @@ class GltfImport {
       const tinygltf::Material& m = model_.materials[i];
       const std::string name = m.name.empty() ? "material " + std::to_string(i) : m.name;
       scene_.materials.push_back(convertGltfMaterial(m));
+      if (const gpu::MaterialDispersion d = gltfMaterialDispersion(m); spectral::isDispersive(d)) {
+        scene_.dispersion.resize(scene_.materials.size());  // docs/spectral.md
+        scene_.dispersion.back() = d;
+      }
       scene_.materialNames.push_back(name);
       scene_.materialTextures.push_back(textures.read(m, name));
     }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "../spectral/dispersion.h"
+
 namespace curtain {
 namespace {
 
@@ -95,10 +97,19 @@ Material mapFactors(const GltfFactors& f) {
 }  // namespace
 
 bool isSupportedGltfMaterialExtension(const std::string& name) {
-  static const std::array<const char*, 5> supported = {
+  static const std::array<const char*, 6> supported = {
       "KHR_materials_transmission", "KHR_materials_ior", "KHR_materials_volume",
-      "KHR_materials_specular", "KHR_materials_emissive_strength"};
+      "KHR_materials_specular", "KHR_materials_emissive_strength", "KHR_materials_dispersion"};
   return std::find(supported.begin(), supported.end(), name) != supported.end();
+}
+
+gpu::MaterialDispersion gltfMaterialDispersion(const tinygltf::Material& material) {
+  const Material m = convertGltfMaterial(material);
+  const float dispersion =
+      extNumber(extension(material, "KHR_materials_dispersion"), "dispersion", 0.0f);
+  const bool refracts = m.transmission.x > 0.0f && (m.flags & gpu::MATERIAL_THIN_WALLED) == 0u;
+  if (!(dispersion > 0.0f) || !refracts) return gpu::MaterialDispersion{};
+  return spectral::abbeDispersion(m.ior, 20.0 / dispersion);
 }
 
 bool isApproximatedGltfMaterialExtension(const std::string& name) {

@@ -15,6 +15,12 @@ bool isSupportedGltfMaterialExtension(const std::string& name);
 // One glTF material as a gpu::Material (textures ignored: their factors are used alone).
 Material convertGltfMaterial(const tinygltf::Material& material);
 
+// KHR_materials_dispersion (docs/spectral.md): a Cauchy record with V_d = 20 / dispersion and
+// n_d the material's KHR_materials_ior (spectral::abbeDispersion), when dispersion > 0 and the
+// material refracts (transmission with a KHR_materials_volume of non-zero thickness); else
+// DISPERSION_NONE.
+gpu::MaterialDispersion gltfMaterialDispersion(const tinygltf::Material& material);
+
 // The material of a primitive that names none (glTF 2.0 spec §3.9.6 "Default Material": base
 // colour 1, metallic 1, roughness 1, no emission).
 Material defaultGltfMaterial();
