@@ -14,6 +14,7 @@
 #include "lib/camera.glsl"
 #include "lib/environment.glsl"
 #include "lib/surface_textures.glsl"
+#include "lib/media_transport.glsl"
 #include "lib/spectrum.glsl"
 #include "lib/dispersion.glsl"
 
@@ -89,6 +90,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
     const bool unshadowed =  // tests only (shared/config.h)
         TEST_FAULT == TEST_FAULT_POINT_LIGHT_UNSHADOWED && light.type == LIGHT_POINT;
     if (!unshadowed && anyHit(shadowOrigin, sl, sd * reach, rt)) continue;
+    if (mediaRun()) e *= globalShadowTransmittance(shadowOrigin, sl, sd * reach);  // media.md
     sum += e * reflectedLight(m, n, v, l);
   }
   if (HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE) {
@@ -109,6 +111,7 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
       if (dot(nf, l) > 0.0 && !anyHit(spawnOrigin(s, l, nf, rt), l, INFINITY, rt)) {
         vec3 sky = environmentRadiance(frame.environment, l);
         if (HAS_SPECTRAL && spectralRun) sky = liftEmission3(sky, lambdas);
+        if (mediaRun()) sky *= globalShadowTransmittance(s.position, l, INFINITY);
         sum += sky * (diffuseTerm(m, n, v, l) / pdf);
       }
     }
@@ -119,6 +122,11 @@ vec3 directLight(Material m, SurfaceHit s, vec3 n, vec3 nf, vec3 v, uint bounce,
 vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleIndex) {
   PendingRay stack[RAY_STACK_CAPACITY];
   uint sp = 0u;
+  // Parallel to the stack: the medium each ray travels in (shared/media.h), and a count of the
+  // segments so far, which keys their medium samples (docs/media.md).
+  uint mediumAt[RAY_STACK_CAPACITY];
+  mediumAt[0] = MEDIUM_GLOBAL;
+  uint mediumSegment = 0u;
   stack[sp++] = PendingRay(origin, dir, vec3(1.0), vec3(1.0), vec3(0.0), 1u, 0.0);
   vec3 radiance = vec3(0.0);
   // Parallel to the stack: the ray's companion wavelengths have dropped out (docs/spectral.md).
@@ -131,6 +139,17 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
     bool rayHeroOnly = HAS_SPECTRAL && heroOnlyAt[sp];
     Hit hit = closestHit(ray.origin, ray.dir, INFINITY, rt);
     if (ray.depth == 1u && hit.primRef != INVALID_INDEX) countRays[COUNTER_CAMERA_HITS]++;
+    uint rayMedium = HAS_MEDIA ? mediumAt[sp] : MEDIUM_GLOBAL;
+    if (mediaRun()) {
+      // Single scattering along this segment and its transmittance (docs/media.md).
+      float tEnd = hit.primRef == INVALID_INDEX ? INFINITY : hit.t;
+      uint shadows = 0u;
+      vec3 extra = HAS_ABSORPTION ? ray.sigma : vec3(0.0);
+      radiance += ray.scale * mediumInscatter(rayMedium, ray.origin, ray.dir, tEnd, extra, rt,
+                                              pixel, sampleIndex, mediumSegment++, shadows);
+      countRays[COUNTER_SHADOW] += shadows;
+      ray.scale *= mediumTransmittance(media[rayMedium], ray.origin, ray.dir, tEnd);
+    }
     if (hit.primRef == INVALID_INDEX) {
       // The full variant also runs scenes without an environment: the kind decides at run time.
       bool env = HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE;
@@ -232,6 +251,9 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
 
     // Push the refracted ray first so the reflected one is expanded next (depth-first).
     if (HAS_SPECTRAL && sp < RAY_STACK_CAPACITY) heroOnlyAt[sp] = rayHeroOnly || dispersive;
+    if (HAS_MEDIA && sp < RAY_STACK_CAPACITY) {
+      mediumAt[sp] = thin ? rayMedium : (entering ? 1u + s.material : MEDIUM_GLOBAL);
+    }
     vec3 weightT = ray.weight * wT;
     if (maxComponent(weightT) >= frame.minContribution && maxComponent(weightT) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {
@@ -244,6 +266,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
       }
     }
     if (HAS_SPECTRAL && sp < RAY_STACK_CAPACITY) heroOnlyAt[sp] = rayHeroOnly;
+    if (HAS_MEDIA && sp < RAY_STACK_CAPACITY) mediumAt[sp] = rayMedium;
     vec3 weightR = ray.weight * wR;
     if (maxComponent(weightR) >= frame.minContribution && maxComponent(weightR) > 0.0) {
       if (sp < RAY_STACK_CAPACITY) {

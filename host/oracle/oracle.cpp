@@ -98,7 +98,8 @@ Oracle::Oracle(const Scene& scene)
       lights_(scene.lights),
       background_(scene.background),
       ambient_(scene.ambient),
-      environment_(environmentOf(scene.environment)) {
+      environment_(environmentOf(scene.environment)),
+      media_(scene) {
   if (usesSurfaceAttributes(scene)) {
     Result<TextureGpuData> t = makeTextureGpuData(scene);
     if (!t.ok()) checkFailed(__FILE__, __LINE__, t.error().message);  // checkOracleSupport refuses
@@ -206,7 +207,8 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     // by the facet itself: the GPU's shadow ray, offset along Nf, crosses that facet at once.
     if (glm::dot(nFace, ls.direction) <= 0.0) continue;
     if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance, sample.time)) continue;
-    sum += ls.irradiance * localReflection(m, n, ls.direction, view, cosN);
+    sum += ls.irradiance * media_.shadowTransmittance(Ray{p, ls.direction}, ls.distance) *
+           localReflection(m, n, ls.direction, view, cosN);
   }
   if (environment_.kind() != gpu::ENV_NONE) {
     // docs/environment.md: one direction per hit from the light table of this bounce, light index
@@ -229,7 +231,8 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     if (pdf > 0.0 && cosN > 0.0) {
       ++stats.shadowRays;
       if (glm::dot(nFace, l) > 0.0 && !occludedExcluding(Ray{p, l}, ex, kInfinity, sample.time)) {
-        sum += environment_.radiance(l) * diffusePart(m, n, l, view, cosN) / pdf;
+        sum += environment_.radiance(l) * media_.shadowTransmittance(Ray{p, l}, kInfinity) *
+               diffusePart(m, n, l, view, cosN) / pdf;
       }
     }
   }
@@ -238,11 +241,29 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
 
 glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
                          const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
-                         const SampleContext& sample, Stats& stats, double path) const {
+                         const SampleContext& sample, Stats& stats, double path,
+                         uint32_t medium) const {
   Hit hit = closestHitExcluding(ray, ex, kInfinity, sample.time);
-  if (!hit.hit) {  // a miss is not attenuated
-    return environment_.kind() == gpu::ENV_NONE ? background_
-                                                : environment_.radiance(ray.direction);
+  // Single scattering and transmittance of the medium along this segment (docs/media.md).
+  glm::dvec3 scattered(0.0), mediumT(1.0);
+  if (media_.active()) {
+    const double tEnd = hit.hit ? hit.t : kInfinity;
+    OracleMedia::Visibility vis;
+    vis.occluded = [&](const Ray& r, double tMax, uint32_t exclude) {
+      return occludedExcluding(r, Exclusion{exclude, spawnEpsilon(r.origin)}, tMax, sample.time);
+    };
+    vis.closest = [&](const Ray& r, double tMax) -> std::optional<OracleMedia::Hit3> {
+      Hit h = closestHitExcluding(r, Exclusion{gpu::INVALID_INDEX, 0.0}, tMax, sample.time);
+      if (!h.hit) return std::nullopt;
+      return OracleMedia::Hit3{h.t, h.material, h.primRef};
+    };
+    scattered = media_.inscatter(medium, ray, tEnd, sigma, lights_, vis);
+    mediumT = media_.transmittance(medium, ray, tEnd);
+  }
+  if (!hit.hit) {  // a miss is not attenuated (but by a medium)
+    return scattered + mediumT * (environment_.kind() == gpu::ENV_NONE
+                                      ? background_
+                                      : environment_.radiance(ray.direction));
   }
   if (depth == 1) ++stats.cameraHits;
 
@@ -307,7 +328,7 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
       ++stats.reflectedRays;
       Ray r{p, reflected};
       l += w.reflection * trace(r, depth + 1, throughput * w.reflection, sigma, spawn, options,
-                                sample, stats, path + hit.t);
+                                sample, stats, path + hit.t, medium);
     }
     if (w.refractedDirection && glm::dot(*w.refractedDirection, frame.nFace) < 0.0 &&
         worthTracing(w.transmission)) {
@@ -316,12 +337,14 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
       glm::dvec3 inside = w.thinWalled     ? sigma
                           : frame.entering ? glm::dvec3(m.absorption)
                                            : glm::dvec3(0.0);
+      const uint32_t after =
+          media_.afterCrossing(medium, hit.material, frame.entering, w.thinWalled);
       l += w.transmission * trace(r, depth + 1, throughput * w.transmission, inside, spawn, options,
-                                  sample, stats, path + hit.t);
+                                  sample, stats, path + hit.t, after);
     }
   }
   // Beer-Lambert over the segment just travelled (unit directions: t is a distance).
-  return l * glm::exp(-sigma * hit.t);
+  return scattered + mediumT * l * glm::exp(-sigma * hit.t);
 }
 
 }  // namespace curtain::oracle

@@ -14,6 +14,7 @@
 #include "../core/scene.h"
 #include "../core/texture/texture_gpu.h"
 #include "environment.h"
+#include "media.h"
 #include "ray.h"
 #include "primitive_kinds.h"
 #include "world.h"
@@ -90,7 +91,8 @@ class Oracle {
   // `path`: the distance from the camera to ray's origin along the ray tree (ray cones).
   glm::dvec3 trace(const Ray& ray, uint32_t depth, const glm::dvec3& throughput,
                    const glm::dvec3& sigma, const Exclusion& ex, const TraceOptions& options,
-                   const SampleContext& sample, Stats& stats, double path = 0.0) const;
+                   const SampleContext& sample, Stats& stats, double path = 0.0,
+                   uint32_t medium = gpu::MEDIUM_GLOBAL) const;  // medium: shared/media.h
   // Step 4 of whitted.md for every light; area lights with one sample each at `bounce`.
   glm::dvec3 directLight(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& nFace,
                          const glm::dvec3& view, const Material& m, const Exclusion& ex,
@@ -103,6 +105,7 @@ class Oracle {
   glm::dvec3 ambient_;
   Environment environment_;  // ENV_NONE: misses see background_
   TextureGpuData textures_;  // the scene's texels and material slots (empty without textures)
+  OracleMedia media_;        // participating media (docs/media.md); inactive without
 };
 
 }  // namespace curtain::oracle

@@ -137,6 +137,7 @@ std::vector<GpuBufferInfo> bufferSizes(const Scene& scene, const GpuGeometry& g,
       {"cones", g.cones.size() * sizeof(gpu::Cone)},
       {"materials", scene.materials.size() * sizeof(gpu::Material)},
       {"lights", scene.lights.size() * sizeof(gpu::Light)},
+      {"media", usesMedia(scene.media) ? (1 + scene.materials.size()) * sizeof(gpu::Medium) : 0},
       {"sphere motion", g.sphereMotion.size() * sizeof(gpu::SphereMotion)},
       {"triangle motion", g.triangleMotion.size() * sizeof(gpu::TriangleMotion)},
       {"height fields", g.heightfields.size() * sizeof(gpu::Heightfield)},
@@ -236,6 +237,9 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
   CURTAIN_UPLOAD_AS(cones, g.cones, "cones", ReadAs::Texels)
   CURTAIN_UPLOAD(materials, scene.materials, "materials")
   CURTAIN_UPLOAD(lights, lights, "lights")
+  const std::vector<gpu::Medium> mediaRecords =
+      makeMediaGpuData(scene.media, scene.materials.size(), worldOrigin);
+  CURTAIN_UPLOAD(media, mediaRecords, "media")
   CURTAIN_UPLOAD(sphereMotion, g.sphereMotion, "sphere motion")
   CURTAIN_UPLOAD(triangleMotion, g.triangleMotion, "triangle motion")
   CURTAIN_UPLOAD(heightfields, g.heightfields, "height fields")

@@ -22,6 +22,7 @@ struct GpuBufferInfo {
 struct GpuScene {
   vk::Buffer nodes, primRefs, triangles, triangleNormals, spheres, cones, materials, lights;
   vk::Buffer sphereMotion, triangleMotion;  // motion blur only
+  vk::Buffer media;  // Medium[] (shared/media.h), scenes with media only
   vk::Buffer heightfields, heightfieldHeights, heightfieldMinMax;  // height fields only
   // Textures and vertex colours only (shared/textures.h): per-triangle attributes, texture
   // infos, every level's RGBA8 texels (an R8G8B8A8_UNORM texel view), material texture slots.

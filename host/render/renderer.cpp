@@ -158,6 +158,7 @@ void Renderer::createKernels(uint32_t maxDepth) {
   trace_->bind(gpu::BINDING_MATERIALS, gpu_.bound(gpu_.materials));
   trace_->bind(gpu::BINDING_DISPERSION, gpu_.bound(gpu_.dispersion));
   trace_->bind(gpu::BINDING_LIGHTS, gpu_.bound(gpu_.lights));
+  trace_->bind(gpu::BINDING_MEDIA, gpu_.bound(gpu_.media));
   trace_->bind(gpu::BINDING_SAMPLE_TABLES, sampleTableBuffer_);
   trace_->bind(gpu::BINDING_BLUE_NOISE_MASK, gpu_.bound(blueNoiseMask_));
   trace_->bind(gpu::BINDING_SPHERE_MOTION, gpu_.bound(gpu_.sphereMotion));

@@ -95,8 +95,8 @@ vec3 mediumTransmittance(Medium m, vec3 o, vec3 d, float tEnd) {
 // proportional to the light's 1 / r^2. The angles themselves are never formed: near +-pi/2
 // (a segment far from the light's foot point) float atan cannot tell them apart. The range is
 // the angle between (D, xa) and (D, xb), atan2(D (tb - ta), D^2 + xa xb) with xa = ta - delta,
-// and a sample is reached from ta by tan's addition theorem:
-//   t - ta = tan(phi) (D^2 + xa^2) / (D - xa tan(phi)),  phi = u (thetaB - thetaA).
+// and a sample is reached from ta by tan's addition theorem (phi = u (thetaB - thetaA)):
+//   t - ta = tan(phi) (D^2 + xa^2) / (D - xa tan(phi)).
 struct Equiangular {
   float delta;
   float dist;   // D > 0
@@ -124,14 +124,24 @@ float equiangularPdfAtOffset(Equiangular e, float x) {  // x = t - delta
 float equiangularPdf(Equiangular e, float t) { return equiangularPdfAtOffset(e, t - e.delta); }
 
 // The inverse CDF at u in [0, 1), and its pdf (0 when rounding takes it past an infinite end).
+// For phi < pi / 2 the form above; beyond (only when the segment starts before the light's foot
+// point, xa < 0) the same divided by tan(phi), with cot(phi) = -tan(phi - pi / 2):
+//   t - ta = (D^2 + xa^2) / (-xa - D tan(phi - pi / 2)).
+// Both denominators vanish only at the true pole (thetaA + phi = pi / 2, t infinite).
 float equiangularSample(Equiangular e, float u, out float pdf) {
-  float tp = tan(u * e.span);
-  float den = e.dist - e.xa * tp;
-  if (!(den > 0.0)) {
+  float phi = u * e.span;
+  float r2 = e.dist * e.dist + e.xa * e.xa;
+  float s;
+  if (phi < 0.5 * PI) {
+    float tp = tan(phi);
+    s = tp * (r2 / (e.dist - e.xa * tp));
+  } else {
+    s = r2 / (-e.xa - e.dist * tan(phi - 0.5 * PI));
+  }
+  if (!(s >= 0.0) || isinf(s)) {
     pdf = 0.0;
     return INFINITY;
   }
-  float s = tp * ((e.dist * e.dist + e.xa * e.xa) / den);
   pdf = equiangularPdfAtOffset(e, e.xa + s);
   return e.ta + s;
 }

@@ -291,7 +291,8 @@ TEST(JsonSceneErrors, MaterialMessages) {
             "non-negative numbers, got \"red\"");
   EXPECT_EQ(parseError(R"({"materials": {"a/b": {"kdd": 1}}})"),
             "scene.json: /materials/a~1b/kdd: unknown key (allowed: kd, ks, shininess, kr, kt, "
-            "ior, absorption, emission, roughness, fresnel, conductor, normalized, thin, medium)");
+            "ior, absorption, emission, roughness, fresnel, conductor, normalized, thin, dispersion, "
+            "medium)");
   EXPECT_EQ(parseError(R"({"materials": {"": {}}})"),
             "scene.json: /materials/: material names must not be empty");
   EXPECT_EQ(parseError(R"({"materials": [1]})"),

@@ -122,17 +122,25 @@ TEST_F(ShaderLibMedia, EquiangularInverseCdfAndPdf) {
   std::vector<uint32_t> out = runUnitKernel(ctx(), "unit_media", in, kIn, kOut, 1);
   ASSERT_EQ(out.size(), n * kOut);
   FunctionFigures cdf{"equiangularSample"}, pdf{"equiangularPdf"};
-  // Measured 77.7: lavapipe's tan (sin / cos, which Vulkan only bounds to 2^-11 absolute) puts
-  // ~2e-5 relative on tan(phi); bound 128. The pdf is taken at the sample itself, so the two stay
-  // consistent: measured 8.5, bound 32.
-  cdf.boundUlps = 128;
-  pdf.boundUlps = 32;
+  // Measured 156 (CDF) and 643 (pdf): lavapipe's tan and atan2 are far from correctly rounded
+  // (Vulkan bounds atan only to 4096 ulp, sin and cos to 2^-11 absolute); the pdf's range
+  // atan2(D (tb - ta), D^2 + xa xb) carries ~4e-5 relative in the second quadrant (a segment that
+  // starts before the light's foot point and runs to infinity), the sample ~2e-5 through tan.
+  // Bounds 256 and 1024: an error of the density at the 1e-4 level, far below any render's noise
+  // (the airlight test's mean error is 1.7e-3, bound 3e-3).
+  cdf.boundUlps = 256;
+  pdf.boundUlps = 1024;
   size_t notEqual = 0;
   for (size_t i = 0; i < n; ++i) {
     const Case& c = cases[i];
     const oracle::EquiangularReference ref(oracle::Ray{glm::dvec3(c.o), glm::dvec3(c.d)},
                                            glm::dvec3(c.p), c.ta, c.tb);
     const double t = asFloat(out[kOut * i]);
+    // Every u < 1 gives a finite t in the segment (up to its rounding).
+    if (!std::isfinite(t) || t < c.ta * (1 - 1e-6) || t > double(c.tb) * (1 + 1e-6)) {
+      if (++cdf.unexplained <= 5) ADD_FAILURE() << "t " << t << " outside [" << c.ta << ", " << c.tb << "]";
+      continue;
+    }
     const double span = ref.thetaB - ref.thetaA;
     const double u = (std::atan2(t - ref.delta, ref.dist) - ref.thetaA) / span;
     const double pRef = ref.pdf(t);
