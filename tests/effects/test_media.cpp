@@ -1,7 +1,8 @@
 // Participating media on the GPU and in the oracle (docs/media.md): transmittance against
 // Beer-Lambert, single scattering of a point light in an infinite homogeneous medium against the
-// closed-form airlight integral of Sun, Ramamoorthi, Narasimhan & Nayar 2005, and the planet
-// atmosphere of scenes/atmosphere.json (blue zenith, red low sun), GPU against the oracle.
+// closed-form airlight integral of Sun, Ramamoorthi, Narasimhan & Nayar 2005, the planet
+// atmosphere of scenes/atmosphere.json (blue zenith, red low sun), and a scattering interior lit
+// from outside through its own boundary, GPU against the oracle.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -220,6 +221,51 @@ TEST_F(Media, AtmosphereHasABlueZenithAndARedLowSun) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(zenithGpu[k], zenithOracle[k], 0.1 * zenithOracle[k]) << k;
     EXPECT_NEAR(sunGpu[k], sunOracle[k], 0.1 * sunOracle[k]) << k;
+  }
+}
+
+TEST_F(Media, ScatteringInsideAClosedSphereSeesTheLightOutside) {
+  // An index-matched (ior 1, kt 1) sphere whose interior scatters and absorbs, a point light
+  // outside: light reaches the inside through the sphere's own boundary, which is clear for
+  // shadow rays from inside it (docs/media.md), so the sphere glows; GPU against the oracle.
+  Scene s;
+  s.source = "<test: scattering sphere>";
+  Material glass = makeDiffuseMaterial(glm::vec3(0.0f), true);
+  glass.transmission = glm::vec3(1.0f);
+  glass.ior = 1.0f;
+  glass.absorption = glm::vec3(0.2f, 0.1f, 0.05f);
+  s.materials.push_back(glass);
+  s.spheres.push_back(SphereDesc{glm::vec3(0.0f), 1.0f, 0});
+  s.lights.push_back(makePointLight(glm::vec3(2.0f, 2.0f, 2.0f), glm::vec3(10.0f), true));
+  s.camera.position = glm::vec3(0.0f, 0.0f, 4.0f);
+  s.camera.target = glm::vec3(0.0f);
+  s.camera.verticalFovRadians = 0.6f;
+  s.hasCamera = true;
+  gpu::Medium inside{};
+  inside.sigmaS = glm::vec3(0.5f, 1.0f, 1.5f);
+  inside.phase = gpu::PHASE_HENYEY_GREENSTEIN;
+  inside.g = 0.4f;
+  s.media.interior.push_back(inside);
+  RenderOptions ro;
+  ro.width = 24;
+  ro.height = 24;
+  ro.maxDepth = 3;
+  OracleComparison c = renderAndCompareWithOracle(ctx(), s, ro, 64, "Media", "scattering_sphere");
+  ASSERT_FALSE(c.gpu.image.pixels.empty());
+  ASSERT_FALSE(c.oracle.pixels.empty());
+  const glm::dvec3 g = regionMean(c.gpu.image, 12, 12, 8), o = regionMean(c.oracle, 12, 12, 8);
+  const glm::dvec3 rel = glm::abs(g - o) / o;
+  std::printf("[media] scattering sphere mean over the disc  GPU (%.5f %.5f %.5f)  oracle (%.5f "
+              "%.5f %.5f)  relative difference (%.1e %.1e %.1e)\n", g.r, g.g, g.b, o.r, o.g, o.b,
+              rel.r, rel.g, rel.b);
+  for (int k = 0; k < 3; ++k) {
+    // Not black: measured oracle (0.0102 0.0143 0.0155); a boundary that blocked the shadow
+    // rays from inside would give 0.
+    EXPECT_GT(o[k], 2e-3) << k;
+    EXPECT_GT(g[k], 2e-3) << k;
+    // 64 spp of one distance sample per segment and light against 256 quadrature nodes:
+    // measured (3.2e-4 3.0e-4 1.2e-5), bound 5e-3.
+    EXPECT_LT(rel[k], 5e-3) << k;
   }
 }
 
