@@ -3,8 +3,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "../core/gpu_geometry.h"
+#include "../core/spectral/dispersion.h"
 #include "alpha_mask.h"
 #include "area_lights.h"
 #include "gltf_brdf.h"
@@ -13,6 +15,7 @@
 #include "optics.h"
 #include "primitive_kinds.h"
 #include "scattering.h"
+#include "spectral_oracle.h"
 #include "surface.h"
 #include "surface_textures.h"
 #include "warps.h"
@@ -98,6 +101,7 @@ Oracle::Oracle(const Scene& scene)
       lights_(scene.lights),
       background_(scene.background),
       ambient_(scene.ambient),
+      dispersion_(scene.dispersion),
       environment_(environmentOf(scene.environment)),
       media_(scene) {
   if (usesSurfaceAttributes(scene)) {
@@ -200,6 +204,9 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     } else {
       ls = sampleLight(light, p);
     }
+    if (isSpectral(sample.wavelengths)) {
+      ls.irradiance = spectralRadiance(ls.irradiance, sample.wavelengths);
+    }
     double cosN = glm::dot(n, ls.direction);
     if (cosN <= 0.0) continue;
     ++stats.shadowRays;
@@ -231,7 +238,9 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     if (pdf > 0.0 && cosN > 0.0) {
       ++stats.shadowRays;
       if (glm::dot(nFace, l) > 0.0 && !occludedExcluding(Ray{p, l}, ex, kInfinity, sample.time)) {
-        sum += environment_.radiance(l) * media_.shadowTransmittance(Ray{p, l}, kInfinity) *
+        glm::dvec3 sky = environment_.radiance(l);
+        if (isSpectral(sample.wavelengths)) sky = spectralRadiance(sky, sample.wavelengths);
+        sum += sky * media_.shadowTransmittance(Ray{p, l}, kInfinity) *
                diffusePart(m, n, l, view, cosN) / pdf;
       }
     }
@@ -261,9 +270,10 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
     mediumT = media_.transmittance(medium, ray, tEnd);
   }
   if (!hit.hit) {  // a miss is not attenuated (but by a medium)
-    return scattered + mediumT * (environment_.kind() == gpu::ENV_NONE
-                                      ? background_
-                                      : environment_.radiance(ray.direction));
+    glm::dvec3 sky = environment_.kind() == gpu::ENV_NONE ? background_
+                                                          : environment_.radiance(ray.direction);
+    if (isSpectral(sample.wavelengths)) sky = spectralRadiance(sky, sample.wavelengths);
+    return scattered + mediumT * sky;
   }
   if (depth == 1) ++stats.cameraHits;
 
@@ -278,16 +288,38 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
     hit.shadingNormal = normalMapped(slots, textures_, tri, sample.time, hit.u, hit.v, coneWidth,
                                      ray.direction, hit.shadingNormal);
   }
+  if (isSpectral(sample.wavelengths)) m = spectralMaterial(m, sample.wavelengths);
   glm::dvec3 p = ray.origin + hit.t * ray.direction;
   SurfaceFrame frame = orientSurface(ray.direction, hit);
   Exclusion spawn{hit.primRef, spawnEpsilon(p)};
 
-  glm::dvec3 l = glm::dvec3(m.emission) + ambient_ * glm::dvec3(m.diffuse);
+  const glm::dvec3 ambient =
+      isSpectral(sample.wavelengths) ? spectralRadiance(ambient_, sample.wavelengths) : ambient_;
+  glm::dvec3 l = glm::dvec3(m.emission) + ambient * glm::dvec3(m.diffuse);
   const uint32_t bounce = depth - 1;  // 0 at the camera ray's hit
   l += directLight(p, frame.n, frame.nFace, -ray.direction, m, spawn, bounce, sample, stats);
 
   if (depth < options.maxDepth) {
     SecondaryWeights w = secondaryWeights(m, ray.direction, frame);
+    // Dispersion (docs/spectral.md): each wavelength with its own IOR, Fresnel and total internal
+    // reflection; its refracted ray is traced on its own below (the kernel follows the hero only).
+    std::optional<glm::dvec3> dispersedDirection[3];
+    glm::dvec3 dispersedWeight(0.0);
+    const bool disperses = isSpectral(sample.wavelengths) && hit.material < dispersion_.size() &&
+                           spectral::isDispersive(dispersion_[hit.material]) && !isGltf(m) &&
+                           (m.flags & gpu::MATERIAL_THIN_WALLED) == 0u;
+    if (disperses) {
+      for (int i = 0; i < 3; ++i) {
+        Material mi = m;
+        mi.ior = float(
+            spectral::dispersiveIor(dispersion_[hit.material], m.ior, sample.wavelengths[i]));
+        const SecondaryWeights wi = secondaryWeights(mi, ray.direction, frame);
+        w.reflection[i] = wi.reflection[i];
+        dispersedDirection[i] = wi.refractedDirection;
+        if (wi.refractedDirection) dispersedWeight[i] = wi.transmission[i];
+      }
+      w.refractedDirection.reset();
+    }
     // Traced only when it can matter: max(throughput * w) >= minContribution, and never with zero
     // weight (with minContribution = 0 that would grow a full binary tree of useless rays).
     auto worthTracing = [&](const glm::dvec3& weight) {
@@ -341,6 +373,20 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
           media_.afterCrossing(medium, hit.material, frame.entering, w.thinWalled);
       l += w.transmission * trace(r, depth + 1, throughput * w.transmission, inside, spawn, options,
                                   sample, stats, path + hit.t, after);
+    }
+    for (int i = 0; disperses && i < 3; ++i) {
+      glm::dvec3 wi(0.0);
+      wi[i] = dispersedWeight[i];
+      if (!dispersedDirection[i] || glm::dot(*dispersedDirection[i], frame.nFace) >= 0.0 ||
+          !worthTracing(wi)) {
+        continue;
+      }
+      ++stats.refractedRays;
+      Ray r{p, glm::normalize(*dispersedDirection[i])};
+      const glm::dvec3 inside = frame.entering ? glm::dvec3(m.absorption) : glm::dvec3(0.0);
+      const uint32_t after = media_.afterCrossing(medium, hit.material, frame.entering, false);
+      l += wi * trace(r, depth + 1, throughput * wi, inside, spawn, options, sample, stats,
+                      path + hit.t, after);
     }
   }
   // Beer-Lambert over the segment just travelled (unit directions: t is a distance).

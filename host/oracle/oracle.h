@@ -47,6 +47,7 @@ struct SampleContext {
   uint32_t sample = 0;                   // the sample index s
   double time = 0.0;                     // scene time: moving primitives at their keyed pose then
   double pixelSpread = 0.0;              // ray-cone spread, radians per pixel (textures only)
+  glm::dvec3 wavelengths{0.0};           // spectral scenes: one wavelength (nm) per channel
 };
 
 // Whether the oracle can render this scene: every light type of gpu_types.h (point, spot,
@@ -103,6 +104,7 @@ class Oracle {
   std::vector<Light> lights_;
   glm::dvec3 background_;
   glm::dvec3 ambient_;
+  std::vector<gpu::MaterialDispersion> dispersion_;  // Scene::dispersion (docs/spectral.md)
   Environment environment_;  // ENV_NONE: misses see background_
   TextureGpuData textures_;  // the scene's texels and material slots (empty without textures)
   OracleMedia media_;        // participating media (docs/media.md); inactive without

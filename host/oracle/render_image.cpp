@@ -7,6 +7,7 @@
 
 #include "../core/feature_set.h"
 #include "../core/sample_tables.h"
+#include "../core/spectral/spectrum.h"
 #include "camera.h"
 #include "surface_textures.h"
 #include "warps.h"
@@ -49,6 +50,7 @@ Result<OracleImage> render(const Scene& scene, uint32_t width, uint32_t height,
 
   const CameraModel& cam = camera.value();
   const bool motion = hasMotion(scene);
+  const bool spectralScene = analyzeScene(scene, options.maxDepth).has(gpu::FEATURE_SPECTRAL);
   const double pixelSpread = pixelSpreadAngle(scene.camera, height);
   const Oracle oracle(scene);
   OracleImage image;
@@ -69,8 +71,13 @@ Result<OracleImage> render(const Scene& scene, uint32_t width, uint32_t height,
       const double u = samplePoint(tables, gpu::SAMPLE_DIM_TIME, 0, 0, x, y, s).x;
       context.time = cam.shutterOpen + (cam.shutterClose - cam.shutterOpen) * u;
     }
+    if (spectralScene) {  // docs/spectral.md: the kernel's wavelengths, the oracle's own lift
+      context.wavelengths = spectral::heroWavelengths(
+          samplePoint(tables, gpu::SAMPLE_DIM_WAVELENGTH, 0, 0, x, y, s).x);
+    }
     std::optional<Ray> ray = cameraRay(cam, x, y, sub, lens);
-    return ray ? oracle.radiance(*ray, options, context, &stats) : glm::dvec3(0.0);
+    const glm::dvec3 l = ray ? oracle.radiance(*ray, options, context, &stats) : glm::dvec3(0.0);
+    return spectralScene ? spectral::spectralSampleToRgb(l, context.wavelengths) : l;
   };
 
   // Rows are handed out one at a time (rows cost very different amounts); every pixel is computed

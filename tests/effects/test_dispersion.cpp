@@ -17,14 +17,15 @@
 namespace curtain::test {
 namespace {
 
-std::string sceneText(bool dispersive) {
+// dispersion: the glass's "dispersion" value, or "" for none.
+std::string sceneText(const std::string& dispersion) {
   return std::string(R"({
   "camera": { "position": [0, 1.2, 4.5], "lookAt": [0, 0.6, 0], "fov": 40 },
   "settings": { "maxDepth": 6 },
   "background": [0.6, 0.6, 0.6],
   "materials": {
     "glass": { "kd": 0, "kr": 1, "kt": 1, "ior": 1.5, "fresnel": true)") +
-         (dispersive ? R"(, "dispersion": { "cauchy": [1.5, 0] })" : "") + R"( },
+         (dispersion.empty() ? "" : R"(, "dispersion": )" + dispersion) + R"( },
     "red": { "kd": [0.8, 0.15, 0.1], "normalized": true },
     "green": { "kd": [0.1, 0.7, 0.2], "normalized": true },
     "blue": { "kd": [0.1, 0.2, 0.9], "normalized": true }
@@ -41,11 +42,70 @@ std::string sceneText(bool dispersive) {
 })";
 }
 
+constexpr const char* kConstantIor = R"({ "cauchy": [1.5, 0] })";
+
+// Worst relative difference of the image means per channel, and of 8 x 6 block sums (relative
+// to the block's sum plus 0.05 per pixel, so that dark blocks are not judged by their noise).
+struct ImageAgreement {
+  double mean = 0.0, block = 0.0;
+};
+ImageAgreement agreement(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b,
+                         uint32_t width, uint32_t height) {
+  ImageAgreement r;
+  glm::dvec3 ma(0.0), mb(0.0);
+  for (size_t i = 0; i < a.size(); ++i) {
+    ma += a[i];
+    mb += b[i];
+  }
+  for (int c = 0; c < 3; ++c) r.mean = std::max(r.mean, std::abs(mb[c] / ma[c] - 1.0));
+  for (uint32_t by = 0; by + 6 <= height; by += 6) {
+    for (uint32_t bx = 0; bx + 8 <= width; bx += 8) {
+      glm::dvec3 sa(0.0), sb(0.0);
+      for (uint32_t y = by; y < by + 6; ++y) {
+        for (uint32_t x = bx; x < bx + 8; ++x) {
+          sa += a[y * width + x];
+          sb += b[y * width + x];
+        }
+      }
+      for (int c = 0; c < 3; ++c) {
+        r.block = std::max(r.block, std::abs(sb[c] - sa[c]) / std::max(sa[c] + 0.05 * 48, 1e-9));
+      }
+    }
+  }
+  return r;
+}
+
+std::vector<glm::dvec3> widened(const LinearImage& image) {
+  return std::vector<glm::dvec3>(image.pixels.begin(), image.pixels.end());
+}
+
 class Dispersion : public GpuTest {};
 
+// The GPU's spectral kernel (hero only through a dispersive refraction, x3) against the oracle's
+// spectral mode (every wavelength along its own refraction), same sample tables and wavelengths.
+TEST_F(Dispersion, GpuSpectralAgreesWithTheOracle) {
+  RenderOptions ro;
+  ro.width = 64;
+  ro.height = 48;
+  ro.maxDepth = 6;
+  for (const auto& [name, dispersion] :
+       {std::pair{"constant_ior", kConstantIor}, std::pair{"sf11", R"({ "glass": "SF11" })"}}) {
+    Result<Scene> scene = parseJsonScene(sceneText(dispersion), "spectral.json", ".");
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    OracleComparison c =
+        renderAndCompareWithOracle(ctx(), scene.value(), ro, 32, "Dispersion", name);
+    const ImageAgreement a =
+        agreement(widened(c.oracle), widened(c.gpu.image), ro.width, ro.height);
+    std::printf("%s: GPU vs oracle image means worst relative %.3g, 8x6 blocks worst %.3g\n", name,
+                a.mean, a.block);
+    EXPECT_LT(a.mean, 0.01) << name;   // measured 1.8e-3 (both scenes), bound 0.01
+    EXPECT_LT(a.block, 0.12) << name;  // measured 0.066 (colour noise, 32 spp), bound 0.12
+  }
+}
+
 TEST_F(Dispersion, ConstantIorSpectralMatchesRgb) {
-  Result<Scene> rgbScene = parseJsonScene(sceneText(false), "rgb.json", ".");
-  Result<Scene> spectralScene = parseJsonScene(sceneText(true), "spectral.json", ".");
+  Result<Scene> rgbScene = parseJsonScene(sceneText(""), "rgb.json", ".");
+  Result<Scene> spectralScene = parseJsonScene(sceneText(kConstantIor), "spectral.json", ".");
   ASSERT_TRUE(rgbScene.ok()) << rgbScene.error().message;
   ASSERT_TRUE(spectralScene.ok()) << spectralScene.error().message;
   EXPECT_FALSE(analyzeScene(rgbScene.value(), 6).has(gpu::FEATURE_SPECTRAL));
