@@ -148,7 +148,7 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
       radiance += ray.scale * mediumInscatter(rayMedium, ray.origin, ray.dir, tEnd, extra, rt,
                                               pixel, sampleIndex, mediumSegment++, shadows);
       countRays[COUNTER_SHADOW] += shadows;
-      ray.scale *= mediumTransmittance(media[rayMedium], ray.origin, ray.dir, tEnd);
+      ray.scale *= mediumTransmittance(mediumRecord(rayMedium), ray.origin, ray.dir, tEnd);
     }
     if (hit.primRef == INVALID_INDEX) {
       // The full variant also runs scenes without an environment: the kind decides at run time.
@@ -318,6 +318,7 @@ void main() {
     if (HAS_SPECTRAL && spectralRun) {
       lambdas = sampleHeroWavelengths(
           samplePoint(SAMPLE_DIM_WAVELENGTH, 0u, 0u, pixel, sampleIndex).x);
+      mediumLambdas = lambdas;  // the media's records at these wavelengths (docs/media.md)
     }
     vec3 origin, dir;
     vec3 l = vec3(0.0);

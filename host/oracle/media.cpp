@@ -3,8 +3,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "../core/spectral/spectrum.h"
 #include "area_lights.h"
 #include "lighting.h"
+#include "spectral_oracle.h"
 
 namespace curtain::oracle {
 namespace {
@@ -22,6 +24,24 @@ glm::dvec3 attenuation(const glm::dvec3& sigma, double len) {
 }
 
 bool hasMedium(const gpu::Medium& m) { return glm::any(glm::greaterThan(sigmaT(m), glm::dvec3(0.0))); }
+
+// The record at the wavelengths l (nm; 0: RGB, unchanged), docs/media.md "Spectral transport":
+// absorption and non-Rayleigh scattering lifted as reflectances (host/core/spectral), Rayleigh
+// scattering by sigma (550 nm / lambda)^4 from the green channel's value, computed in double.
+gpu::Medium atWavelengths(const gpu::Medium& m, const glm::dvec3& l) {
+  if (!isSpectral(l)) return m;
+  gpu::Medium s = m;
+  for (int c = 0; c < 3; ++c) {
+    s.sigmaA[c] = float(spectral::liftReflectance(glm::dvec3(m.sigmaA), l[c]));
+    if (m.phase == gpu::PHASE_RAYLEIGH) {
+      const double r = double(gpu::RAYLEIGH_LAMBDA_G) / l[c];
+      s.sigmaS[c] = float(double(m.sigmaS.g) * (r * r) * (r * r));
+    } else {
+      s.sigmaS[c] = float(spectral::liftReflectance(glm::dvec3(m.sigmaS), l[c]));
+    }
+  }
+  return s;
+}
 
 }  // namespace
 
@@ -106,18 +126,20 @@ uint32_t OracleMedia::afterCrossing(uint32_t current, uint32_t material, bool en
   return entering ? 1 + material : gpu::MEDIUM_GLOBAL;
 }
 
-glm::dvec3 OracleMedia::transmittance(uint32_t medium, const Ray& ray, double tEnd) const {
+glm::dvec3 OracleMedia::transmittance(uint32_t medium, const Ray& ray, double tEnd,
+                                      const glm::dvec3& wavelengths) const {
   if (!active()) return glm::dvec3(1.0);
-  return mediumTransmittance(media_[medium], ray, tEnd);
+  return mediumTransmittance(atWavelengths(media_[medium], wavelengths), ray, tEnd);
 }
 
-glm::dvec3 OracleMedia::shadowTransmittance(const Ray& ray, double distance) const {
-  return transmittance(gpu::MEDIUM_GLOBAL, ray, distance);
+glm::dvec3 OracleMedia::shadowTransmittance(const Ray& ray, double distance,
+                                            const glm::dvec3& wavelengths) const {
+  return transmittance(gpu::MEDIUM_GLOBAL, ray, distance, wavelengths);
 }
 
 glm::dvec3 OracleMedia::lightAt(uint32_t medium, const glm::dvec3& x, const Light& light,
                                 glm::dvec2 u, const glm::dvec3& extraSigma, const Visibility& vis,
-                                glm::dvec3& toLight) const {
+                                const glm::dvec3& wavelengths, glm::dvec3& toLight) const {
   LightSample ls;
   if (isAreaLight(light)) {
     const AreaLightPoint y = sampleAreaLight(light, u);
@@ -132,29 +154,31 @@ glm::dvec3 OracleMedia::lightAt(uint32_t medium, const glm::dvec3& x, const Ligh
   } else {
     ls = sampleLight(light, x);
   }
+  if (isSpectral(wavelengths)) ls.irradiance = spectralRadiance(ls.irradiance, wavelengths);
   toLight = ls.direction;
   const Ray shadow{x, ls.direction};
   if (medium == gpu::MEDIUM_GLOBAL) {
     if (vis.occluded(shadow, ls.distance, gpu::INVALID_INDEX)) return glm::dvec3(0.0);
-    return ls.irradiance * shadowTransmittance(shadow, ls.distance);
+    return ls.irradiance * shadowTransmittance(shadow, ls.distance, wavelengths);
   }
   // Inside a closed object: its own boundary is clear for shadow rays (docs/media.md); any
   // other surface blocks.
-  const glm::dvec3 inside = sigmaT(media_[medium]) + extraSigma;
+  const glm::dvec3 inside = sigmaT(atWavelengths(media_[medium], wavelengths)) + extraSigma;
   const std::optional<Hit3> exit = vis.closest(shadow, ls.distance);
   if (!exit) return ls.irradiance * attenuation(inside, ls.distance);
   if (exit->material + 1 != medium) return glm::dvec3(0.0);
   const Ray out{x + exit->t * ls.direction, ls.direction};
   const double rest = ls.distance - exit->t;
   if (vis.occluded(out, rest, exit->primRef)) return glm::dvec3(0.0);
-  return ls.irradiance * attenuation(inside, exit->t) * shadowTransmittance(out, rest);
+  return ls.irradiance * attenuation(inside, exit->t) * shadowTransmittance(out, rest, wavelengths);
 }
 
 glm::dvec3 OracleMedia::inscatter(uint32_t medium, const Ray& ray, double tEnd,
                                   const glm::dvec3& extraSigma, const std::vector<Light>& lights,
-                                  const Visibility& vis, uint32_t nodes) const {
+                                  const Visibility& vis, uint32_t nodes,
+                                  const glm::dvec3& wavelengths) const {
   if (!active() || !hasMedium(media_[medium])) return glm::dvec3(0.0);
-  const gpu::Medium& m = media_[medium];
+  const gpu::Medium m = atWavelengths(media_[medium], wavelengths);
   if (!glm::any(glm::greaterThan(m.sigmaS, glm::vec3(0.0f)))) return glm::dvec3(0.0);
   const std::optional<glm::dvec2> span = mediumSpan(m, ray, tEnd);
   if (!span) return glm::dvec3(0.0);
@@ -192,7 +216,7 @@ glm::dvec3 OracleMedia::inscatter(uint32_t medium, const Ray& ray, double tEnd,
         for (int gx = 0; gx < grid; ++gx) {
           glm::dvec3 l;
           const glm::dvec2 uv((gx + 0.5) / grid, (gy + 0.5) / grid);
-          const glm::dvec3 e = lightAt(medium, x, light, uv, extraSigma, vis, l);
+          const glm::dvec3 e = lightAt(medium, x, light, uv, extraSigma, vis, wavelengths, l);
           light3 += e * phaseFunction(m.phase, m.g, glm::dot(l, ray.direction));
         }
       }

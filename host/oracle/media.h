@@ -59,23 +59,29 @@ class OracleMedia {
     std::function<bool(const Ray&, double tMax, uint32_t exclude)> occluded;
     std::function<std::optional<Hit3>(const Ray&, double tMax)> closest;
   };
+  // `wavelengths` (nm, one per channel; 0: RGB) of a spectral render: the records are seen at
+  // them (docs/media.md "Spectral transport") and the lights lifted as radiances.
   // Transmittance of the medium `medium` over the segment (1 when there is none).
-  glm::dvec3 transmittance(uint32_t medium, const Ray& ray, double tEnd) const;
+  glm::dvec3 transmittance(uint32_t medium, const Ray& ray, double tEnd,
+                           const glm::dvec3& wavelengths = glm::dvec3(0.0)) const;
   // The global medium's transmittance of a shadow ray (1 without one).
-  glm::dvec3 shadowTransmittance(const Ray& ray, double distance) const;
+  glm::dvec3 shadowTransmittance(const Ray& ray, double distance,
+                                 const glm::dvec3& wavelengths = glm::dvec3(0.0)) const;
   // Light scattered once toward -ray.direction along the segment 0 < t < tEnd of ray in
   // `medium`, from every punctual and area light (docs/media.md), with `extraSigma` (the
   // interior's Material::absorption) added to the extinction. Quadrature: `nodes` midpoints in
   // the equiangular angle (point and spot lights) or in the exponential CDF (the rest).
   glm::dvec3 inscatter(uint32_t medium, const Ray& ray, double tEnd,
                        const glm::dvec3& extraSigma, const std::vector<Light>& lights,
-                       const Visibility& vis, uint32_t nodes = 256) const;
+                       const Visibility& vis, uint32_t nodes = 256,
+                       const glm::dvec3& wavelengths = glm::dvec3(0.0)) const;
 
  private:
   // Light from light `k` (one point of it for area lights: u) reaching x toward the ray, times
   // the media's transmittance and visibility; 0 when blocked.
   glm::dvec3 lightAt(uint32_t medium, const glm::dvec3& x, const Light& light, glm::dvec2 u,
-                     const glm::dvec3& extraSigma, const Visibility& vis, glm::dvec3& toLight) const;
+                     const glm::dvec3& extraSigma, const Visibility& vis,
+                     const glm::dvec3& wavelengths, glm::dvec3& toLight) const;
   std::vector<gpu::Medium> media_;  // as the GPU's table (shared/media.h); empty without media
   std::vector<glm::dvec3> interiorAbsorption_;  // per material: Material::absorption
 };

@@ -214,7 +214,8 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
     // by the facet itself: the GPU's shadow ray, offset along Nf, crosses that facet at once.
     if (glm::dot(nFace, ls.direction) <= 0.0) continue;
     if (occludedExcluding(Ray{p, ls.direction}, ex, ls.distance, sample.time)) continue;
-    sum += ls.irradiance * media_.shadowTransmittance(Ray{p, ls.direction}, ls.distance) *
+    sum += ls.irradiance *
+           media_.shadowTransmittance(Ray{p, ls.direction}, ls.distance, sample.wavelengths) *
            localReflection(m, n, ls.direction, view, cosN);
   }
   if (environment_.kind() != gpu::ENV_NONE) {
@@ -240,7 +241,7 @@ glm::dvec3 Oracle::directLight(const glm::dvec3& p, const glm::dvec3& n, const g
       if (glm::dot(nFace, l) > 0.0 && !occludedExcluding(Ray{p, l}, ex, kInfinity, sample.time)) {
         glm::dvec3 sky = environment_.radiance(l);
         if (isSpectral(sample.wavelengths)) sky = spectralRadiance(sky, sample.wavelengths);
-        sum += sky * media_.shadowTransmittance(Ray{p, l}, kInfinity) *
+        sum += sky * media_.shadowTransmittance(Ray{p, l}, kInfinity, sample.wavelengths) *
                diffusePart(m, n, l, view, cosN) / pdf;
       }
     }
@@ -266,8 +267,8 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
       if (!h.hit) return std::nullopt;
       return OracleMedia::Hit3{h.t, h.material, h.primRef};
     };
-    scattered = media_.inscatter(medium, ray, tEnd, sigma, lights_, vis);
-    mediumT = media_.transmittance(medium, ray, tEnd);
+    scattered = media_.inscatter(medium, ray, tEnd, sigma, lights_, vis, 256, sample.wavelengths);
+    mediumT = media_.transmittance(medium, ray, tEnd, sample.wavelengths);
   }
   if (!hit.hit) {  // a miss is not attenuated (but by a medium)
     glm::dvec3 sky = environment_.kind() == gpu::ENV_NONE ? background_

@@ -3,11 +3,13 @@
 // once toward the eye along a ray segment, with one distance sample per segment and light
 // (equiangular for point and spot lights, exponential otherwise) and one shadow ray each.
 // Multiple scattering is not modelled. Needs lib/frame.glsl, lib/shading.glsl (lights, shadow
-// rays, spawnOrigin) and lib/media.glsl.
+// rays, spawnOrigin) and lib/media.glsl. In a spectral render the records and the lights are
+// seen at the sample's wavelengths (mediumLambdas, docs/media.md "Spectral transport").
 #ifndef CURTAIN_LIB_MEDIA_TRANSPORT_GLSL
 #define CURTAIN_LIB_MEDIA_TRANSPORT_GLSL
 #include "lib/media.glsl"
 #include "lib/sampling.glsl"
+#include "lib/spectrum.glsl"
 
 layout(scalar, binding = BINDING_MEDIA) readonly buffer MediumBuffer { Medium media[]; };
 
@@ -15,9 +17,33 @@ layout(scalar, binding = BINDING_MEDIA) readonly buffer MediumBuffer { Medium me
 // is the 16-byte placeholder (0 records).
 bool mediaRun() { return HAS_MEDIA && media.length() > 0; }
 
+// The spectral kernel's wavelengths (nm) for the current camera sample, one per channel; 0 in an
+// RGB render, which then reads the records unchanged.
+vec3 mediumLambdas = vec3(0.0);
+bool mediumSpectral() { return HAS_SPECTRAL && mediumLambdas.x > 0.0; }
+
+// Record mi at the current sample's wavelengths: absorption and non-Rayleigh scattering lifted as
+// reflectances are (lib/spectrum.glsl), Rayleigh scattering by its lambda^-4 law from the green
+// channel's coefficient, read as the value at RAYLEIGH_LAMBDA_G = 550 nm (shared/media.h).
+Medium mediumRecord(uint mi) {
+  Medium m = media[mi];
+  if (mediumSpectral()) {
+    m.sigmaA = liftReflectance3(m.sigmaA, mediumLambdas);
+    if (m.phase == PHASE_RAYLEIGH) {
+      float ref = m.sigmaS.y;
+      m.sigmaS = vec3(rayleighSigmaS(ref, RAYLEIGH_LAMBDA_G, mediumLambdas.x),
+                      rayleighSigmaS(ref, RAYLEIGH_LAMBDA_G, mediumLambdas.y),
+                      rayleighSigmaS(ref, RAYLEIGH_LAMBDA_G, mediumLambdas.z));
+    } else {
+      m.sigmaS = liftReflectance3(m.sigmaS, mediumLambdas);
+    }
+  }
+  return m;
+}
+
 // The global medium's transmittance along a shadow ray o + t l, 0 <= t <= dist.
 vec3 globalShadowTransmittance(vec3 o, vec3 l, float dist) {
-  return mediumTransmittance(media[MEDIUM_GLOBAL], o, l, dist);
+  return mediumTransmittance(mediumRecord(MEDIUM_GLOBAL), o, l, dist);
 }
 
 // A value in [0, 1) for distance and light-point samples: a hash of the pixel, the sample, the
@@ -49,7 +75,7 @@ bool mediumLightAt(uint mi, vec3 x, Light light, vec2 u, vec3 extraSigma, RayTim
     e *= globalShadowTransmittance(x, l, sd);
     return true;
   }
-  vec3 inside = mediumSigmaT(media[mi]) + extraSigma;
+  vec3 inside = mediumSigmaT(mediumRecord(mi)) + extraSigma;
   Hit h = closestHit(x, l, sd, rt);
   if (h.primRef == INVALID_INDEX) {
     e *= transmittanceOver(inside, sd);
@@ -70,7 +96,7 @@ bool mediumLightAt(uint mi, vec3 x, Light light, vec2 u, vec3 extraSigma, RayTim
 // extinction. One distance sample per light; shadowRays counts the shadow rays traced.
 vec3 mediumInscatter(uint mi, vec3 o, vec3 d, float tEnd, vec3 extraSigma, RayTime rt,
                      uvec2 pixel, uint sampleIndex, uint node, inout uint shadowRays) {
-  Medium m = media[mi];
+  Medium m = mediumRecord(mi);
   if (!(maxComponent(m.sigmaS) > 0.0)) return vec3(0.0);
   float ta, tb;
   if (!mediumInterval(m, o, d, tEnd, ta, tb)) return vec3(0.0);
@@ -80,6 +106,7 @@ vec3 mediumInscatter(uint mi, vec3 o, vec3 d, float tEnd, vec3 extraSigma, RayTi
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.lightCount; ++i) {
     Light light = lights[i];
+    if (mediumSpectral()) light.intensity = liftEmission3(light.intensity, mediumLambdas);
     float u = mediumRandom(pixel, sampleIndex, node, 3u * i);
     float t, pdf;
     if (light.type == LIGHT_POINT || light.type == LIGHT_SPOT) {

@@ -7,10 +7,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
+#include <sstream>
+#include <string>
 #include <numbers>
 
 #include "../gpu/gpu_fixture.h"
+#include "core/feature_set.h"
+#include "core/import/json_scene.h"
 #include "core/scene_loader.h"
 #include "oracle/camera.h"
 #include "oracle/oracle.h"
@@ -250,6 +255,53 @@ TEST_F(Media, SunsetIsOrangeRedTowardTheLowSun) {
   const glm::dvec3 rel = glm::abs(gpu - oracle) / oracle;
   std::printf("[media] sunset GPU vs oracle relative (%.3f %.3f %.3f), blue / oracle red %.2e\n",
               rel.r, rel.g, rel.b, std::abs(gpu.b - oracle.b) / oracle.r);
+}
+
+TEST_F(Media, SpectralDaytimeSkyAgreesWithTheOracleAndStaysBlue) {
+  // scenes/atmosphere.json plus a small SF11 glass sphere 50 m below the camera, out of the
+  // fisheye's upper hemisphere: the dispersive material makes the scene run the spectral kernel,
+  // whose media take Rayleigh's lambda^-4 per wavelength and lifted absorption and sun.
+  std::ifstream in(sourceDir() / "scenes" / "atmosphere.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string json = text.str();
+  const std::string materials = R"("materials": {)";
+  const std::string spheres = R"("spheres": [)";
+  ASSERT_NE(json.find(materials), std::string::npos);
+  ASSERT_NE(json.find(spheres), std::string::npos);
+  json.insert(json.find(materials) + materials.size(),
+              R"( "glass": { "kd": 0, "kt": 1, "ior": 1.78, "dispersion": {"glass": "SF11"} },)");
+  json.insert(json.find(spheres) + spheres.size(),
+              R"( { "center": [0, 50, 0], "radius": 1, "material": "glass" },)");
+  Result<Scene> loaded = parseJsonScene(json, "spectral_atmosphere.json", ".");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const Scene& scene = loaded.value();
+  ASSERT_TRUE(analyzeScene(scene, 1).has(gpu::FEATURE_SPECTRAL));
+  RenderOptions ro;
+  ro.width = 64;
+  ro.height = 64;
+  ro.maxDepth = 1;
+  OracleComparison c =
+      renderAndCompareWithOracle(ctx(), scene, ro, 16, "Media", "atmosphere_spectral");
+  ASSERT_FALSE(c.gpu.image.pixels.empty());
+  ASSERT_FALSE(c.oracle.pixels.empty());
+  const glm::dvec3 gpu = regionMean(c.gpu.image, 32, 32, 3);
+  const glm::dvec3 oracle = regionMean(c.oracle, 32, 32, 3);
+  const glm::dvec3 rel = glm::abs(gpu - oracle) / oracle;
+  std::printf("[media] spectral daytime zenith  GPU (%.4f %.4f %.4f)  oracle (%.4f %.4f %.4f)  "
+              "relative (%.3f %.3f %.3f)\n", gpu.r, gpu.g, gpu.b, oracle.r, oracle.g, oracle.b,
+              rel.r, rel.g, rel.b);
+  // Measured: GPU (0.1667 0.3139 0.6110), oracle (0.1675 0.3146 0.6170); the RGB kernel's
+  // zenith of the same sky is (0.1445 0.3037 0.6318) (DaytimeAtmosphereHasABlueZenith).
+  for (const glm::dvec3& z : {gpu, oracle}) {
+    // Still blue: b > g > r, b / r >= 2 (measured 3.67 GPU, 3.68 oracle; bound 2).
+    EXPECT_GT(z.b, z.g);
+    EXPECT_GT(z.g, z.r);
+    EXPECT_GE(z.b, 2.0 * z.r);
+  }
+  // GPU against the oracle, the same camera samples and wavelengths (16 spp, three wavelengths
+  // each): measured 0.5%, 0.2%, 1.0%, bound 10% per channel.
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(gpu[k], oracle[k], 0.1 * oracle[k]) << k;
 }
 
 TEST_F(Media, ScatteringInsideAClosedSphereSeesTheLightOutside) {
