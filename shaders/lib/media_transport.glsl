@@ -91,6 +91,19 @@ bool mediumLightAt(uint mi, vec3 x, Light light, vec2 u, vec3 extraSigma, RayTim
   return true;
 }
 
+// Exponential distance sampling for media whose channels differ (air: blue's extinction is 5.7
+// times red's): u picks one channel's extinction uniformly and samples t by it; the pdf is the
+// mixture of the three (one-sample balance heuristic, as pbrt-v4's chromatic media choose a
+// wavelength), so the channel whose integrand decays slowest is not left to a rare tail.
+float channelMixtureSample(vec3 sigma, float ta, float tb, float u, out float pdf) {
+  float c = min(floor(u * 3.0), 2.0);
+  float single;
+  float t = exponentialSample(sigma[int(c)], ta, tb, u * 3.0 - c, single);
+  pdf = (exponentialPdf(sigma.x, ta, tb, t) + exponentialPdf(sigma.y, ta, tb, t) +
+         exponentialPdf(sigma.z, ta, tb, t)) * (1.0 / 3.0);
+  return t;
+}
+
 // Radiance scattered once toward -d along o + t d, 0 < t < tEnd, in medium mi, from every
 // light; extraSigma (the interior's Material.absorption, shared/media.h) adds to the
 // extinction. One distance sample per light; shadowRays counts the shadow rays traced.
@@ -102,7 +115,6 @@ vec3 mediumInscatter(uint mi, vec3 o, vec3 d, float tEnd, vec3 extraSigma, RayTi
   if (!mediumInterval(m, o, d, tEnd, ta, tb)) return vec3(0.0);
   vec3 sigmaT = mediumSigmaT(m);
   vec3 all = sigmaT + extraSigma;
-  float sBar = (all.x + all.y + all.z) * (1.0 / 3.0);
   vec3 sum = vec3(0.0);
   for (uint i = 0u; i < frame.lightCount; ++i) {
     Light light = lights[i];
@@ -112,7 +124,7 @@ vec3 mediumInscatter(uint mi, vec3 o, vec3 d, float tEnd, vec3 extraSigma, RayTi
     if (light.type == LIGHT_POINT || light.type == LIGHT_SPOT) {
       t = equiangularSample(equiangularSetup(o, d, light.position, ta, tb), u, pdf);
     } else {
-      t = exponentialSample(sBar, ta, tb, u, pdf);
+      t = channelMixtureSample(all, ta, tb, u, pdf);
     }
     if (!(pdf > 0.0) || isinf(t)) continue;
     vec2 ua = vec2(mediumRandom(pixel, sampleIndex, node, 3u * i + 1u),

@@ -207,16 +207,16 @@ TEST_F(Media, DaytimeAtmosphereHasABlueZenith) {
   const glm::dvec3 oracle = regionMean(c.oracle, 32, 32, 3);
   std::printf("[media] daytime zenith  GPU (%.4f %.4f %.4f)  oracle (%.4f %.4f %.4f)\n", gpu.r,
               gpu.g, gpu.b, oracle.r, oracle.g, oracle.b);
-  // Measured: GPU (0.1445 0.3037 0.6318), oracle (0.1448 0.3046 0.6341).
+  // Measured: GPU (0.1444 0.3037 0.6316), oracle (0.1448 0.3046 0.6341).
   for (const glm::dvec3& z : {gpu, oracle}) {
     // Blue, not grey: b > g > r and b / r >= 2 (measured 4.37 GPU, 4.38 oracle; bound 2).
     EXPECT_GT(z.b, z.g);
     EXPECT_GT(z.g, z.r);
     EXPECT_GE(z.b, 2.0 * z.r);
   }
-  // GPU (16 spp of one exponential distance sample per light) against the oracle (256
-  // quadrature nodes per segment, the same camera samples): measured
-  // 0.2%, 0.3%, 0.4%, bound 10% per channel.
+  // GPU (16 spp of one distance sample per light, lib/media_transport.glsl
+  // channelMixtureSample) against the oracle (256 quadrature nodes per segment, the same camera
+  // samples): measured 0.3%, 0.3%, 0.4%, bound 10% per channel.
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(gpu[k], oracle[k], 0.1 * oracle[k]) << k;
 }
 
@@ -239,19 +239,19 @@ TEST_F(Media, SunsetIsOrangeRedTowardTheLowSun) {
   const glm::dvec3 oracle = regionMean(c.oracle, 32, 35, 2);
   std::printf("[media] sunset sky at the horizon toward the sun  GPU (%.4f %.4f %.4f)  oracle "
               "(%.4f %.4f %.4f)\n", gpu.r, gpu.g, gpu.b, oracle.r, oracle.g, oracle.b);
-  // Measured: GPU (0.5702 0.1387 0.0094), oracle (0.6318 0.1552 0.0113).
+  // Measured: GPU (0.6028 0.1507 0.0110), oracle (0.6318 0.1552 0.0113).
   for (const glm::dvec3& h : {gpu, oracle}) {
-    // Orange-red: r > g > b and r / b >= 3 (measured 61 GPU, 56 oracle; bound 3).
+    // Orange-red: r > g > b and r / b >= 3 (measured 55 GPU, 56 oracle; bound 3).
     EXPECT_GT(h.r, h.g);
     EXPECT_GT(h.g, h.b);
     EXPECT_GE(h.r, 3.0 * h.b);
   }
-  // GPU against the oracle as above: measured 9.7% (red) and 10.6% (green) low at 16 spp, bound
-  // 15%; blue, a sixtieth of red, against red's scale (measured 3.0e-3 r, bound 0.01 r). The
-  // GPU stays low near the horizon at 256 spp (6.3%, 5.6%, 6.0%) while rows 5 to 10 degrees up
-  // agree within 3%: the 320 km horizontal paths are where GPU and oracle differ, not resolved.
-  for (int k = 0; k < 2; ++k) EXPECT_NEAR(gpu[k], oracle[k], 0.15 * oracle[k]) << k;
-  EXPECT_NEAR(gpu.b, oracle.b, 0.01 * oracle.r);
+  // GPU against the oracle as above: measured 4.6% (red), 2.9% (green) at 16 spp (1.4%, 1.5%
+  // at 256 spp), bound 10%; blue, a sixtieth of red, against red's scale (measured 4.4e-4 r,
+  // bound 5e-3 r). Sampling by the mean extinction instead (19.7e-6 per metre over 320 km: a
+  // weight 545 times larger at the far end) came out 9.7% and 10.6% low.
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(gpu[k], oracle[k], 0.1 * oracle[k]) << k;
+  EXPECT_NEAR(gpu.b, oracle.b, 5e-3 * oracle.r);
   const glm::dvec3 rel = glm::abs(gpu - oracle) / oracle;
   std::printf("[media] sunset GPU vs oracle relative (%.3f %.3f %.3f), blue / oracle red %.2e\n",
               rel.r, rel.g, rel.b, std::abs(gpu.b - oracle.b) / oracle.r);
@@ -291,8 +291,8 @@ TEST_F(Media, SpectralDaytimeSkyAgreesWithTheOracleAndStaysBlue) {
   std::printf("[media] spectral daytime zenith  GPU (%.4f %.4f %.4f)  oracle (%.4f %.4f %.4f)  "
               "relative (%.3f %.3f %.3f)\n", gpu.r, gpu.g, gpu.b, oracle.r, oracle.g, oracle.b,
               rel.r, rel.g, rel.b);
-  // Measured: GPU (0.1667 0.3139 0.6110), oracle (0.1675 0.3146 0.6170); the RGB kernel's
-  // zenith of the same sky is (0.1445 0.3037 0.6318) (DaytimeAtmosphereHasABlueZenith).
+  // Measured: GPU (0.1669 0.3140 0.6116), oracle (0.1675 0.3146 0.6170); the RGB kernel's
+  // zenith of the same sky is (0.1444 0.3037 0.6316) (DaytimeAtmosphereHasABlueZenith).
   for (const glm::dvec3& z : {gpu, oracle}) {
     // Still blue: b > g > r, b / r >= 2 (measured 3.67 GPU, 3.68 oracle; bound 2).
     EXPECT_GT(z.b, z.g);
@@ -300,7 +300,7 @@ TEST_F(Media, SpectralDaytimeSkyAgreesWithTheOracleAndStaysBlue) {
     EXPECT_GE(z.b, 2.0 * z.r);
   }
   // GPU against the oracle, the same camera samples and wavelengths (16 spp, three wavelengths
-  // each): measured 0.5%, 0.2%, 1.0%, bound 10% per channel.
+  // each): measured 0.4%, 0.2%, 0.9%, bound 10% per channel.
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(gpu[k], oracle[k], 0.1 * oracle[k]) << k;
 }
 
