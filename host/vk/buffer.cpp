@@ -13,6 +13,13 @@ Result<Buffer> Buffer::create(Context& ctx, VkDeviceSize size, VkBufferUsageFlag
   b.size_ = size < 16 ? 16 : size;  // zero-sized buffers are invalid; empty arrays get 16 bytes
   VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   bci.size = b.size_;
+  // lavapipe generates a kernel's machine code anew for every combination of its texel buffers'
+  // "power-of-two size" flags (llvmpipe keys the code on each sampler view's static state), so
+  // scenes whose buffers differ only in that each paid the full variant's code generation (about
+  // 25 s). A texel buffer is never allocated at a power-of-two size; size() stays the one asked.
+  if (usage & VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) {
+    while ((bci.size & (bci.size - 1)) == 0) bci.size += 16;
+  }
   bci.usage = usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VK_CHECK(vkCreateBuffer(ctx.device(), &bci, nullptr, &b.buffer_));
