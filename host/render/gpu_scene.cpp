@@ -86,10 +86,15 @@ Result<vk::Buffer> makeStorage(vk::Context& ctx, const std::vector<T>& data, con
                  " bytes, more than this device's " + std::to_string(range) +
                  " (maxStorageBufferRange)"};
   }
-  Result<vk::Buffer> b = vk::Buffer::create(
-      ctx, data.size() * sizeof(T),
-      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-      vk::MemoryKind::DeviceLocal, what);
+  // A buffer read through texel views only is texel-only, which lets vk::Buffer keep its size off
+  // a power of two; a storage buffer keeps the size asked (kernels read its length()).
+  const VkBufferUsageFlags usage =
+      readAs == ReadAs::Texels
+          ? VkBufferUsageFlags(VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT)
+          : VkBufferUsageFlags(VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                               VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+  Result<vk::Buffer> b =
+      vk::Buffer::create(ctx, data.size() * sizeof(T), usage, vk::MemoryKind::DeviceLocal, what);
   if (b.ok()) b->uploadVector(data);
   return b;
 }
@@ -100,13 +105,13 @@ void bindSceneTexels(vk::Kernel& kernel, const GpuScene& g) {
   // The formats whose texel sizes make the strides WIDE_NODE_TEXELS, TRIANGLE_TEXELS,
   // TRIANGLE_NORMALS_TEXELS, INSTANCE_TEXELS, SPHERE_TEXELS
   // and CONE_TEXELS of shared/gpu_types.h (asserted in core/gpu_layout_checks.cpp).
-  kernel.bindTexels(gpu::BINDING_NODES, g.bound(g.nodes), VK_FORMAT_R32G32B32A32_UINT);
-  kernel.bindTexels(gpu::BINDING_PRIM_REFS, g.bound(g.primRefs), VK_FORMAT_R32_UINT);
-  kernel.bindTexels(gpu::BINDING_TRIANGLES, g.bound(g.triangles), VK_FORMAT_R32G32B32A32_UINT);
-  kernel.bindTexels(gpu::BINDING_SPHERES, g.bound(g.spheres), VK_FORMAT_R32G32_UINT);
-  kernel.bindTexels(gpu::BINDING_CONES, g.bound(g.cones), VK_FORMAT_R32G32_UINT);
-  kernel.bindTexels(gpu::BINDING_INSTANCES, g.bound(g.instances), VK_FORMAT_R32G32B32A32_UINT);
-  kernel.bindTexels(gpu::BINDING_TRIANGLE_NORMALS, g.bound(g.triangleNormals),
+  kernel.bindTexels(gpu::BINDING_NODES, g.boundTexels(g.nodes), VK_FORMAT_R32G32B32A32_UINT);
+  kernel.bindTexels(gpu::BINDING_PRIM_REFS, g.boundTexels(g.primRefs), VK_FORMAT_R32_UINT);
+  kernel.bindTexels(gpu::BINDING_TRIANGLES, g.boundTexels(g.triangles), VK_FORMAT_R32G32B32A32_UINT);
+  kernel.bindTexels(gpu::BINDING_SPHERES, g.boundTexels(g.spheres), VK_FORMAT_R32G32_UINT);
+  kernel.bindTexels(gpu::BINDING_CONES, g.boundTexels(g.cones), VK_FORMAT_R32G32_UINT);
+  kernel.bindTexels(gpu::BINDING_INSTANCES, g.boundTexels(g.instances), VK_FORMAT_R32G32B32A32_UINT);
+  kernel.bindTexels(gpu::BINDING_TRIANGLE_NORMALS, g.boundTexels(g.triangleNormals),
                     VK_FORMAT_R32G32B32A32_UINT);
 }
 
@@ -114,7 +119,7 @@ void bindSceneTextures(vk::Kernel& kernel, const GpuScene& g) {
   kernel.bind(gpu::BINDING_VERTEX_ATTRIBUTES, g.bound(g.triangleAttributes));
   kernel.bind(gpu::BINDING_TEXTURE_INFOS, g.bound(g.textureInfos));
   kernel.bind(gpu::BINDING_MATERIAL_TEXTURES, g.bound(g.materialTextures));
-  kernel.bindTexels(gpu::BINDING_TEXELS, g.bound(g.texels), VK_FORMAT_R8G8B8A8_UNORM);
+  kernel.bindTexels(gpu::BINDING_TEXELS, g.boundTexels(g.texels), VK_FORMAT_R8G8B8A8_UNORM);
 }
 
 namespace {
@@ -270,6 +275,11 @@ Result<GpuScene> uploadScene(vk::Context& ctx, const Scene& scene, const GpuGeom
       vk::MemoryKind::DeviceLocal, "placeholder");
   if (!placeholder.ok()) return placeholder.error();
   s.placeholder = std::move(placeholder.value());
+  Result<vk::Buffer> texelPlaceholder = vk::Buffer::create(
+      ctx, 16, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, vk::MemoryKind::DeviceLocal,
+      "texel placeholder");
+  if (!texelPlaceholder.ok()) return texelPlaceholder.error();
+  s.texelPlaceholder = std::move(texelPlaceholder.value());
   s.bufferSizes = bufferSizes(scene, g,
                               {nodes.size(), primRefs.size(), triangles.size(), normals.size(),
                                attributes.size(), levels.instances.size()});

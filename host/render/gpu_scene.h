@@ -29,8 +29,14 @@ struct GpuScene {
   vk::Buffer triangleAttributes, textureInfos, texels, materialTextures;
   vk::Buffer instances;  // the two-level BVH only (render/instance_levels.h)
   vk::Buffer dispersion;  // spectral tables + dispersion, spectral scenes only (shared/dispersion.h)
-  vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a binding
+  vk::Buffer placeholder;  // 16 bytes, bound where the scene has no data for a storage binding
+  // Bound where the scene has no data for a texel binding: a texel-only buffer, so that its size
+  // is kept off a power of two like the others' (vk/buffer.cpp).
+  vk::Buffer texelPlaceholder;
   const vk::Buffer& bound(const vk::Buffer& b) const { return b.valid() ? b : placeholder; }
+  const vk::Buffer& boundTexels(const vk::Buffer& b) const {
+    return b.valid() ? b : texelPlaceholder;
+  }
   std::vector<GpuBufferInfo> bufferSizes;  // payload bytes per buffer, for `curtain info`
   glm::dvec3 worldOrigin{0.0};  // the scene point that is (0, 0, 0) on the GPU (uploadScene)
 };

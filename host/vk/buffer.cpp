@@ -18,8 +18,11 @@ Result<Buffer> Buffer::create(Context& ctx, VkDeviceSize size, VkBufferUsageFlag
   // scenes whose buffers differ only in that each paid the full variant's code generation (about
   // 25 s). A texel buffer is never allocated at a power-of-two size; size() stays the one asked.
   // Only below 64 MiB: a whole-buffer view of a larger one could be pushed past
-  // maxTexelBufferElements (2^27 on lavapipe) by the padding.
-  if ((usage & VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) && bci.size < (VkDeviceSize(1) << 26)) {
+  // maxTexelBufferElements (2^27 on lavapipe) by the padding. Never a storage buffer: kernels
+  // read a storage buffer's length() (a placeholder's 0 records must stay 0).
+  const bool texelOnly = (usage & VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) &&
+                         !(usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  if (texelOnly && bci.size < (VkDeviceSize(1) << 26)) {
     while ((bci.size & (bci.size - 1)) == 0) bci.size += 16;
   }
   bci.usage = usage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
