@@ -316,8 +316,10 @@ void main() {
       sub = vec2(0.0);
     }
     if (HAS_SPECTRAL && spectralRun) {
-      lambdas = sampleHeroWavelengths(
-          samplePoint(SAMPLE_DIM_WAVELENGTH, 0u, 0u, pixel, sampleIndex).x);
+      lambdas = frame.fixedWavelength > 0.0
+                    ? vec3(frame.fixedWavelength)
+                    : sampleHeroWavelengths(
+                          samplePoint(SAMPLE_DIM_WAVELENGTH, 0u, 0u, pixel, sampleIndex).x);
       mediumLambdas = lambdas;  // the media's records at these wavelengths (docs/media.md)
     }
     vec3 origin, dir;
@@ -326,7 +328,11 @@ void main() {
       countRays[COUNTER_CAMERA]++;
       l = traceRayTree(origin, dir, rt, pixel, sampleIndex);
     }
-    if (HAS_SPECTRAL && spectralRun) l = spectralToRgb(l, lambdas);
+    // One wavelength: the three channels are three estimates of its radiance (a dispersive
+    // refraction leaves the hero alone, x3), so their mean is the estimate.
+    if (HAS_SPECTRAL && spectralRun) {
+      l = frame.fixedWavelength > 0.0 ? vec3((l.x + l.y + l.z) / 3.0) : spectralToRgb(l, lambdas);
+    }
     sumAll += vec4(l, 1.0);
     // The "odd" half-buffer takes one sample of each pair (2k, 2k+1), which one chosen by a hash
     // of k. Not plain parity: in a (0,2)-sequence (PMJ02) each pair splits across the halves of

@@ -6,6 +6,7 @@
 
 #include "../../shaders/shared/config.h"
 #include "../../shaders/shared/push_constants.h"
+#include "../../shaders/shared/spectral_tables.h"
 #include "app/sampling_report.h"
 
 namespace curtain {
@@ -19,7 +20,7 @@ std::string usageText() {
          "                 [--env FILE.hdr|FILE.exr|none] [--env-intensity K] [--env-rotation DEG]\n"
          "                 [--exposure EV] [--tonemap clamp|pbr-neutral|aces|agx]\n"
          "                 [--sample-range FIRST:END --partial part.exr] [--time T]\n"
-         "                 [--frame N --fps F] [--bvh-cache DIR]\n"
+         "                 [--frame N --fps F] [--bvh-cache DIR] [--wavelength NM]\n"
          "  curtain merge PART.exr... [-o out.png] [--exr out.exr] [--report] [--allow-gaps]\n"
          "                 [--device NAME|INDEX] [--quiet]   (docs/scale_out.md)\n"
          "  curtain converge [SCENE] --out DIR [--samplers random,stratified,bluenoise]\n"
@@ -146,6 +147,12 @@ Result<CliOptions> parseCommandLine(const std::vector<std::string>& args) {
       auto ev = parseFiniteNumber("--exposure", v.value(), -64.0, 64.0);
       if (!ev.ok()) return ev.error();
       o.exposureEv = ev.value();
+    } else if (a == "--wavelength") {
+      CURTAIN_VALUE(v)
+      auto nm = parseFiniteNumber("--wavelength", v.value(), gpu::SPECTRAL_LAMBDA_MIN,
+                                  gpu::SPECTRAL_LAMBDA_MAX);
+      if (!nm.ok()) return nm.error();
+      o.wavelengthNm = nm.value();
     } else if (a == "--tonemap") {
       CURTAIN_VALUE(v)
       const std::string& t = v.value();

@@ -40,6 +40,9 @@ struct CliOptions {
   // "none"; the intensity scales it (a constant sky or a map), the rotation turns it about +Y.
   std::optional<std::string> environment;
   std::optional<double> environmentIntensity, environmentRotationDegrees;
+  // render, view, converge: one wavelength in nm instead of sampled ones, on a spectral scene
+  // (docs/spectral.md, "One wavelength").
+  std::optional<double> wavelengthNm;
   // render, view: the display transform of PNG and window images (EXR stays linear).
   std::optional<double> exposureEv;
   std::optional<uint32_t> tonemap;  // gpu::TONEMAP_*

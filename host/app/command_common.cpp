@@ -73,6 +73,10 @@ Result<RenderOptions> renderOptionsFor(const CliOptions& o, const Scene& scene) 
   if (Status st = checkImageSize(ro.width, ro.height); !st.ok()) {
     return makeError("--size", st.error().message);
   }
+  ro.fixedWavelengthNm = float(o.wavelengthNm.value_or(0.0));
+  if (Status st = checkFixedWavelength(scene, ro); !st.ok()) {
+    return makeError("--wavelength", st.error().message);
+  }
   return ro;
 }
 

@@ -37,7 +37,8 @@ std::string imageOptionsText(const RenderOptions& o, uint32_t effectiveMaxDepth,
          " max-depth=" + std::to_string(o.maxDepth) + "/" + std::to_string(effectiveMaxDepth) +
          " min-contribution=" + floatText(o.minContribution) +
          " exposure=" + floatText(o.exposureEv) + " tonemap=" + std::to_string(o.tonemap) +
-         " time=" + (time ? floatText(float(*time)) : std::string("shutter"));
+         " time=" + (time ? floatText(float(*time)) : std::string("shutter")) +
+         " wavelength=" + (o.fixedWavelengthNm > 0.0f ? floatText(o.fixedWavelengthNm) : "sampled");
 }
 
 std::string optionValue(const std::string& options, const std::string& key) {

@@ -24,6 +24,9 @@ namespace curtain::oracle {
 struct TraceOptions {
   uint32_t maxDepth = gpu::DEFAULT_MAX_DEPTH;  // ray-tree depth limit (1 = camera rays only)
   double minContribution = gpu::DEFAULT_MIN_CONTRIBUTION;  // drop secondary rays weighing less
+  // Spectral scenes (docs/spectral.md, "One wavelength"): 0 samples the wavelengths; otherwise
+  // every sample is at this one, in nm, and a pixel is its spectral radiance in all three channels.
+  double fixedWavelengthNm = 0.0;
 };
 
 // Rays traced, by kind, as the GPU counts them (gpu::COUNTER_*): one camera ray per radiance()

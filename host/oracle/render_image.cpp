@@ -7,6 +7,7 @@
 
 #include "../core/feature_set.h"
 #include "../core/sample_tables.h"
+#include "../../shaders/shared/spectral_tables.h"
 #include "../core/spectral/spectrum.h"
 #include "camera.h"
 #include "surface_textures.h"
@@ -51,6 +52,11 @@ Result<OracleImage> render(const Scene& scene, uint32_t width, uint32_t height,
   const CameraModel& cam = camera.value();
   const bool motion = hasMotion(scene);
   const bool spectralScene = analyzeScene(scene, options.maxDepth).has(gpu::FEATURE_SPECTRAL);
+  const bool fixedWavelength = options.fixedWavelengthNm != 0.0;
+  if (fixedWavelength && (!spectralScene || !(options.fixedWavelengthNm >= gpu::SPECTRAL_LAMBDA_MIN &&
+                                              options.fixedWavelengthNm <= gpu::SPECTRAL_LAMBDA_MAX))) {
+    return makeError("oracle", "a fixed wavelength needs a spectral scene and a visible wavelength");
+  }
   const double pixelSpread = pixelSpreadAngle(scene.camera, height);
   const Oracle oracle(scene);
   OracleImage image;
@@ -72,12 +78,16 @@ Result<OracleImage> render(const Scene& scene, uint32_t width, uint32_t height,
       context.time = cam.shutterOpen + (cam.shutterClose - cam.shutterOpen) * u;
     }
     if (spectralScene) {  // docs/spectral.md: the kernel's wavelengths, the oracle's own lift
-      context.wavelengths = spectral::heroWavelengths(
-          samplePoint(tables, gpu::SAMPLE_DIM_WAVELENGTH, 0, 0, x, y, s).x);
+      context.wavelengths = fixedWavelength
+                                ? glm::dvec3(options.fixedWavelengthNm)
+                                : spectral::heroWavelengths(samplePoint(
+                                      tables, gpu::SAMPLE_DIM_WAVELENGTH, 0, 0, x, y, s).x);
     }
     std::optional<Ray> ray = cameraRay(cam, x, y, sub, lens);
     const glm::dvec3 l = ray ? oracle.radiance(*ray, options, context, &stats) : glm::dvec3(0.0);
-    return spectralScene ? spectral::spectralSampleToRgb(l, context.wavelengths) : l;
+    if (!spectralScene) return l;
+    if (fixedWavelength) return glm::dvec3((l.x + l.y + l.z) / 3.0);
+    return spectral::spectralSampleToRgb(l, context.wavelengths);
   };
 
   // Rows are handed out one at a time (rows cost very different amounts); every pixel is computed

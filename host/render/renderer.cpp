@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../../shaders/shared/push_constants.h"
+#include "../../shaders/shared/spectral_tables.h"
 #include "camera_params.h"
 #include "core/camera_basis.h"
 #include "core/import/scene_validation.h"
@@ -47,6 +48,22 @@ Status checkImageSize(uint32_t width, uint32_t height) {
   return {};
 }
 
+Status checkFixedWavelength(const Scene& scene, const RenderOptions& options) {
+  const float nm = options.fixedWavelengthNm;
+  if (nm == 0.0f) return {};
+  if (!(nm >= gpu::SPECTRAL_LAMBDA_MIN && nm <= gpu::SPECTRAL_LAMBDA_MAX)) {
+    return Error{"wavelength " + std::to_string(nm) + " nm: must lie in [" +
+                 std::to_string(int(gpu::SPECTRAL_LAMBDA_MIN)) + ", " +
+                 std::to_string(int(gpu::SPECTRAL_LAMBDA_MAX)) + "] nm"};
+  }
+  if (!analyzeScene(scene, options.maxDepth).has(gpu::FEATURE_SPECTRAL)) {
+    return makeError(scene.source,
+                     "a fixed wavelength needs spectral transport (a dispersive material or a "
+                     "wavelength-dependent medium, docs/spectral.md); this scene runs RGB");
+  }
+  return {};
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create(vk::Context& ctx, const Scene& scene,
                                                    const RenderOptions& options) {
   CURTAIN_TRY(checkImageSize(options.width, options.height));
@@ -55,6 +72,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(vk::Context& ctx, const Scene
     return Error{"max depth " + std::to_string(options.maxDepth) + ": must be between 1 and " +
                  std::to_string(gpu::MAX_RAY_DEPTH_LIMIT)};
   }
+  CURTAIN_TRY(checkFixedWavelength(scene, options));
   std::unique_ptr<Renderer> r(new Renderer(ctx, scene, options));
   CURTAIN_TRY(r->init());
   return r;
@@ -197,6 +215,7 @@ void Renderer::initFrameParams(uint32_t maxDepth) {
   frame_.pixelFilter = options_.pixelFilter;
   frame_.cornerRays = options_.cornerRays ? 1u : 0u;
   frame_.tableSize = tables_.tableSize;
+  frame_.fixedWavelength = options_.fixedWavelengthNm;
   frame_.hasMotion = gpu_.sphereMotion.valid() || gpu_.triangleMotion.valid() ? 1u : 0u;
   for (uint32_t d = 0; d < gpu::SAMPLE_DIM_COUNT; ++d) frame_.tableOffsets[d] = tables_.offsets[d];
 }

@@ -41,6 +41,10 @@ struct RenderOptions {
   // content hash (core/scene_hash.h).
   std::string bvhCacheDir;
   uint64_t bvhCacheKey = 0;
+  // Spectral scenes only (docs/spectral.md, "One wavelength"): render at this wavelength, in nm
+  // within [gpu::SPECTRAL_LAMBDA_MIN, MAX], the image the grey spectral radiance there (0: the
+  // wavelengths are sampled and the image is a colour).
+  float fixedWavelengthNm = 0.0f;
   // Tests only: force this exact feature mask (0: none forced).
   uint32_t forcedFeatureMask = 0;
   // Tests only: one known fault in the trace kernel, gpu::TEST_FAULT_* (shared/config.h; 0: none).
@@ -158,5 +162,7 @@ class Renderer {
 
 // Image size limits checked before any allocation (a clear error instead of an out-of-memory).
 Status checkImageSize(uint32_t width, uint32_t height);
+// RenderOptions::fixedWavelengthNm: 0, or a visible wavelength on a scene with spectral transport.
+Status checkFixedWavelength(const Scene& scene, const RenderOptions& options);
 
 }  // namespace curtain

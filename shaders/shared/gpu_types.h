@@ -264,6 +264,10 @@ struct FrameParams {
   float pixelSpreadAngle;  // ray-cone spread of a camera ray, radians per pixel (docs/textures.md)
   uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
   Environment environment;  // light from outside; ENV_NONE: a ray that leaves sees `background`
+  // Spectral transport only (docs/spectral.md, "One wavelength"): 0 samples the wavelengths;
+  // otherwise every sample carries this one, in nm within [SPECTRAL_LAMBDA_MIN, MAX], and the
+  // pixel holds the spectral radiance there, grey, instead of a colour.
+  float fixedWavelength;
 };
 
 // Keyframed motion blur (docs/distribution.md, "Motion"; Embree's multi-segment time steps): a

@@ -105,6 +105,15 @@ TEST(CliBadInput, SampleCountAndDepth) {
   expectError("render --max-depth 1000 -o /dev/null", {"--max-depth", "out of range"});
 }
 
+// --wavelength: a visible wavelength, and only on a scene with spectral transport (the default
+// scene runs RGB).
+TEST(CliBadInput, Wavelength) {
+  expectError("render --wavelength 200 -o /dev/null", {"--wavelength", "between 360", "830", "'200'"});
+  expectError("render --wavelength green -o /dev/null", {"--wavelength", "'green'"});
+  expectError("render --wavelength 550 --size 8x8 -o /dev/null",
+              {"--wavelength", "needs spectral transport", "runs RGB"});
+}
+
 TEST(CliBadInput, UnknownOptionsAndCommands) {
   expectError("render --sppp 4", {"unknown option '--sppp'", "usage"});
   expectError("paint", {"unknown command 'paint'"});

@@ -171,7 +171,7 @@ TEST(ScaleOut, PartialRecordsTheRunInItsHeader) {
   EXPECT_EQ(i.sceneHash.size(), 16u);
   EXPECT_EQ(i.options,
             "size=64x48 spp=8 seed=7 sampler=random filter=box max-depth=1/1 "
-            "min-contribution=0.0009765625 exposure=0 tonemap=0 time=shutter");
+            "min-contribution=0.0009765625 exposure=0 tonemap=0 time=shutter wavelength=sampled");
   EXPECT_EQ(i.version, "0.1.0");
   EXPECT_NE(i.scene.find("soft_shadows.json"), std::string::npos);
   EXPECT_FALSE(i.device.empty());
