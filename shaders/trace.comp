@@ -152,7 +152,8 @@ vec3 traceRayTree(vec3 origin, vec3 dir, RayTime rt, uvec2 pixel, uint sampleInd
     }
     if (hit.primRef == INVALID_INDEX) {
       // The full variant also runs scenes without an environment: the kind decides at run time.
-      bool env = HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE;
+      bool env = HAS_ENVIRONMENT && frame.environment.kind != ENV_NONE &&
+                 !(ray.depth == 1u && frame.environment.hiddenFromCamera != 0u);
       vec3 sky = env ? environmentRadiance(frame.environment, ray.dir) : frame.background;
       if (HAS_SPECTRAL && spectralRun) sky = liftEmission3(sky, lambdas);
       radiance += ray.scale * sky;

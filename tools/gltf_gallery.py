@@ -6,9 +6,11 @@ left to right, top to bottom) and its index (Markdown). Standard library only.
 Usage: gltf_gallery.py CURTAIN GLTF_DIR OUT_PNG [--size WxH] [--spp N] [--columns C] [--check]
                       [--skip-missing]
 
-A tile is black when its mean sRGB value is below 0.03, blown out when 10% or more of its pixels
-are white in every channel (>= 252 of 255); with --check the script exits 1 when any model is
-refused, black or blown out (the thresholds are the project's gallery hook's)."""
+The default sky lights a glTF model but the camera sees its black background behind it
+(docs/environment.md), so a tile is judged by its lit pixels, those brighter than 8 of 255 in
+some channel: it is black when under 1% of its pixels are lit or their mean sRGB value is below
+0.03, blown out when 10% or more of the lit pixels are white in every channel (>= 252 of 255);
+with --check the script exits 1 when any model is refused, black or blown out."""
 import argparse
 import os
 import struct
@@ -125,19 +127,24 @@ def main():
             continue
         _, _, rows = read_png(png)
         pixels = [r_[i:i + 3] for r_ in rows for i in range(0, len(r_), 3)]
-        mean = sum(sum(p) for p in pixels) / (3 * 255.0 * len(pixels))
-        white = sum(1 for p in pixels if min(p) >= 252) / len(pixels)
-        verdict = 'black' if mean < 0.03 else 'blown out' if white >= 0.10 else 'ok'
+        lit = [p for p in pixels if max(p) > 8]
+        covered = len(lit) / len(pixels)
+        mean = sum(sum(p) for p in lit) / (3 * 255.0 * len(lit)) if lit else 0.0
+        white = sum(1 for p in lit if min(p) >= 252) / len(lit) if lit else 0.0
+        verdict = ('black' if covered < 0.01 or mean < 0.03 else
+                   'blown out' if white >= 0.10 else 'ok')
         if verdict != 'ok':
-            problems.append('%s: %s (mean %.3f, white %.1f%%)' % (name, verdict, mean, 100 * white))
+            problems.append('%s: %s (lit %.1f%%, mean %.3f, white %.1f%%)' % (
+                name, verdict, 100 * covered, mean, 100 * white))
         # Warnings name the file by its path; the index names it by its file name.
         warnings = [l.replace(path, os.path.basename(path)) for l in r.stderr.splitlines()
                     if 'warning' in l]
-        index.append('| %d | %s | %s, mean %.3f, white %.1f%% | %s |' % (
-            len(index) + 1, name, verdict, mean, 100 * white,
+        index.append('| %d | %s | %s, lit %.1f%%, mean %.3f, white %.1f%% | %s |' % (
+            len(index) + 1, name, verdict, 100 * covered, mean, 100 * white,
             '; '.join(l.split(': ', 2)[-1] for l in warnings) or '-'))
         tiles.append(rows)
-        print('%-32s %-9s mean %.3f  white %5.1f%%' % (name, verdict, mean, 100 * white))
+        print('%-32s %-9s lit %5.1f%%  mean %.3f  white %5.1f%%' % (
+            name, verdict, 100 * covered, mean, 100 * white))
     cols = max(1, args.columns)
     nrows = (len(tiles) + cols - 1) // cols
     sheet = []

@@ -46,8 +46,8 @@ Result<Scene> loadCommandScene(const CliOptions& o) {
   } else if (applyDefaultEnvironment(scene)) {
     if (!o.quiet) {
       std::fprintf(stderr,
-                   "curtain: note: %s is lit by a uniform white sky of radiance 1%s (--env FILE "
-                   "to choose another, --env none to turn it off)\n",
+                   "curtain: note: %s is lit by a uniform white sky of radiance 1%s, not seen by "
+                   "the camera (--env FILE to choose another, --env none to turn it off)\n",
                    scene.source.c_str(),
                    unlit ? ", having no lights" : " as well as its own lights");
     }

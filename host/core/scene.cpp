@@ -130,6 +130,7 @@ bool applyDefaultEnvironment(Scene& scene) {
   scene.environment = EnvironmentDesc{};
   scene.environment.kind = gpu::ENV_CONSTANT;
   scene.environment.radiance = glm::vec3(1.0f);
+  scene.environment.hiddenFromCamera = true;
   return true;
 }
 

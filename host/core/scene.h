@@ -137,6 +137,9 @@ struct EnvironmentDesc {
   float rotationRadians = 0;  // about +Y, counter-clockwise seen from above
   std::string source;         // the map's file (ENV_MAP), for messages and `info`
   std::shared_ptr<const EnvironmentMap> map;  // ENV_MAP only
+  // Lights the scene and is seen in reflections and refractions, but a camera ray that leaves the
+  // scene sees `background` (Mitsuba's hide_emitters for this emitter): the default sky.
+  bool hiddenFromCamera = false;
 };
 
 struct Scene {

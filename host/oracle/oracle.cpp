@@ -103,6 +103,7 @@ Oracle::Oracle(const Scene& scene)
       ambient_(scene.ambient),
       dispersion_(scene.dispersion),
       environment_(environmentOf(scene.environment)),
+      skyHiddenFromCamera_(scene.environment.hiddenFromCamera),
       media_(scene) {
   if (usesSurfaceAttributes(scene)) {
     Result<TextureGpuData> t = makeTextureGpuData(scene);
@@ -271,8 +272,8 @@ glm::dvec3 Oracle::trace(const Ray& ray, uint32_t depth, const glm::dvec3& throu
     mediumT = media_.transmittance(medium, ray, tEnd, sample.wavelengths);
   }
   if (!hit.hit) {  // a miss is not attenuated (but by a medium)
-    glm::dvec3 sky = environment_.kind() == gpu::ENV_NONE ? background_
-                                                          : environment_.radiance(ray.direction);
+    const bool seen = environment_.kind() != gpu::ENV_NONE && !(depth == 1 && skyHiddenFromCamera_);
+    glm::dvec3 sky = seen ? environment_.radiance(ray.direction) : background_;
     if (isSpectral(sample.wavelengths)) sky = spectralRadiance(sky, sample.wavelengths);
     return scattered + mediumT * sky;
   }

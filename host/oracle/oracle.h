@@ -109,6 +109,7 @@ class Oracle {
   glm::dvec3 ambient_;
   std::vector<gpu::MaterialDispersion> dispersion_;  // Scene::dispersion (docs/spectral.md)
   Environment environment_;  // ENV_NONE: misses see background_
+  bool skyHiddenFromCamera_;  // camera rays that miss see background_ (EnvironmentDesc)
   TextureGpuData textures_;  // the scene's texels and material slots (empty without textures)
   OracleMedia media_;        // participating media (docs/media.md); inactive without
 };

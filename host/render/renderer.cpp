@@ -159,6 +159,7 @@ Status Renderer::createBuffers(uint32_t maxDepth) {
                    vk::MemoryKind::DeviceLocal, "environment sampling distribution"));
   environmentCdf_.uploadVector(environment.cdf);
   frame_.environment = environment.params;
+  frame_.environment.hiddenFromCamera = scene_.environment.hiddenFromCamera ? 1u : 0u;
   return {};
 }
 

@@ -66,7 +66,7 @@ struct Environment {
   float rotationRadians;  // about +Y, right-handed (counter-clockwise seen from above), in
                           // [-pi, pi] (makeEnvironmentGpuData reduces it)
   vec3 radiance;          // ENV_CONSTANT: radiance; ENV_MAP: per-channel scale on every texel
-  float pad0;
+  uint hiddenFromCamera;  // 1: a camera ray that leaves sees FrameParams::background instead
 };
 
 // Buffer contents (both always bound; for ENV_NONE and ENV_CONSTANT placeholders: one zero

@@ -21,6 +21,8 @@ TEST(DefaultSky, ASceneWithNoLightGetsAWhiteSky) {
   EXPECT_TRUE(applyDefaultEnvironment(s));
   EXPECT_EQ(s.environment.kind, gpu::ENV_CONSTANT);
   EXPECT_EQ(s.environment.radiance, glm::vec3(1.0f));
+  // It lights the scene but the camera sees the background behind it (docs/environment.md).
+  EXPECT_TRUE(s.environment.hiddenFromCamera);
   EXPECT_FALSE(applyDefaultEnvironment(s));  // once only: it has an environment now
 }
 

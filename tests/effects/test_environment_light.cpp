@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 
 #include "../gpu/gpu_fixture.h"
@@ -83,6 +84,41 @@ TEST_F(EnvironmentLight, NoneLeavesTheBackground) {
   // A corner sees the background; the unlit sphere in the centre is black.
   EXPECT_FLOAT_EQ(gpu.image.pixels[0].x, 0.25f);
   EXPECT_FLOAT_EQ(gpu.image.pixels[12 * 32 + 16].x, 0.0f);
+}
+
+// A sky hidden from the camera (the default sky): camera rays that leave see the background, and
+// everything else is as under a visible sky: the white furnace sphere stays 1, and a mirror sphere
+// beside it reflects the sky (1), not the background. GPU and oracle alike.
+TEST_F(EnvironmentLight, HiddenSkyLightsButCameraRaysSeeTheBackground) {
+  Scene scene = sphereUnderSky(gpu::ENV_CONSTANT);
+  scene.environment.hiddenFromCamera = true;
+  scene.background = glm::vec3(0.25f);
+  scene.spheres[0].center = glm::vec3(-1.1f, 0.0f, 0.0f);
+  Material mirrorMaterial = makeDiffuseMaterial(glm::vec3(0.0f), true);
+  mirrorMaterial.reflection = glm::vec3(1.0f);
+  scene.materials.push_back(mirrorMaterial);
+  scene.spheres.push_back(SphereDesc{glm::vec3(1.1f, 0.0f, 0.0f), 1.0f, 1});
+  scene.camera.position = glm::vec3(0.0f, 0.0f, 6.0f);
+  RenderOptions ro;
+  ro.width = 48;
+  ro.height = 24;
+  ro.maxDepth = 2;
+  GpuRender gpu = renderGpu(ctx(), scene, ro, 4);
+  ASSERT_FALSE(gpu.image.pixels.empty());
+  oracle::TraceOptions to;
+  to.maxDepth = ro.maxDepth;
+  auto ref = oracle::renderImage(scene, ro.width, ro.height, 4, gpu.tables, gpu::FILTER_BOX, to);
+  ASSERT_TRUE(ref.ok()) << ref.error().message;
+  // The pixels' centres: a corner (background), the diffuse sphere's and the mirror's centres
+  // (x = -1.1 and 1.1 at distance 6 with a 45-degree field project to columns 14.3 and 33.7).
+  const uint32_t corner = 0, diffuse = 12 * 48 + 14, mirror = 12 * 48 + 33;
+  for (const auto& [who, at] : {std::pair<const char*, std::function<double(uint32_t)>>{
+                                    "GPU", [&](uint32_t i) { return double(gpu.image.pixels[i].x); }},
+                                {"oracle", [&](uint32_t i) { return ref->pixels[i].x; }}}) {
+    EXPECT_NEAR(at(corner), 0.25, 1e-6) << who;  // exact: the background's value
+    EXPECT_NEAR(at(diffuse), 1.0, 1e-5) << who;  // the furnace: measured 0 off, bound 1e-5
+    EXPECT_NEAR(at(mirror), 1.0, 1e-5) << who;   // the mirror sees the sky, not 0.25
+  }
 }
 
 TEST_F(EnvironmentLight, MapLitSceneAgreesWithTheOracle) {

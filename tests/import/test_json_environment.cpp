@@ -82,6 +82,16 @@ TEST(JsonEnvironment, ASceneWithAnEnvironmentGetsNoDefaultSky) {
   EXPECT_EQ(s->environment.radiance, glm::vec3(0.25f));
 }
 
+// visibleToCamera: a visible sky by default; false hides it from camera rays (docs/environment.md).
+TEST(JsonEnvironment, VisibleToCameraHidesTheSkyFromCameraRays) {
+  Result<Scene> seen = parse(withEnvironment(R"({"kind": "constant"})"));
+  ASSERT_TRUE(seen.ok()) << seen.error().message;
+  EXPECT_FALSE(seen->environment.hiddenFromCamera);
+  Result<Scene> hidden = parse(withEnvironment(R"({"kind": "constant", "visibleToCamera": false})"));
+  ASSERT_TRUE(hidden.ok()) << hidden.error().message;
+  EXPECT_TRUE(hidden->environment.hiddenFromCamera);
+}
+
 TEST(JsonEnvironment, ErrorsNameTheField) {
   EXPECT_EQ(errorOf(R"({"radiance": 1})"),
             "scene.json: /environment: missing required key \"kind\"");
@@ -100,7 +110,9 @@ TEST(JsonEnvironment, ErrorsNameTheField) {
             "texels are the radiance; scale them with \"intensity\")");
   EXPECT_EQ(errorOf(R"({"kind": "constant", "intensty": 2})"),
             "scene.json: /environment/intensty: unknown key (allowed: kind, radiance, intensity, "
-            "rotation, file)");
+            "rotation, file, visibleToCamera)");
+  EXPECT_EQ(errorOf(R"({"kind": "constant", "visibleToCamera": "no"})"),
+            "scene.json: /environment/visibleToCamera: expected true or false, got \"no\"");
   EXPECT_EQ(errorOf(R"({"kind": "map", "file": "absent.hdr"})", "/nonexistent"),
             "scene.json: /environment/file: /nonexistent/absent.hdr: no such file");
   EXPECT_EQ(errorOf(R"("constant")").rfind("scene.json: /environment: ", 0), 0u)

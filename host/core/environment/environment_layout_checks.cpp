@@ -13,7 +13,7 @@ static_assert(offsetof(Environment, width) == 4);
 static_assert(offsetof(Environment, height) == 8);
 static_assert(offsetof(Environment, rotationRadians) == 12);
 static_assert(offsetof(Environment, radiance) == 16, "a vec3 that starts a 16-byte row");
-static_assert(offsetof(Environment, pad0) == 28);
+static_assert(offsetof(Environment, hiddenFromCamera) == 28);
 static_assert(ENV_NONE == 0u && ENV_CONSTANT == 1u && ENV_MAP == 2u);
 
 }  // namespace curtain::gpu

@@ -10,7 +10,7 @@ namespace curtain {
 
 Result<EnvironmentDesc> parseJsonEnvironment(const JsonNode& node,
                                              const std::filesystem::path& baseDir) {
-  CURTAIN_TRY(checkKeys(node, {"kind", "radiance", "intensity", "rotation", "file"}));
+  CURTAIN_TRY(checkKeys(node, {"kind", "radiance", "intensity", "rotation", "file", "visibleToCamera"}));
   std::string kind;
   CURTAIN_TRY(readRequiredKey(node, "kind", kind, [](const JsonNode& n) {
     return readChoice(n, {"constant", "map"});
@@ -37,6 +37,9 @@ Result<EnvironmentDesc> parseJsonEnvironment(const JsonNode& node,
   float degrees = 0.0f;
   CURTAIN_TRY(readOptionalKey(node, "rotation", degrees, readNumber));
   env.rotationRadians = degrees * (glm::pi<float>() / 180.0f);
+  bool visible = true;
+  CURTAIN_TRY(readOptionalKey(node, "visibleToCamera", visible, readBool));
+  env.hiddenFromCamera = !visible;
   if (map) {
     std::string file;
     CURTAIN_TRY(readRequiredKey(node, "file", file, readString));
