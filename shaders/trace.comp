@@ -26,6 +26,9 @@ layout(constant_id = 0) const uint RAY_STACK_CAPACITY = DEFAULT_MAX_DEPTH + 1u;
 
 layout(scalar, binding = BINDING_ACCUM) buffer AccumBuffer { vec4 accum[]; };
 layout(scalar, binding = BINDING_ACCUM_ODD) buffer AccumOddBuffer { vec4 accumOdd[]; };
+layout(scalar, binding = BINDING_ACCUM_COMPENSATION) buffer AccumCompensationBuffer {
+  vec3 accumCompensation[];
+};
 layout(scalar, binding = BINDING_COUNTERS) buffer CounterBuffer { uint counters[]; };
 
 struct PendingRay {
@@ -295,11 +298,14 @@ void main() {
   spectralRun = HAS_SPECTRAL && frame.tableOffsets[SAMPLE_DIM_WAVELENGTH] != INVALID_INDEX;
   RayTime rt = RayTime(frame.camera.shutterOpen, frame.hasMotion != 0u,
                        vec2(frame.camera.shutterOpen, frame.camera.shutterClose));
-  // The accumulation contract: each sample is added to the pixel's running float sum in sample
-  // index order, so the sums do not depend on how the samples were split into dispatches (a
-  // render of N samples in one dispatch or in many gives the same bits).
+  // The accumulation contract (docs/scale_out.md): each sample is added to the pixel's running
+  // float sum in sample index order, the rgb sum compensated (Kahan; its compensation kept in its
+  // own buffer between dispatches), so the sums do not depend on how the samples were split into
+  // dispatches (N samples in one dispatch or in many give the same bits), and the rgb sum stays
+  // within 2 u of the exact sum of the samples whatever their number (u = 2^-24).
   uint idx = pixel.y * frame.imageSize.x + pixel.x;
   vec4 sumAll = accum[idx], sumOdd = accumOdd[idx];
+  precise vec3 compensation = accumCompensation[idx];
   for (uint s = 0u; s < frame.samplesPerDispatch; ++s) {
     uint sampleIndex = frame.sampleBase + s;
     vec2 sub = samplePoint(SAMPLE_DIM_PIXEL, 0u, 0u, pixel, sampleIndex);
@@ -334,7 +340,11 @@ void main() {
     if (HAS_SPECTRAL && spectralRun) {
       l = frame.fixedWavelength > 0.0 ? vec3((l.x + l.y + l.z) / 3.0) : spectralToRgb(l, lambdas);
     }
-    sumAll += vec4(l, 1.0);
+    // Kahan's step; `precise` forbids the compiler from fusing or reordering it away.
+    precise vec3 y = l - compensation;
+    precise vec3 t = sumAll.xyz + y;
+    compensation = (t - sumAll.xyz) - y;
+    sumAll = vec4(t, sumAll.w + 1.0);
     // The "odd" half-buffer takes one sample of each pair (2k, 2k+1), which one chosen by a hash
     // of k. Not plain parity: in a (0,2)-sequence (PMJ02) each pair splits across the halves of
     // both axes in a pattern the index fixes, so the even and the odd samples converge to
@@ -343,6 +353,7 @@ void main() {
   }
   accum[idx] = sumAll;
   accumOdd[idx] = sumOdd;
+  accumCompensation[idx] = compensation;
   for (uint i = 0u; i < COUNTER_COUNT; ++i) {
     if (countRays[i] != 0u) atomicAdd(counters[i], countRays[i]);
   }

@@ -15,20 +15,43 @@ namespace curtain {
 
 namespace {
 
-// Channel c of the file: component `component` of `odd` or `all`. Alphabetical order.
+// Channel c of the file: component `component` of one of AccumulationSums' planes.
+// Alphabetical order.
+enum class Plane { All, Odd, Compensation };
 struct ChannelSpec {
   const char* name;
-  bool odd;
+  Plane plane;
   int component;
 };
-constexpr std::array<ChannelSpec, 8> kChannels = {{{"odd.B", true, 2},
-                                                   {"odd.G", true, 1},
-                                                   {"odd.R", true, 0},
-                                                   {"odd.count", true, 3},
-                                                   {"sum.B", false, 2},
-                                                   {"sum.G", false, 1},
-                                                   {"sum.R", false, 0},
-                                                   {"sum.count", false, 3}}};
+constexpr std::array<ChannelSpec, 11> kChannels = {{{"comp.B", Plane::Compensation, 2},
+                                                    {"comp.G", Plane::Compensation, 1},
+                                                    {"comp.R", Plane::Compensation, 0},
+                                                    {"odd.B", Plane::Odd, 2},
+                                                    {"odd.G", Plane::Odd, 1},
+                                                    {"odd.R", Plane::Odd, 0},
+                                                    {"odd.count", Plane::Odd, 3},
+                                                    {"sum.B", Plane::All, 2},
+                                                    {"sum.G", Plane::All, 1},
+                                                    {"sum.R", Plane::All, 0},
+                                                    {"sum.count", Plane::All, 3}}};
+
+// Component `component` of pixel i of a plane (an empty compensation is zero).
+float planeValue(const AccumulationSums& s, Plane plane, int component, size_t i) {
+  switch (plane) {
+    case Plane::All: return s.all[i][component];
+    case Plane::Odd: return s.odd[i][component];
+    case Plane::Compensation: return s.compensation.empty() ? 0.0f : s.compensation[i][component];
+  }
+  return 0.0f;
+}
+float& planeValue(AccumulationSums& s, Plane plane, int component, size_t i) {
+  switch (plane) {
+    case Plane::All: return s.all[i][component];
+    case Plane::Odd: return s.odd[i][component];
+    case Plane::Compensation: return s.compensation[i][component];
+  }
+  return s.all[i][component];
+}
 
 // The largest partial read: the renderer's own image limits (render/renderer.cpp).
 constexpr int kMaxSide = 16384;
@@ -102,11 +125,13 @@ Status writePartialExr(const std::filesystem::path& path, const PartialImage& p)
   const AccumulationSums& s = p.sums;
   const size_t pixels = size_t(s.width) * s.height;
   CURTAIN_CHECK(s.all.size() == pixels && s.odd.size() == pixels);
+  CURTAIN_CHECK(s.compensation.empty() || s.compensation.size() == pixels);
   std::vector<std::vector<float>> planes(kChannels.size(), std::vector<float>(pixels));
   std::vector<unsigned char*> planePointers;
   for (size_t c = 0; c < kChannels.size(); ++c) {
-    const std::vector<glm::vec4>& src = kChannels[c].odd ? s.odd : s.all;
-    for (size_t i = 0; i < pixels; ++i) planes[c][i] = src[i][kChannels[c].component];
+    for (size_t i = 0; i < pixels; ++i) {
+      planes[c][i] = planeValue(s, kChannels[c].plane, kChannels[c].component, i);
+    }
     planePointers.push_back(reinterpret_cast<unsigned char*>(planes[c].data()));
   }
   EXRImage image;
@@ -248,12 +273,23 @@ Result<PartialImage> readPartial(const std::filesystem::path& path, bool headerO
   const size_t pixels = size_t(w) * size_t(ht);
   p.sums.all.assign(pixels, glm::vec4(0.0f));
   p.sums.odd.assign(pixels, glm::vec4(0.0f));
+  p.sums.compensation.assign(pixels, glm::vec3(0.0f));
   for (size_t k = 0; k < kChannels.size(); ++k) {
     const float* src = reinterpret_cast<const float*>(h.image.images[index[k]]);
-    std::vector<glm::vec4>& dst = kChannels[k].odd ? p.sums.odd : p.sums.all;
-    for (size_t i = 0; i < pixels; ++i) dst[i][kChannels[k].component] = src[i];
+    for (size_t i = 0; i < pixels; ++i) {
+      planeValue(p.sums, kChannels[k].plane, kChannels[k].component, i) = src[i];
+    }
   }
   return p;
+}
+
+// One step of Kahan's compensated summation, the operations of shaders/trace.comp's in order.
+void kahanAdd(float& sum, float& compensation, float x) {
+  const volatile float y = x - compensation;
+  const volatile float t = sum + y;
+  const volatile float lost = t - sum;
+  compensation = lost - y;
+  sum = t;
 }
 
 std::string rangeText(const PartialHeader& p) {
@@ -339,8 +375,10 @@ Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, boo
                         first.info.device + ": the merge equals no single run bit for bit");
     }
   }
-  // The left fold in range order (partial_image.h): the first partial's sums, then each next
-  // partial's added in float, component by component; one partial in memory at a time.
+  // The fold in range order (partial_image.h): the first partial's sums and compensation, then
+  // each next partial's rgb sum (and minus its compensation where that is not zero) by Kahan's
+  // step as trace.comp takes it, counts and odd sums added in float; one partial in memory at a
+  // time. volatile keeps every float operation as written (no fusing or reordering).
   for (size_t k = 0; k < parts.size(); ++k) {
     Result<PartialImage> p = readPartialExr(parts[k].file);
     if (!p.ok()) return p.error();
@@ -354,7 +392,13 @@ Result<MergeResult> mergePartialFiles(const std::vector<std::string>& files, boo
     }
     const AccumulationSums& s = p->sums;
     for (size_t i = 0; i < m.sums.all.size(); ++i) {
-      m.sums.all[i] += s.all[i];
+      for (int c = 0; c < 3; ++c) {
+        float& sum = m.sums.all[i][c];
+        float& compensation = m.sums.compensation[i][c];
+        kahanAdd(sum, compensation, s.all[i][c]);
+        if (s.compensation[i][c] != 0.0f) kahanAdd(sum, compensation, -s.compensation[i][c]);
+      }
+      m.sums.all[i].w += s.all[i].w;
       m.sums.odd[i] += s.odd[i];
     }
   }

@@ -2,22 +2,25 @@
 //
 // A partial holds the raw per-pixel float sums of samples [first, end) of one render's sample
 // sequence, accumulated from zero in sample-index order exactly as shaders/trace.comp adds them:
-// `all` (rgb radiance sum, w = sample count) and `odd` (the odd half-buffer of the error estimate,
-// render/renderer.h ErrorEstimate). A merge adds the partials' sums in float, component by
-// component, in increasing range order (a left fold: ((P0 + P1) + P2) + ...), starting from the
-// partial that holds sample 0. Hence:
-//  - bit-identical to the single run when every range after the first holds one sample (each
-//    addition is then the GPU's own addition of that sample to the running sum);
-//  - otherwise each sum is the same n non-negative terms added in another order, so for n samples
-//    per pixel both are within (n - 1) u of the exact sum (u = 2^-24, Higham, "Accuracy and
-//    Stability of Numerical Algorithms", 2nd ed., §4.2) and a merged pixel differs from the
-//    single run's by at most 2 (n - 1) u + 2 u relative: 9.5e-7 at 8 spp, 1.2e-4 at 1024 spp as a
-//    bound (measured figures are far below it; tests/cli/test_scale_out.cpp);
+// `all` (rgb radiance sum by Kahan's compensated summation, w = sample count), its compensation,
+// and `odd` (the odd half-buffer of the error estimate, render/renderer.h ErrorEstimate, a plain
+// float sum). A merge folds the partials in increasing range order, starting from the partial
+// that holds sample 0: it continues the first partial's Kahan summation of the rgb sums with each
+// next partial's rgb sum (and, where it is not zero, minus that partial's compensation), and adds
+// counts and odd sums in float. Hence:
+//  - bit-identical to the single run when every range after the first holds one sample (a
+//    one-sample partial's sum is the sample and its compensation 0, so each step is the GPU's
+//    own step for that sample);
+//  - otherwise a merged rgb sum, like the single run's, is within about 2 u of the exact sum of
+//    the samples (u = 2^-24; Kahan's bound 2u + O(n u^2) relative for the non-negative terms, Higham,
+//    "Accuracy and Stability of Numerical Algorithms", 2nd ed., §4.3), for any number of samples
+//    and partials: the two differ by a few u (measured figures in tests/cli/test_scale_out.cpp);
 //  - counts are integers below 2^24, so they add exactly.
 //
-// File: a scanline OpenEXR (ZIP, lossless) of 8 FLOAT channels, "odd.B", "odd.G", "odd.R",
-// "odd.count", "sum.B", "sum.G", "sum.R", "sum.count" (alphabetical, as OpenEXR lists them), and
-// string attributes (kPartialAttribute*) for what must match before sums may be added.
+// File: a scanline OpenEXR (ZIP, lossless) of 11 FLOAT channels, "comp.B", "comp.G", "comp.R",
+// "odd.B", "odd.G", "odd.R", "odd.count", "sum.B", "sum.G", "sum.R", "sum.count" (alphabetical,
+// as OpenEXR lists them), and string attributes (kPartialAttribute*) for what must match before
+// sums may be added. Format 1 (before the compensation) had no "comp" channels; it is refused.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +38,9 @@ struct AccumulationSums {
   uint32_t height = 0;
   std::vector<glm::vec4> all;  // row-major, y = 0 at the top: rgb sum, w = sample count
   std::vector<glm::vec4> odd;  // the odd half-buffer, same layout
+  // Kahan's running compensation of all's rgb, as trace.comp leaves it (the exact sum is about
+  // all.rgb - compensation; all.rgb alone is within 2 u of it). Same layout.
+  std::vector<glm::vec3> compensation;
 };
 
 // What a partial's header says (all strings in the file; numbers in decimal).
@@ -51,7 +57,7 @@ struct PartialInfo {
 };
 
 inline constexpr const char* kPartialFormatAttribute = "curtain.partial";  // value "1"
-inline constexpr const char* kPartialFormatVersion = "1";
+inline constexpr const char* kPartialFormatVersion = "2";
 
 struct PartialImage {
   PartialInfo info;
@@ -59,7 +65,7 @@ struct PartialImage {
 };
 
 Status writePartialExr(const std::filesystem::path& path, const PartialImage& partial);
-// Refuses (naming the file) anything but a Curtain partial of format 1 with all 8 float channels.
+// Refuses (naming the file) anything but a Curtain partial of format 2 with all 11 float channels.
 Result<PartialImage> readPartialExr(const std::filesystem::path& path);
 
 // A partial's header alone (its sums are not read), with the file and the image size.

@@ -29,7 +29,7 @@ EnvironmentGpuData environmentGpuData(const EnvironmentDesc& e) {
 }
 
 // Largest image: 16384^2 pixels (Vulkan's common maxImageDimension2D) and 2^28 pixels in all,
-// which keeps the accumulators (2 x 16 bytes per pixel) under 8 GiB.
+// which keeps the accumulators (2 x 16 + 12 bytes per pixel) under 11 GiB.
 constexpr uint32_t kMaxImageDimension = 16384;
 constexpr uint64_t kMaxPixels = 1ull << 28;
 }  // namespace
@@ -145,6 +145,8 @@ Status Renderer::createBuffers(uint32_t maxDepth) {
                    "accumulation buffer"));
   CURTAIN_TRY(make(accumOdd_, pixels * sizeof(glm::vec4), storage, vk::MemoryKind::DeviceLocal,
                    "odd-sample accumulation buffer"));
+  CURTAIN_TRY(make(accumCompensation_, pixels * sizeof(glm::vec3), storage,
+                   vk::MemoryKind::DeviceLocal, "accumulation compensation buffer"));
   CURTAIN_TRY(make(counters_, gpu::COUNTER_COUNT * sizeof(uint32_t), storage,
                    vk::MemoryKind::HostVisible, "ray counters"));
   CURTAIN_TRY(make(output_, pixels * sizeof(uint32_t), storage, vk::MemoryKind::HostVisible,
@@ -187,6 +189,7 @@ void Renderer::createKernels(uint32_t maxDepth) {
   trace_->bind(gpu::BINDING_TRIANGLE_MOTION, gpu_.bound(gpu_.triangleMotion));
   trace_->bind(gpu::BINDING_ACCUM, accum_);
   trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
+  trace_->bind(gpu::BINDING_ACCUM_COMPENSATION, accumCompensation_);
   trace_->bind(gpu::BINDING_COUNTERS, counters_);
   trace_->bind(gpu::BINDING_ENVIRONMENT_TEXELS, environmentTexels_);
   trace_->bind(gpu::BINDING_ENVIRONMENT_CDF, environmentCdf_);
@@ -228,6 +231,7 @@ Renderer::~Renderer() {
 void Renderer::reset() {
   accum_.fillZero();
   accumOdd_.fillZero();
+  accumCompensation_.fillZero();
   samplesDone_ = 0;
 }
 
@@ -239,7 +243,8 @@ void Renderer::setFirstSample(uint32_t first) {
 AccumulationSums Renderer::accumulationSums() {
   const size_t pixels = size_t(options_.width) * options_.height;
   return AccumulationSums{options_.width, options_.height, accum_.downloadVector<glm::vec4>(pixels),
-                          accumOdd_.downloadVector<glm::vec4>(pixels)};
+                          accumOdd_.downloadVector<glm::vec4>(pixels),
+                          accumCompensation_.downloadVector<glm::vec3>(pixels)};
 }
 
 void Renderer::setCamera(const Camera& camera) {
@@ -321,14 +326,20 @@ Status Renderer::resize(uint32_t width, uint32_t height) {
   Result<vk::Buffer> odd = vk::Buffer::create(ctx_, pixels * sizeof(glm::vec4), storage,
                                               vk::MemoryKind::DeviceLocal, "odd-sample accumulation buffer");
   if (!odd.ok()) return odd.error();
+  Result<vk::Buffer> compensation =
+      vk::Buffer::create(ctx_, pixels * sizeof(glm::vec3), storage, vk::MemoryKind::DeviceLocal,
+                         "accumulation compensation buffer");
+  if (!compensation.ok()) return compensation.error();
   Result<vk::Buffer> out = vk::Buffer::create(ctx_, pixels * sizeof(uint32_t), storage,
                                               vk::MemoryKind::HostVisible, "display image");
   if (!out.ok()) return out.error();
   accum_ = std::move(accum.value());
   accumOdd_ = std::move(odd.value());
+  accumCompensation_ = std::move(compensation.value());
   output_ = std::move(out.value());
   trace_->bind(gpu::BINDING_ACCUM, accum_);
   trace_->bind(gpu::BINDING_ACCUM_ODD, accumOdd_);
+  trace_->bind(gpu::BINDING_ACCUM_COMPENSATION, accumCompensation_);
   resolve_->bind(gpu::BINDING_ACCUM, accum_);
   resolve_->bind(gpu::BINDING_OUTPUT, output_);
   options_.width = width;

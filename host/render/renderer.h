@@ -149,6 +149,7 @@ class Renderer {
   GpuScene gpu_;
   gpu::FrameParams frame_{};
   vk::Buffer frameBuffer_, sampleTableBuffer_, blueNoiseMask_, accum_, accumOdd_, counters_, output_;
+  vk::Buffer accumCompensation_;  // Kahan's compensation of accum_'s rgb (trace.comp)
   vk::Buffer environmentTexels_, environmentCdf_;  // placeholders when the scene has no map
   std::unique_ptr<vk::Kernel> trace_, resolve_;
   VkQueryPool queries_ = VK_NULL_HANDLE;

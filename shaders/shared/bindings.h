@@ -36,5 +36,7 @@ CURTAIN_CONST(uint, BINDING_VERTEX_ATTRIBUTES, 27u);    // per-triangle uvs, col
 CURTAIN_CONST(uint, BINDING_INSTANCES, 28u);            // Instance[] (texel buffer)
 CURTAIN_CONST(uint, BINDING_DISPERSION, 29u);           // MaterialDispersion[], parallel to materials
 CURTAIN_CONST(uint, BINDING_MEDIA, 30u);                // Medium[] (shared/media.h)
+// vec3[pixels]: the compensation of BINDING_ACCUM's rgb sum (Kahan; docs/scale_out.md)
+CURTAIN_CONST(uint, BINDING_ACCUM_COMPENSATION, 31u);
 CURTAIN_END_SHARED
 #endif

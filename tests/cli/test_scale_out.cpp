@@ -86,8 +86,8 @@ double maxRelativeDifference(const std::string& a, const std::string& b) {
   return worst;
 }
 
-// Bound of docs/scale_out.md for n = 8 samples of non-negative radiance: 2 (n - 1) u + 2 u with
-// u = 2^-24 is 9.5e-7; the issue asks for 1e-6.
+// The issue's bound, for any split and sample count: docs/scale_out.md's compensated sums put the
+// single run and a merge each within about 2 u of the exact sums (u = 2^-24), a few u apart.
 constexpr double kMergeBound = 1e-6;
 
 TEST(ScaleOut, TwoPartialsMergeToTheSingleRun) {
@@ -101,7 +101,7 @@ TEST(ScaleOut, TwoPartialsMergeToTheSingleRun) {
   const double d = maxRelativeDifference(outPath("whole2.exr"), outPath("merged2.exr"));
   std::printf("[scale-out] 2 partials [0,3) [3,8): max relative difference %.3g (bound %.1g)\n", d,
               kMergeBound);
-  // Measured 2.31e-7 (bound 1e-6, margin 4.3x).
+  // Measured 1.19e-7 (bound 1e-6, margin 8.4x).
   EXPECT_LE(d, kMergeBound);
   // The merged estimate is the render's own, to the printed digits.
   EXPECT_EQ(errorLine(r), wholeError);
@@ -129,9 +129,31 @@ TEST(ScaleOut, ThreePartialsMergeToTheSingleRun) {
   std::printf(
       "[scale-out] 3 partials [0,2) [2,5) [5,8): max relative difference %.3g (bound %.1g)\n", d,
       kMergeBound);
-  // Measured 2.2e-7 (bound 1e-6, margin 4.5x).
+  // Measured 1.19e-7 (bound 1e-6, margin 8.4x).
   EXPECT_LE(d, kMergeBound);
   EXPECT_EQ(errorLine(r), wholeError);
+}
+
+// Many samples per pixel: 1024 at 16 x 12, split unevenly in three. Plain float sums drift apart
+// with the number of samples (measured 1.26e-5 here before the sums were compensated); Kahan's
+// keep both within a few u of the exact sums.
+TEST(ScaleOut, HighSampleCountsMergeWithinTheBound) {
+  const std::string opts = " --size 16x12 --spp 1024 --quiet";
+  RunResult whole = runCurtain("render " + scene(kScene) + opts + " -o " + outPath("deep.png") +
+                               " --exr " + outPath("deep.exr"));
+  ASSERT_EQ(whole.exitCode, 0) << whole.output;
+  for (const auto& [name, range] : {std::pair{"deep_a.exr", "0:300"}, std::pair{"deep_b.exr", "300:700"},
+                                    std::pair{"deep_c.exr", "700:1024"}}) {
+    RunResult r = runCurtain("render " + scene(kScene) + opts + " --sample-range " + range +
+                             " --partial " + outPath(name));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+  }
+  RunResult r = merge("deep_c.exr deep_a.exr deep_b.exr", "deep_merged");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const double d = maxRelativeDifference(outPath("deep.exr"), outPath("deep_merged.exr"));
+  std::printf("[scale-out] 1024 spp in [0,300) [300,700) [700,1024): max relative difference %.3g "
+              "(bound %.1g)\n", d, kMergeBound);
+  EXPECT_LE(d, kMergeBound);  // measured 1.15e-7 (margin 8.7x)
 }
 
 TEST(ScaleOut, MergeIsBitIdenticalWhereTheAdditionsAreTheGpus) {

@@ -30,7 +30,8 @@ TEST(KernelInterface, TraceKernelDeclaresTheSceneAndFrameBindings) {
     EXPECT_EQ(b.at(t), VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) << "binding " << t;
   }
   for (uint32_t s : {gpu::BINDING_MATERIALS, gpu::BINDING_LIGHTS, gpu::BINDING_SAMPLE_TABLES,
-                     gpu::BINDING_ACCUM, gpu::BINDING_ACCUM_ODD, gpu::BINDING_COUNTERS}) {
+                     gpu::BINDING_ACCUM, gpu::BINDING_ACCUM_ODD, gpu::BINDING_ACCUM_COMPENSATION,
+                     gpu::BINDING_COUNTERS}) {
     EXPECT_EQ(b.at(s), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) << "binding " << s;
   }
   EXPECT_EQ(b.count(gpu::BINDING_TEST_RAYS), 0u);
