@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The trace kernel: one invocation per pixel, samplesPerDispatch samples each. The ray tree is
+// The trace kernel: one invocation per pixel, up to samplesPerDispatch samples each. The ray tree is
 // flattened into an explicit stack of pending rays (docs/whitted.md); every node adds
 // throughput * (local lighting) to the pixel, so the order of expansion does not matter.
 // Distribution effects (docs/distribution.md) draw their sample values from host-made tables.
@@ -306,8 +306,22 @@ void main() {
   uint idx = pixel.y * frame.imageSize.x + pixel.x;
   vec4 sumAll = accum[idx], sumOdd = accumOdd[idx];
   precise vec3 compensation = accumCompensation[idx];
-  for (uint s = 0u; s < frame.samplesPerDispatch; ++s) {
-    uint sampleIndex = frame.sampleBase + s;
+  // The pixel's own next sample (its count says how far it got) up to the dispatch's end.
+  uint held = uint(sumAll.w);
+  uint sampleBegin = frame.firstSample + held;
+  uint sampleStop = max(sampleBegin, min(frame.sampleEnd, sampleBegin + frame.samplesPerDispatch));
+  for (uint sampleIndex = sampleBegin;; ++sampleIndex) {
+    if (sampleIndex >= sampleStop) {
+      // Only the iteration after the last sample stores the sums: a loop that lavapipe's loop
+      // limiter ends early never gets here, even when it cuts the last sample, and its pixel
+      // keeps its sums as they were, to be traced again (COUNTER_FINISHED). The store and the
+      // count stay inside the loop: after it, a compiler may take the loop's only exit as given.
+      accum[idx] = sumAll;
+      accumOdd[idx] = sumOdd;
+      accumCompensation[idx] = compensation;
+      atomicAdd(counters[COUNTER_FINISHED], 1u);
+      break;
+    }
     vec2 sub = samplePoint(SAMPLE_DIM_PIXEL, 0u, 0u, pixel, sampleIndex);
     if (frame.pixelFilter == FILTER_TENT) sub = vec2(tentWarp(sub.x), tentWarp(sub.y));
     vec2 lens = HAS_DEPTH_OF_FIELD ? samplePoint(SAMPLE_DIM_LENS, 0u, 0u, pixel, sampleIndex) : vec2(0.5);
@@ -351,10 +365,21 @@ void main() {
     // different limits and their difference never shrinks (renderer.h, Renderer::estimateError).
     if (((sampleIndex ^ pcgHash(sampleIndex >> 1u)) & 1u) != 0u) sumOdd += vec4(l, 1.0);
   }
-  accum[idx] = sumAll;
-  accumOdd[idx] = sumOdd;
-  accumCompensation[idx] = compensation;
-  for (uint i = 0u; i < COUNTER_COUNT; ++i) {
-    if (countRays[i] != 0u) atomicAdd(counters[i], countRays[i]);
+  // No loop below: a limiter that has run out ends loops at once. A finished pixel stored its
+  // sums above; storing them again changes nothing.
+  if (frame.keepCutSamples != 0u) {
+    accum[idx] = sumAll;
+    accumOdd[idx] = sumOdd;
+    accumCompensation[idx] = compensation;
+  }
+  if (countRays[COUNTER_CAMERA] != 0u) atomicAdd(counters[COUNTER_CAMERA], countRays[COUNTER_CAMERA]);
+  if (countRays[COUNTER_REFLECTED] != 0u) atomicAdd(counters[COUNTER_REFLECTED], countRays[COUNTER_REFLECTED]);
+  if (countRays[COUNTER_REFRACTED] != 0u) atomicAdd(counters[COUNTER_REFRACTED], countRays[COUNTER_REFRACTED]);
+  if (countRays[COUNTER_SHADOW] != 0u) atomicAdd(counters[COUNTER_SHADOW], countRays[COUNTER_SHADOW]);
+  if (countRays[COUNTER_CAMERA_HITS] != 0u) {
+    atomicAdd(counters[COUNTER_CAMERA_HITS], countRays[COUNTER_CAMERA_HITS]);
+  }
+  if (countRays[COUNTER_STACK_OVERFLOW] != 0u) {
+    atomicAdd(counters[COUNTER_STACK_OVERFLOW], countRays[COUNTER_STACK_OVERFLOW]);
   }
 }

@@ -195,6 +195,14 @@ int runRender(const CliOptions& o) {
   if (o.targetError && !o.spp) ho.samplesPerPixel = 1u << 16;
   RenderSummary summary = renderProgressive(*renderer.value(), ho);
   summary.startup = startup;
+  if (const uint64_t cut = renderer.value()->rayCounts().cutSamples; cut > 0) {
+    // Printed even with --quiet: the image is not what the scene describes.
+    std::fprintf(stderr,
+                 "curtain: warning: %s: %llu pixel samples are incomplete: one sample needs more "
+                 "loop iterations than the driver allows an invocation (lavapipe: 65535 per "
+                 "dispatch), so those pixels lack light (a GPU driver renders them whole)\n",
+                 scene.source.c_str(), (unsigned long long)cut);
+  }
 
   // A partial writes a PNG only when -o asks for one (a job array's tasks would race for the
   // default curtain.png).

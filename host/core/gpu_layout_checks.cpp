@@ -59,8 +59,9 @@ static_assert(offsetof(Light, radius) == 76);
 static_assert(sizeof(CameraParams) == 80);
 static_assert(offsetof(CameraParams, focusDistance) == 64);
 static_assert(offsetof(CameraParams, fisheyeFov) == 76);
-static_assert(sizeof(FrameParams) == 244);
-static_assert(offsetof(FrameParams, fixedWavelength) == 240);
+static_assert(sizeof(FrameParams) == 252);
+static_assert(offsetof(FrameParams, sampleEnd) == 240);
+static_assert(offsetof(FrameParams, fixedWavelength) == 248);
 static_assert(offsetof(FrameParams, environment) == 208);
 static_assert(offsetof(FrameParams, pixelSpreadAngle) == 156);
 static_assert(offsetof(FrameParams, tableOffsets) == 160);
@@ -92,6 +93,6 @@ static_assert(offsetof(Heightfield, levelOffset) == 72);
 static_assert(BVH_MAX_DEPTH < BVH_STACK_SIZE, "a tree of depth D needs D stack entries");
 
 // The counter buffer holds exactly the COUNTER_* slots (the kernel's per-invocation array too).
-static_assert(COUNTER_COUNT == COUNTER_STACK_OVERFLOW + 1, "COUNTER_COUNT is the number of counters");
+static_assert(COUNTER_COUNT == COUNTER_FINISHED + 1, "COUNTER_COUNT is the number of counters");
 
 }  // namespace curtain::gpu

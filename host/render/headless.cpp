@@ -73,6 +73,10 @@ std::string summaryText(const RenderSummary& s) {
     out += "WARNING: " + std::to_string(s.rays.stackOverflow) +
            " secondary rays were dropped because the ray stack was full\n";
   }
+  if (s.rays.truncated > 0) {
+    out += "note: " + std::to_string(s.rays.truncated) +
+           " pixel dispatches were cut short by the driver's loop limit and traced again\n";
+  }
   return out;
 }
 
@@ -90,6 +94,8 @@ nlohmann::json summaryJson(const RenderSummary& s) {
             {"shadow", s.rays.shadow},
             {"total", s.rays.total()},
             {"dropped_stack_full", s.rays.stackOverflow}}},
+          {"loop_limit", {{"pixel_dispatches_retraced", s.rays.truncated},
+                          {"pixel_samples_cut", s.rays.cutSamples}}},
           {"mrays_per_second", s.mraysPerSecond()},
           {"estimated_error", {{"rmse", s.error.rmse}, {"relmse", s.error.relMse}}},
           {"startup_seconds",

@@ -258,8 +258,42 @@ void Renderer::setCamera(const Camera& camera) {
 
 void Renderer::addSamples(uint32_t samples) {
   CURTAIN_CHECK(samples > 0);
-  frame_.sampleBase = firstSample_ + samplesDone_;
-  frame_.samplesPerDispatch = samples;
+  // Every pixel to firstSample_ + samplesDone_ + samples, in dispatches of at most
+  // samplesPerDispatchCap_ samples per pixel. A dispatch that lavapipe's loop limiter cuts short
+  // somewhere (fewer invocations finished than there are pixels, gpu::COUNTER_FINISHED) halves
+  // the cap, and its cut pixels catch up in the next ones. `lag`: the most samples any pixel may
+  // still lack; a dispatch in which every pixel finished takes `budget` off it.
+  const uint32_t end = firstSample_ + samplesDone_ + samples;
+  const uint64_t pixels = uint64_t(options_.width) * options_.height;
+  uint32_t lag = samples;
+  double seconds = 0.0;
+  while (lag > 0) {
+    const uint32_t budget = std::min(lag, samplesPerDispatchCap_);
+    const DispatchOutcome d = dispatchTrace(end, budget);
+    seconds += d.seconds;
+    const uint64_t cut = pixels - d.finished;
+    if (cut == 0 || frame_.keepCutSamples != 0) {
+      // Every pixel took `budget` samples (with keepCutSamples, `cut` of them cut short).
+      lag -= budget;
+      rays_.cutSamples += cut;
+    } else if (budget > 1) {
+      rays_.truncated += cut;
+      samplesPerDispatchCap_ = std::max(1u, budget / 2);
+    } else {
+      // One sample alone is longer than the driver allows in `cut` pixels: from now on they keep
+      // what their cut loops reached, counted in cutSamples (the summary warns).
+      rays_.truncated += cut;
+      frame_.keepCutSamples = 1;
+    }
+  }
+  lastDispatchSeconds_ = seconds;
+  samplesDone_ += samples;
+}
+
+Renderer::DispatchOutcome Renderer::dispatchTrace(uint32_t sampleEnd, uint32_t budget) {
+  frame_.firstSample = firstSample_;
+  frame_.sampleEnd = sampleEnd;
+  frame_.samplesPerDispatch = budget;
   frameBuffer_.upload(&frame_, sizeof(frame_));
   static_assert(gpu::TRACE_GROUP_X == 8 && gpu::TRACE_GROUP_Y == 8,
                 "trace.comp orders a group's pixels as an 8x8 Morton tile");
@@ -277,8 +311,8 @@ void Renderer::addSamples(uint32_t samples) {
     if (queries_) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
     vk::computeBarrier(cmd);
   });
-  lastDispatchSeconds_ =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  DispatchOutcome outcome;
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (queries_) {
     uint64_t ts[2] = {0, 0};
     VK_CHECK(vkGetQueryPoolResults(ctx_.device(), queries_, 0, 2, sizeof(ts), ts, sizeof(uint64_t),
@@ -292,7 +326,8 @@ void Renderer::addSamples(uint32_t samples) {
   rays_.shadow += c[gpu::COUNTER_SHADOW];
   rays_.cameraHits += c[gpu::COUNTER_CAMERA_HITS];
   rays_.stackOverflow += c[gpu::COUNTER_STACK_OVERFLOW];
-  samplesDone_ += samples;
+  outcome.finished = c[gpu::COUNTER_FINISHED];
+  return outcome;
 }
 
 LinearImage Renderer::linearImage() {

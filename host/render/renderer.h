@@ -53,6 +53,11 @@ struct RenderOptions {
 
 struct RayCounts {
   uint64_t camera = 0, reflected = 0, refracted = 0, shadow = 0, cameraHits = 0, stackOverflow = 0;
+  // Pixel dispatches cut short by the driver's loop limit and traced again (gpu::COUNTER_FINISHED).
+  uint64_t truncated = 0;
+  // Pixel samples kept although cut short: one sample alone needed more loop iterations than the
+  // driver allows an invocation (lavapipe: 65535). Those samples lack light. 0 on real GPUs.
+  uint64_t cutSamples = 0;
   uint64_t total() const { return camera + reflected + refracted + shadow; }
 };
 
@@ -85,8 +90,11 @@ class Renderer {
   // Clears the accumulation (camera change, resize).
   void reset();
   void setCamera(const Camera& camera);
-  // Traces `samples` more samples per pixel in one dispatch and waits for it: sample indices
-  // firstSample() + samplesDone() onwards.
+  // Traces `samples` more samples per pixel and waits for them: sample indices
+  // firstSample() + samplesDone() onwards, in one dispatch unless the driver's loop limit cuts
+  // one short (then in more, each pixel's samples still in index order). Where a single sample
+  // is too long for the driver, that pixel keeps what its cut loops reached, counted in
+  // rayCounts().cutSamples: the image is then too dark there, and the summary says so.
   void addSamples(uint32_t samples);
   // A partial render (core/partial_image.h): the accumulation restarts from zero at sample index
   // `first` of the sequence (0: a whole render). Kept across reset().
@@ -155,6 +163,14 @@ class Renderer {
   VkQueryPool queries_ = VK_NULL_HANDLE;
   uint32_t samplesDone_ = 0;
   uint32_t firstSample_ = 0;
+  // The most samples per pixel a dispatch may take: halved each time the loop limit cuts one.
+  uint32_t samplesPerDispatchCap_ = 0xFFFFFFFFu;
+  struct DispatchOutcome {
+    double seconds = 0.0;
+    uint32_t finished = 0;  // invocations that stored their samples (gpu::COUNTER_FINISHED)
+  };
+  // One trace dispatch bringing every pixel toward sample index sampleEnd, at most `budget` each.
+  DispatchOutcome dispatchTrace(uint32_t sampleEnd, uint32_t budget);
   BvhCacheOutcome bvhCache_;
   RayCounts rays_;
   double gpuSeconds_ = 0.0;

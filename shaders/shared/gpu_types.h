@@ -248,8 +248,11 @@ CURTAIN_CONST(uint, FILTER_TENT, 1u);
 struct FrameParams {
   CameraParams camera;
   uvec2 imageSize;        // pixels
-  uint sampleBase;        // index of the first sample of this dispatch
-  uint samplesPerDispatch;
+  // Samples of a dispatch (trace.comp): a pixel holding n samples (its accumulated count) traces
+  // indices firstSample + n up to min(sampleEnd, firstSample + n + samplesPerDispatch) - 1, so a
+  // pixel whose previous dispatch was cut short catches up (COUNTER_FINISHED).
+  uint firstSample;         // sample index of every pixel's first sample (a partial's FIRST)
+  uint samplesPerDispatch;  // at most this many samples per pixel in this dispatch
   vec3 background;        // radiance of rays that miss
   uint maxDepth;          // ray-tree depth limit (1 = camera rays only)
   vec3 ambient;           // Whitted's ambient term, multiplied by the diffuse colour
@@ -264,6 +267,10 @@ struct FrameParams {
   float pixelSpreadAngle;  // ray-cone spread of a camera ray, radians per pixel (docs/textures.md)
   uint tableOffsets[SAMPLE_DIM_COUNT];  // first entry of each table (INVALID_INDEX: not made)
   Environment environment;  // light from outside; ENV_NONE: a ray that leaves sees `background`
+  uint sampleEnd;  // one past the last sample index this dispatch brings each pixel to
+  // 1: a pixel whose loops were cut short stores its sums anyway (its last sample lacks what the
+  // cut loops would have added; Renderer::addSamples, once one sample alone is too long).
+  uint keepCutSamples;
   // Spectral transport only (docs/spectral.md, "One wavelength"): 0 samples the wavelengths;
   // otherwise every sample carries this one, in nm within [SPECTRAL_LAMBDA_MIN, MAX], and the
   // pixel holds the spectral radiance there, grey, instead of a colour.
@@ -295,7 +302,12 @@ CURTAIN_CONST(uint, COUNTER_REFRACTED, 2u);
 CURTAIN_CONST(uint, COUNTER_SHADOW, 3u);
 CURTAIN_CONST(uint, COUNTER_CAMERA_HITS, 4u);
 CURTAIN_CONST(uint, COUNTER_STACK_OVERFLOW, 5u);  // secondary rays lost to a full stack (never expected)
-CURTAIN_CONST(uint, COUNTER_COUNT, 6u);  // one past the last COUNTER_*
+// Invocations that reached the end of their samples and stored them. The others were cut short
+// and left their pixel as it was: lavapipe ends every loop of an invocation once all its loops
+// together have made 65535 iterations in one dispatch (Mesa's LP_MAX_TGSI_LOOP_ITERATIONS).
+// On real GPUs every pixel's invocation finishes.
+CURTAIN_CONST(uint, COUNTER_FINISHED, 6u);
+CURTAIN_CONST(uint, COUNTER_COUNT, 7u);  // one past the last COUNTER_*
 
 // ---- Test-kernel ray batches ------------------------------------------------------------------
 struct TestRay {

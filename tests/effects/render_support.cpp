@@ -21,6 +21,13 @@ GpuRender renderGpu(vk::Context& ctx, const Scene& scene, const RenderOptions& o
     r.addSamples(n);
     done += n;
   }
+  // No test image may hold samples that the driver's loop limit cut short.
+  EXPECT_EQ(r.rayCounts().cutSamples, 0u) << "samples cut short by the driver's loop limit";
+  // Nothing was cut short by the driver's loop limit (or it was traced again: say so).
+  if (r.rayCounts().truncated > 0) {
+    std::printf("[render] %llu pixel dispatch(es) cut short by the driver's loop limit, traced again\n",
+                (unsigned long long)r.rayCounts().truncated);
+  }
   out.image = r.linearImage();
   out.rays = r.rayCounts();
   out.tables = r.sampleTables();
