@@ -27,7 +27,7 @@ flock "$LOCK" bash -c "
   cmake --build '$BUILD_DIR' -j$JOBS --target ${targets[*]}"
 built=$(date +%s)
 
-# detect_leaks: a leak is a report too; tools/lsan.supp names the one library leak let through.
+# detect_leaks: a leak is a report too; tools/lsan.supp would name library leaks let through.
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export LSAN_OPTIONS=suppressions=$(pwd)/tools/lsan.supp:print_suppressions=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

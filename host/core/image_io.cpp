@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -42,16 +43,44 @@ Status writePng(const std::filesystem::path& path, uint32_t width, uint32_t heig
   return {};
 }
 
+// Through SaveEXRImageToFile with the header's arrays held here: tinyexr 1.0.1's SaveEXR
+// allocates its header's channel and pixel-type arrays and does not free them when the write
+// fails (an unwritable path).
 Status writeExr(const std::filesystem::path& path, const LinearImage& image) {
-  std::vector<float> rgb(image.pixels.size() * 3);
-  for (size_t i = 0; i < image.pixels.size(); ++i) {
-    rgb[3 * i + 0] = image.pixels[i].r;
-    rgb[3 * i + 1] = image.pixels[i].g;
-    rgb[3 * i + 2] = image.pixels[i].b;
+  const size_t pixels = image.pixels.size();
+  // B, G, R: the channel order OpenEXR readers expect (alphabetical).
+  std::vector<std::vector<float>> planes(3, std::vector<float>(pixels));
+  for (size_t i = 0; i < pixels; ++i) {
+    planes[0][i] = image.pixels[i].b;
+    planes[1][i] = image.pixels[i].g;
+    planes[2][i] = image.pixels[i].r;
   }
+  std::vector<unsigned char*> planePointers;
+  for (std::vector<float>& p : planes) {
+    planePointers.push_back(reinterpret_cast<unsigned char*>(p.data()));
+  }
+  EXRImage exr;
+  InitEXRImage(&exr);
+  exr.num_channels = 3;
+  exr.images = planePointers.data();
+  exr.width = int(image.width);
+  exr.height = int(image.height);
+  EXRHeader header;
+  InitEXRHeader(&header);
+  std::vector<EXRChannelInfo> channels(3);
+  std::vector<int> pixelTypes(3, TINYEXR_PIXELTYPE_FLOAT);
+  const char* names[3] = {"B", "G", "R"};
+  for (size_t c = 0; c < 3; ++c) {
+    std::memset(&channels[c], 0, sizeof(EXRChannelInfo));
+    std::strncpy(channels[c].name, names[c], sizeof(channels[c].name) - 1);
+  }
+  header.num_channels = 3;
+  header.channels = channels.data();
+  header.pixel_types = pixelTypes.data();
+  header.requested_pixel_types = pixelTypes.data();  // 32-bit float: linear radiance as rendered
+  header.compression_type = TINYEXR_COMPRESSIONTYPE_ZIP;  // lossless
   const char* err = nullptr;
-  int rc = SaveEXR(rgb.data(), int(image.width), int(image.height), 3, /*save_as_fp16=*/0,
-                   path.c_str(), &err);
+  int rc = SaveEXRImageToFile(&exr, &header, path.c_str(), &err);
   if (rc != TINYEXR_SUCCESS) {
     std::string why = err ? err : "unknown tinyexr error";
     if (err) FreeEXRErrorMessage(err);

@@ -47,6 +47,11 @@ TEST(ImageIo, ErrorsNameTheFile) {
   ASSERT_FALSE(e.ok());
   EXPECT_NE(e.error().message.find("unknown image extension '.bmp'"), std::string::npos);
   EXPECT_FALSE(readExr("/no/such.exr").ok());
+  // A failed EXR write: an error naming the file, and (under tools/sanitize.sh) no leak.
+  Status x = writeExr("/no/such/folder/x.exr", img);
+  ASSERT_FALSE(x.ok());
+  EXPECT_NE(x.error().message.find("/no/such/folder/x.exr: cannot write EXR"), std::string::npos)
+      << x.error().message;
 }
 
 }  // namespace
