@@ -35,22 +35,19 @@ constexpr std::array<ChannelSpec, 11> kChannels = {{{"comp.B", Plane::Compensati
                                                     {"sum.R", Plane::All, 0},
                                                     {"sum.count", Plane::All, 3}}};
 
-// Component `component` of pixel i of a plane (an empty compensation is zero).
-float planeValue(const AccumulationSums& s, Plane plane, int component, size_t i) {
-  switch (plane) {
-    case Plane::All: return s.all[i][component];
-    case Plane::Odd: return s.odd[i][component];
-    case Plane::Compensation: return s.compensation.empty() ? 0.0f : s.compensation[i][component];
-  }
-  return 0.0f;
-}
+// Component `component` of pixel i of a plane, for reading (an empty compensation is zero) and
+// for filling one that was sized.
 float& planeValue(AccumulationSums& s, Plane plane, int component, size_t i) {
   switch (plane) {
-    case Plane::All: return s.all[i][component];
     case Plane::Odd: return s.odd[i][component];
     case Plane::Compensation: return s.compensation[i][component];
+    case Plane::All: break;
   }
   return s.all[i][component];
+}
+float planeValue(const AccumulationSums& s, Plane plane, int component, size_t i) {
+  if (plane == Plane::Compensation && s.compensation.empty()) return 0.0f;
+  return planeValue(const_cast<AccumulationSums&>(s), plane, component, i);
 }
 
 // The largest partial read: the renderer's own image limits (render/renderer.cpp).
